@@ -1,0 +1,48 @@
+// A grain pack in SI units: the data exchanged between stages (pack.csv, see docs/file-formats.md).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sedrock::dem {
+
+/// Axis-aligned box [lo, hi] in metres.
+struct Box {
+  std::array<double, 3> lo{0, 0, 0};
+  std::array<double, 3> hi{0, 0, 0};
+  double extent(int axis) const { return hi[axis] - lo[axis]; }
+};
+
+/// One grain: centre (m) and radius (m). In 2D, z = 0.
+struct Grain {
+  std::int64_t id = 0;
+  double x = 0, y = 0, z = 0;
+  double r = 0;
+};
+
+/// A pack: grains plus the box that confined them.
+struct Pack {
+  std::vector<Grain> grains;
+  Box box;            ///< the confining box (from `# box`, else the grains' bounds)
+  bool has_box = false;  ///< true if the file gave `# box`
+  int dimension = 3;  ///< 2 for disks (z column absent or all zero), 3 for spheres
+};
+
+/// Bounds of the grains (centre ± r) as a box.
+Box grain_bounds(const Pack& pack);
+
+/// @brief Read a pack CSV (columns found by name: x,y[,z],r or radius[,id]; '#' comments anywhere;
+/// `# box x0 x1 y0 y1 z0 z1`; CRLF accepted). Throws InputError naming the file, line and column.
+Pack read_pack_csv(const std::string& path);
+
+/// Parse pack CSV text (the same rules); `source` names it in error messages.
+Pack parse_pack_csv(const std::string& text, const std::string& source);
+
+/// @brief Write a pack CSV atomically (to `path.tmp`, then renamed). Units: metres.
+void write_pack_csv(const std::string& path, const Pack& pack, const std::string& comment = "");
+
+/// Check radii finite and positive, centres finite, radius smaller than the box. Throws InputError.
+void validate_pack(const Pack& pack, const std::string& source);
+
+}  // namespace sedrock::dem

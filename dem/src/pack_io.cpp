@@ -1,0 +1,218 @@
+// Pack CSV reading and writing (format: docs/file-formats.md).
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "sedrock/dem/atomic_file.hpp"
+#include "sedrock/dem/errors.hpp"
+#include "sedrock/dem/pack.hpp"
+
+namespace sedrock::dem {
+namespace {
+
+std::string trim(const std::string& s) {
+  size_t a = 0, b = s.size();
+  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
+  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
+  return s.substr(a, b - a);
+}
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::vector<std::string> split_commas(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(trim(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(trim(cur));
+  return out;
+}
+
+/// Parse a whole number string as double; "1.5abc", "" and "nan" are rejected.
+bool parse_number(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  const char* b = s.c_str();
+  char* e = nullptr;
+  errno = 0;
+  v = std::strtod(b, &e);
+  if (e == b || *e != '\0' || errno == ERANGE) return false;
+  return std::isfinite(v);
+}
+
+std::string where(const std::string& source, size_t line) {
+  return source + " line " + std::to_string(line) + ": ";
+}
+
+}  // namespace
+
+Box grain_bounds(const Pack& pack) {
+  Box b;
+  if (pack.grains.empty()) return b;
+  for (int a = 0; a < 3; ++a) {
+    b.lo[a] = std::numeric_limits<double>::infinity();
+    b.hi[a] = -std::numeric_limits<double>::infinity();
+  }
+  for (const auto& g : pack.grains) {
+    const double c[3] = {g.x, g.y, g.z};
+    for (int a = 0; a < 3; ++a) {
+      const double rr = (pack.dimension == 2 && a == 2) ? 0.0 : g.r;
+      b.lo[a] = std::min(b.lo[a], c[a] - rr);
+      b.hi[a] = std::max(b.hi[a], c[a] + rr);
+    }
+  }
+  return b;
+}
+
+Pack parse_pack_csv(const std::string& text, const std::string& source) {
+  if (text.find('\0') != std::string::npos)
+    throw InputError(source + ": binary data (NUL byte) in a pack CSV file");
+  Pack pack;
+  std::istringstream in(text);
+  std::string raw;
+  size_t lineno = 0;
+  int ix = -1, iy = -1, iz = -1, ir = -1, iid = -1;
+  size_t ncols = 0;
+  bool header = false;
+  bool any_z = false;
+  while (std::getline(in, raw)) {
+    ++lineno;
+    if (!raw.empty() && raw.back() == '\r') raw.pop_back();
+    const std::string line = trim(raw);
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      std::istringstream hs(line.substr(1));
+      std::string key;
+      hs >> key;
+      if (key == "box") {
+        double v[6];
+        std::string tok;
+        for (int k = 0; k < 6; ++k) {
+          if (!(hs >> tok) || !parse_number(tok, v[k]))
+            throw InputError(where(source, lineno) + "'# box' needs six numbers x0 x1 y0 y1 z0 z1");
+        }
+        for (int a = 0; a < 3; ++a) {
+          pack.box.lo[a] = v[2 * a];
+          pack.box.hi[a] = v[2 * a + 1];
+          if (!(v[2 * a + 1] >= v[2 * a]))
+            throw InputError(where(source, lineno) + "'# box' has upper bound below lower bound");
+        }
+        pack.has_box = true;
+      }
+      continue;
+    }
+    const auto cells = split_commas(line);
+    if (!header) {
+      ncols = cells.size();
+      for (size_t c = 0; c < cells.size(); ++c) {
+        const std::string name = lower(cells[c]);
+        if (name == "x") ix = int(c);
+        else if (name == "y") iy = int(c);
+        else if (name == "z") iz = int(c);
+        else if (name == "r" || name == "radius") ir = int(c);
+        else if (name == "id") iid = int(c);
+      }
+      if (ix < 0 || iy < 0 || ir < 0)
+        throw InputError(where(source, lineno) +
+                         "header must name columns x, y and r (or radius); got '" + line + "'");
+      header = true;
+      continue;
+    }
+    if (cells.size() != ncols)
+      throw InputError(where(source, lineno) + "expected " + std::to_string(ncols) +
+                       " columns, found " + std::to_string(cells.size()) +
+                       " (truncated or malformed row)");
+    Grain g;
+    auto get = [&](int col, const char* name, double& v) {
+      if (!parse_number(cells[size_t(col)], v))
+        throw InputError(where(source, lineno) + "column '" + name + "': '" + cells[size_t(col)] +
+                         "' is not a finite number");
+    };
+    get(ix, "x", g.x);
+    get(iy, "y", g.y);
+    if (iz >= 0) get(iz, "z", g.z);
+    get(ir, "r", g.r);
+    if (iid >= 0) {
+      double idv;
+      get(iid, "id", idv);
+      if (idv != std::floor(idv) || idv < 0)
+        throw InputError(where(source, lineno) + "column 'id': not a non-negative integer");
+      g.id = static_cast<std::int64_t>(idv);
+    } else {
+      g.id = static_cast<std::int64_t>(pack.grains.size());
+    }
+    if (!(g.r > 0))
+      throw InputError(where(source, lineno) + "column 'r': radius " + cells[size_t(ir)] +
+                       " is not positive");
+    if (g.z != 0.0) any_z = true;
+    pack.grains.push_back(g);
+  }
+  if (!header) throw InputError(source + ": no header line (empty or comment-only file)");
+  if (pack.grains.empty()) throw InputError(source + ": no grains after the header");
+  pack.dimension = (iz >= 0 && any_z) ? 3 : 2;
+  if (!pack.has_box) pack.box = grain_bounds(pack);
+  validate_pack(pack, source);
+  return pack;
+}
+
+void validate_pack(const Pack& pack, const std::string& source) {
+  const int nd = pack.dimension;
+  for (size_t i = 0; i < pack.grains.size(); ++i) {
+    const auto& g = pack.grains[i];
+    const std::string who = source + ": grain " + std::to_string(g.id) + ": ";
+    if (!std::isfinite(g.x) || !std::isfinite(g.y) || !std::isfinite(g.z))
+      throw InputError(who + "centre is not finite");
+    if (!std::isfinite(g.r) || !(g.r > 0)) throw InputError(who + "radius 'r' must be finite and positive");
+    for (int a = 0; a < nd; ++a) {
+      if (pack.box.extent(a) > 0 && 2.0 * g.r >= pack.box.extent(a))
+        throw InputError(who + "radius 'r' = " + std::to_string(g.r) +
+                         " m is as large as the box (diameter >= box extent along axis " +
+                         std::to_string(a) + ")");
+    }
+  }
+}
+
+Pack read_pack_csv(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError("cannot open pack file '" + path + "'");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return parse_pack_csv(ss.str(), path);
+}
+
+void write_pack_csv(const std::string& path, const Pack& pack, const std::string& comment) {
+  std::ostringstream o;
+  o << "# sedrock pack v1 (SI units: metres)\n";
+  if (!comment.empty()) {
+    std::istringstream cs(comment);
+    std::string l;
+    while (std::getline(cs, l)) o << "# " << l << "\n";
+  }
+  o << std::setprecision(17);
+  o << "# box " << pack.box.lo[0] << ' ' << pack.box.hi[0] << ' ' << pack.box.lo[1] << ' '
+    << pack.box.hi[1] << ' ' << pack.box.lo[2] << ' ' << pack.box.hi[2] << "\n";
+  o << (pack.dimension == 2 ? "id,x,y,r\n" : "id,x,y,z,r\n");
+  for (const auto& g : pack.grains) {
+    o << g.id << ',' << g.x << ',' << g.y << ',';
+    if (pack.dimension == 3) o << g.z << ',';
+    o << g.r << '\n';
+  }
+  write_file_atomic(path, o.str());
+}
+
+}  // namespace sedrock::dem

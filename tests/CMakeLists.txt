@@ -1,0 +1,23 @@
+# GoogleTest suites in three tiers, each registered per test with ctest and labelled:
+#   unit          small pure pieces
+#   verification  closed-form physics (restitution, free fall, rest on a wall, known fractals)
+#   golden        the paper's numbers at a CI scale
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# sedrock_add_test(NAME name LABEL tier SOURCES a.cpp ... LIBS lib ...)
+function(sedrock_add_test)
+  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${T_NAME} PRIVATE SEDROCK_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(dem)
+add_subdirectory(voxel)
+add_subdirectory(analysis)

@@ -1,0 +1,1 @@
+sedrock_add_test(NAME test_analysis_unit LABEL unit SOURCES test_least_squares.cpp LIBS sedrock::analysis)

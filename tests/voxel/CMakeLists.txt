@@ -1,0 +1,1 @@
+# voxel tests (owned by the voxel work)

@@ -1,0 +1,18 @@
+# sedrock::voxel — OpenVDB grids: rasterize, power cells (CGAL), cement, clay, measures, images.
+# (Owned by the voxel work; see docs/voxel.md.)
+find_package(OpenVDB REQUIRED)
+file(GLOB SEDROCK_VOXEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+if(NOT SEDROCK_VOXEL_SOURCES)
+  return()
+endif()
+add_library(sedrock_voxel ${SEDROCK_VOXEL_SOURCES})
+add_library(sedrock::voxel ALIAS sedrock_voxel)
+set_target_properties(sedrock_voxel PROPERTIES EXPORT_NAME voxel OUTPUT_NAME sedrock_voxel)
+target_include_directories(sedrock_voxel PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(sedrock_voxel PUBLIC Eigen3::Eigen PRIVATE OpenVDB::openvdb)
+target_compile_options(sedrock_voxel PRIVATE -O2)
+install(TARGETS sedrock_voxel EXPORT sedrockTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
