@@ -1,0 +1,34 @@
+// Verlet neighbour list with skin, built from a cell grid, in CSR form (one row per particle,
+// partners j > i). Each listed pair carries its tangential-spring history; histories survive
+// rebuilds and particle reordering because they are carried by the particles' stable tags.
+#pragma once
+#include <functional>
+#include <vector>
+
+#include "sedrock/dem/particles.hpp"
+
+namespace sedrock::dem {
+
+class NeighborList {
+ public:
+  double skin = 0;                 ///< extra distance beyond contact kept in the list
+  std::vector<int> offsets;        ///< size N+1
+  std::vector<int> partners;       ///< j for each pair
+  std::vector<Vec3> shear;         ///< tangential history per pair, in the i -> j frame
+  std::vector<Vec3> ref_x;         ///< positions at the last build
+  long builds = 0;
+
+  /// True if any particle moved more than skin/2 since the last build.
+  bool needs_rebuild(const Particles& p) const;
+  /// @brief Rebuild from scratch, carrying over non-zero histories (by tag). With `reorder`, the
+  /// particles are first sorted by cell for memory locality; `on_permute(perm)` is then called so
+  /// that the owner can permute its own per-particle arrays (new index k = old index perm[k]).
+  void build(Particles& p, int dimension, bool reorder,
+             const std::function<void(const std::vector<int>&)>& on_permute = {});
+  std::size_t pair_count() const { return partners.size(); }
+
+ private:
+  std::vector<int> cell_of_, cell_start_, cell_items_;
+};
+
+}  // namespace sedrock::dem

@@ -1,0 +1,35 @@
+// Geometric statistics of a pack: contacts (coordination), overlaps and the volume lost to
+// interpenetration (the paper treats it as dissolved), the bulk height, the size curve.
+#pragma once
+#include <vector>
+
+#include "sedrock/dem/pack.hpp"
+
+namespace sedrock::dem {
+
+struct OverlapStats {
+  long contacts = 0;               ///< overlapping grain pairs
+  double coordination = 0;         ///< 2 contacts / grains
+  double max_overlap_m = 0;
+  double mean_overlap_m = 0;
+  double lens_volume_m3 = 0;       ///< Σ lens volumes (3D) or lens areas × 1 m (2D)
+  double grain_volume_m3 = 0;      ///< Σ sphere volumes (2D: disk areas × 1 m)
+  double overlap_volume_fraction() const { return grain_volume_m3 > 0 ? lens_volume_m3 / grain_volume_m3 : 0; }
+};
+
+/// @brief Overlap statistics over all grain pairs (cell grid, O(N)). `contact_tolerance_m`
+/// counts pairs closer than r_i + r_j + tolerance as contacts (overlap statistics use true overlaps).
+OverlapStats overlap_stats(const Pack& pack, double contact_tolerance_m = 0.0);
+
+/// Volume of the lens shared by spheres of radii a, b at centre distance d (m³); 0 if apart.
+double lens_volume(double a, double b, double d);
+/// Area of the lens shared by disks of radii a, b at distance d (m²).
+double lens_area(double a, double b, double d);
+
+/// Top of the pack along the vertical axis: max(z + r) (2D: max(y + r)).
+double pack_top(const Pack& pack);
+
+/// Radii of a pack.
+std::vector<double> radii(const Pack& pack);
+
+}  // namespace sedrock::dem

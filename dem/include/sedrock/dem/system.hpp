@@ -1,0 +1,158 @@
+// The DEM system: particles, walls, one pair loop, the integrator of Eq. 13-14, statistics and
+// checkpoints. Public values are SI; the state is held in the paper's dimensionless units.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sedrock/dem/contact_law.hpp"
+#include "sedrock/dem/neighbor_list.hpp"
+#include "sedrock/dem/pack.hpp"
+#include "sedrock/dem/particles.hpp"
+#include "sedrock/dem/scales.hpp"
+#include "sedrock/dem/wall.hpp"
+
+namespace sedrock::dem {
+
+/// Material and contact parameters in SI units.
+struct MaterialSI {
+  double density_kg_m3 = 2650;
+  double kn_N_m = 8.0e10;        ///< normal contact stiffness Kn
+  double kt_N_m = 5.3e10;        ///< tangential stiffness kt
+  double friction = 0.6;         ///< μ
+  double cohesion_N = 0;         ///< c of Eq. 8
+  double beta_s = 0;             ///< stiffness-proportional damping β (s)
+  double gamma_n_per_s = 0;      ///< normal dashpot γn (1/s): F = -m_eff γn v_n
+  double alpha_per_s = 0;        ///< velocity-proportional (fluid) damping α (1/s), Eq. 3
+};
+
+/// Everything that defines a run, SI.
+struct SystemConfig {
+  int dimension = 3;                      ///< 3 spheres, 2 disks (in the x-y plane)
+  MaterialSI material;
+  Vec3 gravity_m_s2 = Vec3(0, 0, -9.81);  ///< body acceleration
+  double dt_s = 1e-6;                     ///< time step
+  double skin_m = 0;                      ///< Verlet skin (0: 0.3 Rmax)
+  int threads = 1;
+  int sort_every_builds = 20;             ///< spatial sort every this many list builds (0: never)
+  double disk_thickness_m = 1.0;          ///< 2D: disk thickness for mass and stress
+  bool dimensionless = true;              ///< false runs the same solver in SI (verification)
+  bool allow_large_dt = false;            ///< --force: allow dt above sqrt(m_min/Kn)
+};
+
+/// Per-step statistics (SI).
+struct StepStats {
+  double mean_unbalanced_N = 0;  ///< mean over grains of |contact + body force|
+  double mean_contact_N = 0;     ///< mean over contacts of |contact force|
+  double max_unbalanced_N = 0;
+  double max_contact_N = 0;
+  long contacts = 0;             ///< grain-grain contacts
+  long wall_contacts = 0;
+  double max_overlap_m = 0;
+  /// The paper's equilibrium measure: mean unbalanced / mean contact force.
+  double mean_ratio() const { return mean_contact_N > 0 ? mean_unbalanced_N / mean_contact_N : 1e300; }
+  double max_ratio() const { return max_contact_N > 0 ? max_unbalanced_N / max_contact_N : 1e300; }
+};
+
+class System {
+ public:
+  explicit System(const SystemConfig& config);
+
+  // ---- set-up (SI) ----
+  /// @brief Add a grain at `x_m` with radius `r_m` (finite, > 0). Returns its index.
+  int add_grain(const Vec3& x_m, double r_m, std::int64_t id);
+  void add_pack(const Pack& pack);
+  /// @brief Add a plane through `point_m` with unit `normal` into the domain. Returns its index.
+  int add_wall(const Vec3& point_m, const Vec3& normal);
+  /// The six (3D) or four (2D) walls of a box; order: x-, x+, y-, y+, z-, z+.
+  void add_box_walls(const Box& box, bool with_top = true);
+  /// Finalize: scales from the largest grain, time-step check, first force evaluation.
+  /// Called automatically by the first step(); may be called again after adding grains.
+  void initialize();
+
+  // ---- walls (SI) ----
+  Wall& wall(int i) { return walls_[std::size_t(i)]; }
+  const Wall& wall(int i) const { return walls_[std::size_t(i)]; }
+  int wall_count() const { return int(walls_.size()); }
+  void set_wall_velocity(int i, const Vec3& v_m_s);
+  void set_wall_servo(int i, double target_stress_pa, double gain_m_per_s_pa, double max_speed_m_s);
+  void set_wall_area(int i, double area_m2);
+  void set_wall_friction(int i, double friction);
+  Vec3 wall_point_m(int i) const;
+  double wall_stress_pa(int i) const;
+  double wall_normal_force_N(int i) const;
+
+  // ---- running ----
+  void step();
+  void run(long steps);
+  long step_count() const { return step_; }
+  double time_s() const { return time_ * (dimensionless_ ? scales_.time_s() : 1.0); }
+  const StepStats& stats() const { return stats_; }
+  /// Request full statistics on the next force evaluation (cheap; always on by default).
+  double dt_s() const { return config_.dt_s; }
+
+  // ---- results (SI) ----
+  std::size_t size() const { return p_.size(); }
+  Pack to_pack(const Box& box) const;
+  Vec3 position_m(int i) const { return p_.x[std::size_t(i)] * L_; }
+  Vec3 velocity_m_s(int i) const { return p_.v[std::size_t(i)] * V_; }
+  Vec3 angular_velocity_rad_s(int i) const { return p_.w[std::size_t(i)] / T_; }
+  double radius_m(int i) const { return p_.r[std::size_t(i)] * L_; }
+  std::int64_t id(int i) const { return p_.id[std::size_t(i)]; }
+  int index_of_id(std::int64_t id) const;
+  void set_velocity(int i, const Vec3& v_m_s) { p_.v[std::size_t(i)] = v_m_s / V_; }
+  void set_angular_velocity(int i, const Vec3& w) { p_.w[std::size_t(i)] = w * T_; }
+  void set_position(int i, const Vec3& x_m);
+  double kinetic_energy_J() const;
+  /// Elastic energy stored in the normal and tangential springs (J).
+  double elastic_energy_J() const;
+  /// Mean coordination number (grain-grain contacts ×2 / grains; walls excluded).
+  double coordination_number() const;
+  /// Overlap depths of all grain-grain contacts (m).
+  std::vector<double> overlaps_m() const;
+  const Scales& scales() const { return scales_; }
+  const SystemConfig& config() const { return config_; }
+  /// ᾱ = α T* (Eq. 12) and C (Eq. 15) actually used.
+  double alpha_bar() const { return config_.material.alpha_per_s * scales_.time_s(); }
+  double gravity_number() const { return scales_.gravity_number(config_.gravity_m_s2.norm()); }
+  /// Stability limit sqrt(m_min / Kn) (s).
+  double critical_dt_s() const;
+  const Particles& particles() const { return p_; }
+  long neighbor_builds() const { return nlist_.builds; }
+
+  // ---- checkpoint ----
+  /// @brief Write the complete state (bitwise restart) atomically to `path`.
+  void save_checkpoint(const std::string& path) const;
+  /// @brief Restore a state written by save_checkpoint (config included). Throws InputError.
+  static System load_checkpoint(const std::string& path);
+
+ private:
+  friend struct CheckpointIO;
+  void compute_forces();
+  void update_walls_before_drift();
+  void rebuild_if_needed();
+
+  SystemConfig config_;
+  Scales scales_;
+  bool dimensionless_ = true;
+  bool initialized_ = false;
+  double L_ = 1, T_ = 1, V_ = 1, F_ = 1, M_ = 1;  // unit conversions to SI
+  ContactParams law_;                             // solver units
+  double alpha_ = 0, dt_ = 0;                      // solver units
+  Vec3 g_ = Vec3::Zero();                          // solver units
+  Particles p_;
+  NeighborList nlist_;
+  std::vector<Wall> walls_;
+  std::vector<std::vector<Vec3>> wall_shear_;      // [wall][particle]
+  std::vector<bool> wall_friction_set_;            // wall friction given explicitly
+  long step_ = 0;
+  double time_ = 0;
+  StepStats stats_;
+  struct Deferred {
+    int j;
+    Vec3 f, t;
+  };
+  std::vector<std::vector<Deferred>> deferred_;
+};
+
+}  // namespace sedrock::dem

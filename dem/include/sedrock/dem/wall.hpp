@@ -1,0 +1,47 @@
+// Planar walls: geometry and motion only; their contacts reuse linear_contact (contact_law.hpp).
+#pragma once
+#include <vector>
+
+#include "sedrock/dem/contact_law.hpp"
+#include "sedrock/dem/vec.hpp"
+
+namespace sedrock::dem {
+
+enum class WallMode {
+  Fixed,     ///< does not move
+  Velocity,  ///< moves at a prescribed velocity
+  Servo      ///< normal velocity set each step to drive the wall stress to a target
+};
+
+/// An infinite plane {x : (x - point)·normal = 0}; particles live on the side the normal points to.
+/// Values in solver units (see System for SI accessors).
+struct Wall {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();  ///< unit, pointing into the domain
+  Vec3 velocity = Vec3::Zero();
+  WallMode mode = WallMode::Fixed;
+  ContactParams contact;        ///< law for grain-wall contacts (defaults to the grains')
+  // Servo control: v = clamp(gain (σ_target - σ), ±max_speed) along the normal.
+  double servo_target_stress = 0;  ///< target compressive stress on the wall
+  double servo_gain = 0;           ///< velocity per unit stress error
+  double servo_max_speed = 0;      ///< cap on |v|
+  double area = 1;                 ///< loaded area for the wall stress (2D: length × thickness)
+  // Results of the last force evaluation.
+  Vec3 force = Vec3::Zero();      ///< total force the grains exert on the wall
+  int contacts = 0;
+
+  /// Compressive normal force: how hard the grains push the wall outwards (along -normal).
+  double normal_force() const { return -force.dot(normal); }
+  double stress() const { return normal_force() / area; }
+};
+
+/// @brief Servo law, a pure function: the wall's new normal speed (positive = into the domain)
+/// from the measured and target stress. Exposed for unit tests.
+inline double servo_speed(double stress, double target, double gain, double max_speed) {
+  double v = gain * (target - stress);
+  if (v > max_speed) v = max_speed;
+  if (v < -max_speed) v = -max_speed;
+  return v;
+}
+
+}  // namespace sedrock::dem

@@ -1,0 +1,165 @@
+// Cell-grid construction of the Verlet list and the carrying of tangential histories by tag.
+#include "sedrock/dem/neighbor_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sedrock::dem {
+
+bool NeighborList::needs_rebuild(const Particles& p) const {
+  if (ref_x.size() != p.size()) return true;
+  const double lim2 = 0.25 * skin * skin;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if ((p.x[i] - ref_x[i]).squaredNorm() > lim2) return true;
+  return false;
+}
+
+namespace {
+
+template <class T>
+void apply_perm(std::vector<T>& a, const std::vector<int>& perm) {
+  std::vector<T> b(a.size());
+  for (std::size_t k = 0; k < perm.size(); ++k) b[k] = a[std::size_t(perm[k])];
+  a.swap(b);
+}
+
+struct HistoryEntry {
+  int partner_tag;
+  Vec3 shear;  // oriented from the lower tag to the higher tag
+};
+
+}  // namespace
+
+void NeighborList::build(Particles& p, int dimension, bool reorder,
+                         const std::function<void(const std::vector<int>&)>& on_permute) {
+  const int n = int(p.size());
+  // 1. Gather the live histories by the lower tag of each pair.
+  std::vector<int> hist_start(std::size_t(n) + 1, 0);
+  std::vector<HistoryEntry> hist;
+  if (offsets.size() == std::size_t(n) + 1) {
+    for (int i = 0; i < n; ++i)
+      for (int k = offsets[i]; k < offsets[i + 1]; ++k)
+        if (shear[std::size_t(k)].squaredNorm() > 0) {
+          const int ta = p.tag[std::size_t(i)], tb = p.tag[std::size_t(partners[std::size_t(k)])];
+          ++hist_start[std::size_t(std::min(ta, tb)) + 1];
+        }
+    for (int i = 0; i < n; ++i) hist_start[std::size_t(i) + 1] += hist_start[std::size_t(i)];
+    hist.resize(std::size_t(hist_start[std::size_t(n)]));
+    std::vector<int> fill(hist_start.begin(), hist_start.end() - 1);
+    for (int i = 0; i < n; ++i)
+      for (int k = offsets[i]; k < offsets[i + 1]; ++k) {
+        const Vec3& s = shear[std::size_t(k)];
+        if (s.squaredNorm() > 0) {
+          const int ta = p.tag[std::size_t(i)], tb = p.tag[std::size_t(partners[std::size_t(k)])];
+          const int lo = std::min(ta, tb), hi = std::max(ta, tb);
+          hist[std::size_t(fill[std::size_t(lo)]++)] = HistoryEntry{hi, ta < tb ? s : Vec3(-s)};
+        }
+      }
+  }
+
+  // 2. Cell grid over the particles' bounding box; cell size = largest contact range.
+  double rmax = 0;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (int i = 0; i < n; ++i) {
+    rmax = std::max(rmax, p.r[std::size_t(i)]);
+    lo = lo.cwiseMin(p.x[std::size_t(i)]);
+    hi = hi.cwiseMax(p.x[std::size_t(i)]);
+  }
+  double h = 2 * rmax + skin;
+  int nc[3];
+  auto grid_dims = [&]() {
+    for (int a = 0; a < 3; ++a)
+      nc[a] = (a == 2 && dimension == 2) ? 1 : std::max(1, int(std::floor((hi[a] - lo[a]) / h)) + 1);
+  };
+  grid_dims();
+  // Guard against a few far-flung grains blowing up the grid.
+  while (double(nc[0]) * nc[1] * nc[2] > 8.0 * n + 1000.0) {
+    h *= 1.5;
+    grid_dims();
+  }
+  const int ncells = nc[0] * nc[1] * nc[2];
+  auto cell_index = [&](const Vec3& x) {
+    int c[3];
+    for (int a = 0; a < 3; ++a) {
+      c[a] = int((x[a] - lo[a]) / h);
+      c[a] = std::clamp(c[a], 0, nc[a] - 1);
+    }
+    return (c[2] * nc[1] + c[1]) * nc[0] + c[0];
+  };
+  auto bin = [&]() {
+    cell_of_.resize(std::size_t(n));
+    cell_start_.assign(std::size_t(ncells) + 1, 0);
+    for (int i = 0; i < n; ++i) {
+      cell_of_[std::size_t(i)] = cell_index(p.x[std::size_t(i)]);
+      ++cell_start_[std::size_t(cell_of_[std::size_t(i)]) + 1];
+    }
+    for (int c = 0; c < ncells; ++c) cell_start_[std::size_t(c) + 1] += cell_start_[std::size_t(c)];
+    cell_items_.resize(std::size_t(n));
+    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (int i = 0; i < n; ++i) cell_items_[std::size_t(fill[std::size_t(cell_of_[std::size_t(i)])]++)] = i;
+  };
+  bin();
+
+  // 3. Optional spatial sort: particles in cell order.
+  if (reorder) {
+    const std::vector<int> perm = cell_items_;
+    apply_perm(p.id, perm); apply_perm(p.tag, perm); apply_perm(p.x, perm); apply_perm(p.v, perm);
+    apply_perm(p.w, perm); apply_perm(p.f, perm); apply_perm(p.t, perm); apply_perm(p.r, perm);
+    apply_perm(p.m, perm); apply_perm(p.inv_m, perm); apply_perm(p.inv_I, perm);
+    if (on_permute) on_permute(perm);
+    bin();
+  }
+
+  // 4. Pairs j > i within ri + rj + skin, and their carried-over histories.
+  offsets.assign(std::size_t(n) + 1, 0);
+  partners.clear();
+  shear.clear();
+  partners.reserve(std::size_t(n) * 8);
+  shear.reserve(std::size_t(n) * 8);
+  const int zr = dimension == 2 ? 0 : 1;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 xi = p.x[std::size_t(i)];
+    const double ri = p.r[std::size_t(i)];
+    const int ci = cell_of_[std::size_t(i)];
+    const int cx = ci % nc[0], cy = (ci / nc[0]) % nc[1], cz = ci / (nc[0] * nc[1]);
+    const int ti = p.tag[std::size_t(i)];
+    for (int dz = -zr; dz <= zr; ++dz) {
+      const int z = cz + dz;
+      if (z < 0 || z >= nc[2]) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int y = cy + dy;
+        if (y < 0 || y >= nc[1]) continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int x = cx + dx;
+          if (x < 0 || x >= nc[0]) continue;
+          const int c = (z * nc[1] + y) * nc[0] + x;
+          for (int k = cell_start_[std::size_t(c)]; k < cell_start_[std::size_t(c) + 1]; ++k) {
+            const int j = cell_items_[std::size_t(k)];
+            if (j <= i) continue;
+            const double cut = ri + p.r[std::size_t(j)] + skin;
+            if ((p.x[std::size_t(j)] - xi).squaredNorm() >= cut * cut) continue;
+            partners.push_back(j);
+            Vec3 s = Vec3::Zero();
+            if (!hist.empty()) {
+              const int tj = p.tag[std::size_t(j)];
+              const int a = std::min(ti, tj), b = std::max(ti, tj);
+              for (int e = hist_start[std::size_t(a)]; e < hist_start[std::size_t(a) + 1]; ++e)
+                if (hist[std::size_t(e)].partner_tag == b) {
+                  s = ti < tj ? hist[std::size_t(e)].shear : Vec3(-hist[std::size_t(e)].shear);
+                  break;
+                }
+            }
+            shear.push_back(s);
+          }
+        }
+      }
+    }
+    offsets[std::size_t(i) + 1] = int(partners.size());
+  }
+  ref_x = p.x;
+  ++builds;
+}
+
+}  // namespace sedrock::dem

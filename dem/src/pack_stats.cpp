@@ -1,0 +1,111 @@
+// Pair statistics of a pack on a cell grid.
+#include "sedrock/dem/pack_stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sedrock::dem {
+
+double lens_volume(double a, double b, double d) {
+  if (d >= a + b) return 0;
+  if (d <= std::abs(a - b)) {
+    const double r = std::min(a, b);
+    return 4.0 / 3.0 * M_PI * r * r * r;
+  }
+  const double h = a + b - d;
+  return M_PI * h * h * (d * d + 2 * d * b - 3 * b * b + 2 * d * a + 6 * a * b - 3 * a * a) / (12 * d);
+}
+
+double lens_area(double a, double b, double d) {
+  if (d >= a + b) return 0;
+  if (d <= std::abs(a - b)) {
+    const double r = std::min(a, b);
+    return M_PI * r * r;
+  }
+  const double x = (d * d + a * a - b * b) / (2 * d);
+  const double y = d - x;
+  return a * a * std::acos(std::clamp(x / a, -1.0, 1.0)) - x * std::sqrt(std::max(0.0, a * a - x * x)) +
+         b * b * std::acos(std::clamp(y / b, -1.0, 1.0)) - y * std::sqrt(std::max(0.0, b * b - y * y));
+}
+
+double pack_top(const Pack& pack) {
+  double t = -1e300;
+  for (const auto& g : pack.grains) t = std::max(t, (pack.dimension == 3 ? g.z : g.y) + g.r);
+  return t;
+}
+
+std::vector<double> radii(const Pack& pack) {
+  std::vector<double> r;
+  r.reserve(pack.grains.size());
+  for (const auto& g : pack.grains) r.push_back(g.r);
+  return r;
+}
+
+OverlapStats overlap_stats(const Pack& pack, double tol) {
+  OverlapStats s;
+  const auto& G = pack.grains;
+  const int dim = pack.dimension;
+  if (G.empty()) return s;
+  double rmax = 0;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (const auto& g : G) {
+    rmax = std::max(rmax, g.r);
+    const double c[3] = {g.x, g.y, g.z};
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], c[a]);
+      hi[a] = std::max(hi[a], c[a]);
+    }
+    s.grain_volume_m3 += dim == 3 ? 4.0 / 3.0 * M_PI * g.r * g.r * g.r : M_PI * g.r * g.r;
+  }
+  double h = 2 * rmax + tol;
+  int nc[3];
+  auto dims = [&] {
+    for (int a = 0; a < 3; ++a) nc[a] = (a == 2 && dim == 2) ? 1 : std::max(1, int((hi[a] - lo[a]) / h) + 1);
+  };
+  dims();
+  while (double(nc[0]) * nc[1] * nc[2] > 8.0 * double(G.size()) + 1000) {
+    h *= 1.5;
+    dims();
+  }
+  std::vector<std::vector<int>> cells(std::size_t(nc[0]) * nc[1] * nc[2]);
+  auto cidx = [&](const Grain& g, int* c) {
+    const double x[3] = {g.x, g.y, g.z};
+    for (int a = 0; a < 3; ++a) c[a] = std::clamp(int((x[a] - lo[a]) / h), 0, nc[a] - 1);
+  };
+  for (std::size_t i = 0; i < G.size(); ++i) {
+    int c[3];
+    cidx(G[i], c);
+    cells[std::size_t((c[2] * nc[1] + c[1]) * nc[0] + c[0])].push_back(int(i));
+  }
+  double sum_ov = 0;
+  long n_ov = 0;
+  for (std::size_t i = 0; i < G.size(); ++i) {
+    int c[3];
+    cidx(G[i], c);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int X = c[0] + dx, Y = c[1] + dy, Z = c[2] + dz;
+          if (X < 0 || Y < 0 || Z < 0 || X >= nc[0] || Y >= nc[1] || Z >= nc[2]) continue;
+          for (int j : cells[std::size_t((Z * nc[1] + Y) * nc[0] + X)]) {
+            if (std::size_t(j) <= i) continue;
+            const Grain& a = G[i];
+            const Grain& b = G[std::size_t(j)];
+            const double d = std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+            const double ov = a.r + b.r - d;
+            if (ov + tol > 0) ++s.contacts;
+            if (ov > 0) {
+              sum_ov += ov;
+              ++n_ov;
+              s.max_overlap_m = std::max(s.max_overlap_m, ov);
+              s.lens_volume_m3 += dim == 3 ? lens_volume(a.r, b.r, d) : lens_area(a.r, b.r, d);
+            }
+          }
+        }
+  }
+  s.mean_overlap_m = n_ov ? sum_ov / double(n_ov) : 0;
+  s.coordination = 2.0 * double(s.contacts) / double(G.size());
+  return s;
+}
+
+}  // namespace sedrock::dem

@@ -1,0 +1,492 @@
+// The pair loop, wall contacts, integrator (velocity Verlet with the velocity-proportional damping
+// of Eq. 10-11 applied implicitly on the left side) and statistics.
+#include "sedrock/dem/system.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+#include "sedrock/dem/errors.hpp"
+
+namespace sedrock::dem {
+
+namespace {
+void require_finite_positive(double v, const char* field) {
+  if (!std::isfinite(v) || !(v > 0))
+    throw InputError(std::string("'") + field + "' must be finite and positive, got " + std::to_string(v));
+}
+void require_finite_nonneg(double v, const char* field) {
+  if (!std::isfinite(v) || v < 0)
+    throw InputError(std::string("'") + field + "' must be finite and >= 0, got " + std::to_string(v));
+}
+}  // namespace
+
+System::System(const SystemConfig& c) : config_(c), dimensionless_(c.dimensionless) {
+  if (c.dimension != 2 && c.dimension != 3) throw InputError("'dimension' must be 2 or 3");
+  const auto& m = c.material;
+  require_finite_positive(m.density_kg_m3, "density_kg_m3");
+  require_finite_positive(m.kn_N_m, "kn_N_m");
+  require_finite_nonneg(m.kt_N_m, "kt_N_m");
+  require_finite_nonneg(m.friction, "friction");
+  require_finite_nonneg(m.cohesion_N, "cohesion_N");
+  require_finite_nonneg(m.beta_s, "beta_s");
+  require_finite_nonneg(m.gamma_n_per_s, "gamma_n_per_s");
+  require_finite_nonneg(m.alpha_per_s, "alpha_per_s");
+  require_finite_positive(c.dt_s, "dt_s");
+  require_finite_nonneg(c.skin_m, "skin_m");
+  require_finite_positive(c.disk_thickness_m, "disk_thickness_m");
+  if (!c.gravity_m_s2.allFinite()) throw InputError("'gravity_m_s2' must be finite");
+  if (c.threads < 1) throw InputError("'threads' must be >= 1");
+}
+
+int System::add_grain(const Vec3& x_m, double r_m, std::int64_t id) {
+  if (!x_m.allFinite()) throw InputError("grain " + std::to_string(id) + ": centre is not finite");
+  if (!std::isfinite(r_m) || !(r_m > 0))
+    throw InputError("grain " + std::to_string(id) + ": radius 'r' must be finite and positive");
+  const std::size_t i = p_.size();
+  p_.resize(i + 1);
+  const double rho = config_.material.density_kg_m3;
+  const double r = r_m / L_;  // L_ = 1 before initialize (SI), R* after
+  const double mass_si = config_.dimension == 3 ? 4.0 / 3.0 * M_PI * rho * r_m * r_m * r_m
+                                                : M_PI * rho * r_m * r_m * config_.disk_thickness_m;
+  const double mass = mass_si / M_;
+  const double inertia = (config_.dimension == 3 ? 0.4 : 0.5) * mass * r * r;
+  p_.id[i] = id;
+  p_.tag[i] = int(i);
+  p_.x[i] = x_m / L_;
+  if (config_.dimension == 2) p_.x[i].z() = 0;
+  p_.v[i] = p_.w[i] = p_.f[i] = p_.t[i] = Vec3::Zero();
+  p_.r[i] = r;
+  p_.m[i] = mass;
+  p_.inv_m[i] = 1.0 / mass;
+  p_.inv_I[i] = 1.0 / inertia;
+  for (auto& ws : wall_shear_) ws.push_back(Vec3::Zero());
+  nlist_.ref_x.clear();  // force a rebuild
+  return int(i);
+}
+
+void System::add_pack(const Pack& pack) {
+  for (const auto& g : pack.grains) add_grain(Vec3(g.x, g.y, g.z), g.r, g.id);
+}
+
+int System::add_wall(const Vec3& point_m, const Vec3& normal) {
+  if (!point_m.allFinite() || !normal.allFinite() || normal.norm() == 0)
+    throw InputError("wall: point and normal must be finite, normal non-zero");
+  Wall w;
+  w.point = point_m / L_;
+  w.normal = normal.normalized();
+  w.contact = law_;  // replaced at initialize() if not yet initialized
+  w.area = 1.0 / (L_ * L_);
+  walls_.push_back(w);
+  wall_shear_.emplace_back(p_.size(), Vec3::Zero());
+  return int(walls_.size()) - 1;
+}
+
+void System::add_box_walls(const Box& b, bool with_top) {
+  const int nd = config_.dimension;
+  for (int a = 0; a < nd; ++a) {
+    const bool top = (a == nd - 1);
+    Vec3 n = Vec3::Zero();
+    n[a] = 1;
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+    lo[a] = b.lo[std::size_t(a)];
+    hi[a] = b.hi[std::size_t(a)];
+    const int wl = add_wall(lo, n);
+    double area = 1;
+    for (int o = 0; o < nd; ++o)
+      if (o != a) area *= b.extent(o);
+    if (nd == 2) area *= config_.disk_thickness_m;
+    set_wall_area(wl, area);
+    if (!top || with_top) {
+      const int wh = add_wall(hi, -n);
+      set_wall_area(wh, area);
+    }
+  }
+}
+
+void System::set_wall_velocity(int i, const Vec3& v) {
+  walls_.at(std::size_t(i)).mode = v.squaredNorm() > 0 ? WallMode::Velocity : WallMode::Fixed;
+  walls_[std::size_t(i)].velocity = v / V_;
+}
+
+void System::set_wall_servo(int i, double target, double gain, double vmax) {
+  auto& w = walls_.at(std::size_t(i));
+  w.mode = WallMode::Servo;
+  const double stress_unit = F_ / (L_ * L_);
+  w.servo_target_stress = target / stress_unit;
+  w.servo_gain = gain * stress_unit / V_;
+  w.servo_max_speed = vmax / V_;
+}
+
+void System::set_wall_area(int i, double area_m2) {
+  require_finite_positive(area_m2, "wall area");
+  walls_.at(std::size_t(i)).area = area_m2 / (L_ * L_);
+}
+
+void System::set_wall_friction(int i, double mu) {
+  require_finite_nonneg(mu, "wall friction");
+  walls_.at(std::size_t(i)).contact.friction = mu;
+  wall_friction_set_.resize(walls_.size(), false);
+  wall_friction_set_[std::size_t(i)] = true;
+}
+
+Vec3 System::wall_point_m(int i) const { return walls_.at(std::size_t(i)).point * L_; }
+double System::wall_normal_force_N(int i) const { return walls_.at(std::size_t(i)).normal_force() * F_; }
+double System::wall_stress_pa(int i) const {
+  return walls_.at(std::size_t(i)).stress() * F_ / (L_ * L_);
+}
+
+void System::set_position(int i, const Vec3& x_m) {
+  p_.x[std::size_t(i)] = x_m / L_;
+  nlist_.ref_x.clear();
+}
+
+double System::critical_dt_s() const {
+  double mmin = std::numeric_limits<double>::infinity();
+  for (double m : p_.m) mmin = std::min(mmin, m);
+  return std::sqrt(mmin * M_ / config_.material.kn_N_m);
+}
+
+void System::initialize() {
+  if (p_.size() == 0) throw InputError("no grains: the system is empty");
+  if (!initialized_) {
+    // Scales of the largest grain (Eq. 12), and conversion of everything stored so far (SI).
+    double rmax = 0;
+    for (double r : p_.r) rmax = std::max(rmax, r);
+    scales_ = dimensionless_ ? Scales::of_largest_grain(rmax, config_.material.density_kg_m3,
+                                                        config_.material.kn_N_m, config_.dimension,
+                                                        config_.disk_thickness_m)
+                             : Scales::identity();
+    L_ = scales_.length_m;
+    T_ = scales_.time_s();
+    V_ = L_ / T_;
+    M_ = scales_.mass_kg;
+    F_ = scales_.force_N();
+    const double I_ = M_ * L_ * L_;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      p_.x[i] /= L_;
+      p_.v[i] /= V_;
+      p_.w[i] *= T_;
+      p_.r[i] /= L_;
+      p_.m[i] /= M_;
+      p_.inv_m[i] *= M_;
+      p_.inv_I[i] *= I_;
+    }
+    const auto& m = config_.material;
+    law_.kn = m.kn_N_m / scales_.stiffness_N_m;
+    law_.kt = m.kt_N_m / scales_.stiffness_N_m;
+    law_.friction = m.friction;
+    law_.cohesion = m.cohesion_N / F_;
+    law_.beta = m.beta_s / T_;
+    law_.gamma_n = m.gamma_n_per_s * T_;
+    alpha_ = m.alpha_per_s * T_;
+    dt_ = config_.dt_s / T_;
+    g_ = config_.gravity_m_s2 * (T_ * T_ / L_);
+    const double stress_unit = F_ / (L_ * L_);
+    wall_friction_set_.resize(walls_.size(), false);
+    for (std::size_t k = 0; k < walls_.size(); ++k) {
+      auto& w = walls_[k];
+      w.point /= L_;
+      w.velocity /= V_;
+      const double mu = w.contact.friction;
+      w.contact = law_;
+      if (wall_friction_set_[k]) w.contact.friction = mu;
+      w.servo_target_stress /= stress_unit;
+      w.servo_gain *= stress_unit / V_;
+      w.servo_max_speed /= V_;
+      w.area /= L_ * L_;
+    }
+    if (config_.skin_m == 0) nlist_.skin = 0.3 * rmax / L_;
+    else nlist_.skin = config_.skin_m / L_;
+    initialized_ = true;
+  }
+  const double crit = critical_dt_s();
+  if (config_.dt_s > crit && !config_.allow_large_dt) {
+    std::ostringstream s;
+    s << "'dt_s' = " << config_.dt_s << " s exceeds the stability limit sqrt(m_min/Kn) = " << crit
+      << " s (use --force to run anyway)";
+    throw SimulationError(s.str());
+  }
+  if (config_.dt_s > 0.2 * crit)
+    std::cerr << "warning: dt = " << config_.dt_s << " s is above 0.2 sqrt(m_min/Kn) = " << 0.2 * crit
+              << " s; contacts may be poorly resolved\n";
+  nlist_.build(p_, config_.dimension, false);
+  compute_forces();
+}
+
+int System::index_of_id(std::int64_t id) const {
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.id[i] == id) return int(i);
+  return -1;
+}
+
+void System::rebuild_if_needed() {
+  if (!nlist_.needs_rebuild(p_)) return;
+  const bool sort = config_.sort_every_builds > 0 && (nlist_.builds % config_.sort_every_builds) == 0;
+  nlist_.build(p_, config_.dimension, sort, [this](const std::vector<int>& perm) {
+    for (auto& ws : wall_shear_) {
+      std::vector<Vec3> b(ws.size());
+      for (std::size_t k = 0; k < perm.size(); ++k) b[k] = ws[std::size_t(perm[k])];
+      ws.swap(b);
+    }
+  });
+}
+
+void System::compute_forces() {
+  const int n = int(p_.size());
+  const int nt = std::min(config_.threads, std::max(1, n / 64));
+  deferred_.resize(std::size_t(nt));
+  const double dt = dt_;
+  const ContactParams law = law_;
+  const bool two_d = config_.dimension == 2;
+  struct Acc {
+    double sum_c = 0, max_c = 0, max_ov = 0;
+    long nc = 0;
+  };
+  std::vector<Acc> acc(static_cast<std::size_t>(nt), Acc{});
+
+#pragma omp parallel num_threads(nt)
+  {
+    const int tid = omp_get_thread_num();
+    const int lo = int(std::int64_t(n) * tid / nt), hi = int(std::int64_t(n) * (tid + 1) / nt);
+    for (int i = lo; i < hi; ++i) {
+      p_.f[std::size_t(i)].setZero();
+      p_.t[std::size_t(i)].setZero();
+    }
+    auto& defer = deferred_[std::size_t(tid)];
+    defer.clear();
+    Acc a;
+#pragma omp barrier
+    const Vec3* X = p_.x.data();
+    const Vec3* Vv = p_.v.data();
+    const Vec3* W = p_.w.data();
+    const double* R = p_.r.data();
+    const double* Mm = p_.m.data();
+    Vec3* Fo = p_.f.data();
+    Vec3* To = p_.t.data();
+    const int* off = nlist_.offsets.data();
+    const int* part = nlist_.partners.data();
+    Vec3* sh = nlist_.shear.data();
+    for (int i = lo; i < hi; ++i) {
+      const Vec3 xi = X[i];
+      const double ri = R[i];
+      Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+      for (int k = off[i]; k < off[i + 1]; ++k) {
+        const int j = part[k];
+        const Vec3 d = X[j] - xi;
+        const double rs = ri + R[j];
+        const double d2 = d.squaredNorm();
+        if (d2 >= rs * rs) {
+          sh[k].setZero();
+          continue;
+        }
+        const double dist = std::sqrt(d2);
+        const Vec3 nrm = d / dist;
+        const double overlap = rs - dist;
+        const Vec3 vrel = Vv[j] - Vv[i] - (ri * W[i] + R[j] * W[j]).cross(nrm);
+        const double meff = Mm[i] * Mm[j] / (Mm[i] + Mm[j]);
+        const ContactForce cf = linear_contact(nrm, overlap, vrel, sh[k], meff, dt, law);
+        const Vec3& F = cf.force_on_b;
+        const Vec3 tq = -nrm.cross(F);  // torque on i: (ri n) x (-F); on j: (-rj n) x F
+        fi -= F;
+        ti += ri * tq;
+        if (j >= lo && j < hi) {
+          Fo[j] += F;
+          To[j] += R[j] * tq;
+        } else {
+          defer.push_back(Deferred{j, F, R[j] * tq});
+        }
+        const double fm = F.norm();
+        a.sum_c += fm;
+        a.max_c = std::max(a.max_c, fm);
+        a.max_ov = std::max(a.max_ov, overlap);
+        ++a.nc;
+      }
+      Fo[i] += fi;
+      To[i] += ti;
+    }
+    acc[std::size_t(tid)] = a;
+  }
+  // Cross-range contributions, applied in a fixed order: deterministic at a given thread count.
+  for (auto& defer : deferred_)
+    for (const auto& d : defer) {
+      p_.f[std::size_t(d.j)] += d.f;
+      p_.t[std::size_t(d.j)] += d.t;
+    }
+
+  // Walls: each grain against each plane, the same contact law.
+  const std::size_t nw = walls_.size();
+  std::vector<Vec3> wall_force(nw, Vec3::Zero());
+  std::vector<int> wall_contacts(nw, 0);
+  double wall_sum = 0, wall_max = 0;
+  long wall_nc = 0;
+  for (std::size_t w = 0; w < nw; ++w) {
+    const Wall& wl = walls_[w];
+    Vec3* wsh = wall_shear_[w].data();
+    Vec3 fsum = Vec3::Zero();
+    int ncw = 0;
+    for (int i = 0; i < n; ++i) {
+      const double s = (p_.x[std::size_t(i)] - wl.point).dot(wl.normal);
+      const double ri = p_.r[std::size_t(i)];
+      if (s >= ri) {
+        wsh[i].setZero();
+        continue;
+      }
+      const Vec3 nrm = -wl.normal;  // from the grain (A) to the wall (B)
+      const double overlap = ri - s;
+      const Vec3 vrel = wl.velocity - p_.v[std::size_t(i)] - (ri * p_.w[std::size_t(i)]).cross(nrm);
+      const ContactForce cf = linear_contact(nrm, overlap, vrel, wsh[i], p_.m[std::size_t(i)], dt, wl.contact);
+      const Vec3& F = cf.force_on_b;
+      p_.f[std::size_t(i)] -= F;
+      p_.t[std::size_t(i)] += ri * (-nrm.cross(F));
+      fsum += F;
+      ++ncw;
+      const double fm = F.norm();
+      wall_sum += fm;
+      wall_max = std::max(wall_max, fm);
+    }
+    wall_force[w] = fsum;
+    wall_contacts[w] = ncw;
+    wall_nc += ncw;
+  }
+  for (std::size_t w = 0; w < nw; ++w) {
+    walls_[w].force = wall_force[w];
+    walls_[w].contacts = wall_contacts[w];
+  }
+
+  // Body force and unbalanced-force statistics.
+  double sum_u = 0, max_u = 0;
+  for (int i = 0; i < n; ++i) {
+    Vec3& f = p_.f[std::size_t(i)];
+    f += p_.m[std::size_t(i)] * g_;
+    if (two_d) {
+      f.z() = 0;
+      p_.t[std::size_t(i)].x() = p_.t[std::size_t(i)].y() = 0;
+    }
+    const double fu = f.norm();
+    sum_u += fu;
+    max_u = std::max(max_u, fu);
+  }
+  StepStats st;
+  double sum_c = wall_sum, max_c = wall_max, max_ov = 0;
+  long nc = 0;
+  for (const auto& a : acc) {
+    sum_c += a.sum_c;
+    max_c = std::max(max_c, a.max_c);
+    max_ov = std::max(max_ov, a.max_ov);
+    nc += a.nc;
+  }
+  st.contacts = nc;
+  st.wall_contacts = wall_nc;
+  st.mean_unbalanced_N = n > 0 ? sum_u / n * F_ : 0;
+  st.max_unbalanced_N = max_u * F_;
+  st.mean_contact_N = (nc + wall_nc) > 0 ? sum_c / double(nc + wall_nc) * F_ : 0;
+  st.max_contact_N = max_c * F_;
+  st.max_overlap_m = max_ov * L_;
+  stats_ = st;
+}
+
+void System::update_walls_before_drift() {
+  for (auto& w : walls_) {
+    if (w.mode == WallMode::Servo)
+      w.velocity = servo_speed(w.stress(), w.servo_target_stress, w.servo_gain, w.servo_max_speed) * w.normal;
+    if (w.mode != WallMode::Fixed) w.point += w.velocity * dt_;
+  }
+}
+
+void System::step() {
+  if (!initialized_) initialize();
+  const int n = int(p_.size());
+  const double dt = dt_, half = 0.5 * dt_;
+  const double damp_pre = 1.0 - alpha_ * half;  // explicit half of the drag (Crank-Nicolson)
+  const bool two_d = config_.dimension == 2;
+  const int nt = std::min(config_.threads, std::max(1, n / 64));
+  // First half kick and drift: v(n+1/2) = v(n)(1 - α dt/2) + dt/2 F/m ; x += dt v(n+1/2)
+#pragma omp parallel for num_threads(nt) schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const std::size_t k = std::size_t(i);
+    p_.v[k] = p_.v[k] * damp_pre + (half * p_.inv_m[k]) * p_.f[k];
+    p_.w[k] = p_.w[k] * damp_pre + (half * p_.inv_I[k]) * p_.t[k];
+    if (two_d) {
+      p_.v[k].z() = 0;
+      p_.w[k].x() = p_.w[k].y() = 0;
+    }
+    p_.x[k] += dt * p_.v[k];
+  }
+  update_walls_before_drift();
+  rebuild_if_needed();
+  compute_forces();
+  // Second half kick with the implicit half of the drag: v(n+1) = (v(n+1/2) + dt/2 F/m)/(1 + α dt/2)
+  const double inv_post = 1.0 / (1.0 + alpha_ * half);
+#pragma omp parallel for num_threads(nt) schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const std::size_t k = std::size_t(i);
+    p_.v[k] = (p_.v[k] + (half * p_.inv_m[k]) * p_.f[k]) * inv_post;
+    p_.w[k] = (p_.w[k] + (half * p_.inv_I[k]) * p_.t[k]) * inv_post;
+  }
+  ++step_;
+  time_ += dt;
+}
+
+void System::run(long steps) {
+  for (long s = 0; s < steps; ++s) step();
+}
+
+Pack System::to_pack(const Box& box) const {
+  Pack pk;
+  pk.dimension = config_.dimension;
+  pk.box = box;
+  pk.has_box = true;
+  pk.grains.resize(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const std::size_t k = std::size_t(p_.tag[i]);  // output in tag (input) order
+    const Vec3 x = p_.x[i] * L_;
+    pk.grains[k] = Grain{p_.id[i], x.x(), x.y(), x.z(), p_.r[i] * L_};
+  }
+  return pk;
+}
+
+double System::kinetic_energy_J() const {
+  double e = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    e += 0.5 * p_.m[i] * p_.v[i].squaredNorm() + 0.5 / p_.inv_I[i] * p_.w[i].squaredNorm();
+  return e * F_ * L_;
+}
+
+double System::elastic_energy_J() const {
+  double e = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    for (int k = nlist_.offsets[i]; k < nlist_.offsets[i + 1]; ++k) {
+      const std::size_t j = std::size_t(nlist_.partners[std::size_t(k)]);
+      const double ov = p_.r[i] + p_.r[j] - (p_.x[j] - p_.x[i]).norm();
+      if (ov > 0) e += 0.5 * law_.kn * ov * ov + 0.5 * law_.kt * nlist_.shear[std::size_t(k)].squaredNorm();
+    }
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      const double ov = p_.r[i] - (p_.x[i] - walls_[w].point).dot(walls_[w].normal);
+      if (ov > 0)
+        e += 0.5 * walls_[w].contact.kn * ov * ov + 0.5 * walls_[w].contact.kt * wall_shear_[w][i].squaredNorm();
+    }
+  return e * F_ * L_;
+}
+
+std::vector<double> System::overlaps_m() const {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    for (int k = nlist_.offsets[i]; k < nlist_.offsets[i + 1]; ++k) {
+      const std::size_t j = std::size_t(nlist_.partners[std::size_t(k)]);
+      const double ov = p_.r[i] + p_.r[j] - (p_.x[j] - p_.x[i]).norm();
+      if (ov > 0) out.push_back(ov * L_);
+    }
+  return out;
+}
+
+double System::coordination_number() const {
+  return p_.size() ? 2.0 * double(overlaps_m().size()) / double(p_.size()) : 0.0;
+}
+
+}  // namespace sedrock::dem
