@@ -1,6 +1,8 @@
 // Unit tests of the GSL least-squares wrapper.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "sedrock/analysis/least_squares.hpp"
 
 using namespace sedrock::analysis;
@@ -17,7 +19,7 @@ TEST(LeastSquares, RecoversExactLine) {
 TEST(LeastSquares, RejectsBadInput) {
   EXPECT_THROW(fit_line({1.0}, {1.0}), std::invalid_argument);
   EXPECT_THROW(fit_line({1.0, 2.0}, {1.0}), std::invalid_argument);
-  EXPECT_THROW(fit_line({1.0, 2.0}, {1.0, NAN}), std::invalid_argument);
+  EXPECT_THROW(fit_line({1.0, 2.0}, std::vector<double>{1.0, NAN}), std::invalid_argument);
 }
 
 TEST(LeastSquares, MeanStd) {

@@ -1,0 +1,72 @@
+// Unit tests: pack CSV parsing — valid variants accepted, bad input rejected with named fields.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "sedrock/dem/errors.hpp"
+#include "sedrock/dem/pack.hpp"
+
+using namespace sedrock::dem;
+
+namespace {
+std::string error_of(const std::string& text) {
+  try {
+    parse_pack_csv(text, "t.csv");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(PackIO, AcceptsVariants) {
+  const std::string text =
+      "# a comment\r\nr,extra,z,y,x\r\n# box 0 1 0 1 0 1\r\n0.1,7,0.5,0.4,0.3\r\n# mid comment\r\n0.2,8,0.6,0.6,0.6\r\n";
+  const Pack p = parse_pack_csv(text, "t.csv");
+  ASSERT_EQ(p.grains.size(), 2u);
+  EXPECT_EQ(p.dimension, 3);
+  EXPECT_TRUE(p.has_box);
+  EXPECT_DOUBLE_EQ(p.grains[0].x, 0.3);
+  EXPECT_DOUBLE_EQ(p.grains[0].z, 0.5);
+  EXPECT_DOUBLE_EQ(p.grains[1].r, 0.2);
+  EXPECT_EQ(p.grains[1].id, 1);
+}
+
+TEST(PackIO, TwoDimensionalWithoutZ) {
+  const Pack p = parse_pack_csv("id,x,y,radius\n5,1,2,0.5\n6,3,3,0.5\n", "t.csv");
+  EXPECT_EQ(p.dimension, 2);
+  EXPECT_EQ(p.grains[1].id, 6);
+  EXPECT_FALSE(p.has_box);
+  EXPECT_DOUBLE_EQ(p.box.lo[0], 0.5);
+}
+
+TEST(PackIO, RejectsBadInput) {
+  EXPECT_NE(error_of("x,y,z,r\n0,0,0,-1\n").find("'r'"), std::string::npos);
+  EXPECT_NE(error_of("x,y,z,r\n0,0,0,0\n").find("not positive"), std::string::npos);
+  EXPECT_NE(error_of("x,y,z,r\n0,0,0,nan\n").find("line 2"), std::string::npos);
+  EXPECT_NE(error_of("x,y,z,r\n0,0,0,1.5abc\n").find("'r'"), std::string::npos);
+  EXPECT_NE(error_of("x,y,z,r\n0,0,0,0.1\n1,1\n").find("truncated"), std::string::npos);
+  EXPECT_NE(error_of("x,y,z\n0,0,0\n").find("header"), std::string::npos);
+  EXPECT_NE(error_of(std::string("x,y,z,r\n\0\x01\x02", 11)).find("binary"), std::string::npos);
+  EXPECT_NE(error_of("# box 0 1 0 1 0 1\nx,y,z,r\n0.5,0.5,0.5,0.5\n").find("as large as the box"),
+            std::string::npos);
+  EXPECT_NE(error_of("").find("no header"), std::string::npos);
+  EXPECT_NE(error_of("x,y,z,r\n").find("no grains"), std::string::npos);
+}
+
+TEST(PackIO, RoundTripAndAtomicWrite) {
+  Pack p;
+  p.dimension = 3;
+  p.has_box = true;
+  p.box.hi = {1, 1, 1};
+  p.grains = {{0, 0.25, 0.25, 0.25, 0.125}, {1, 0.75, 0.75, 0.7, 0.1234567890123}};
+  const std::string path = ::testing::TempDir() + "/rt.csv";
+  write_pack_csv(path, p, "test");
+  const Pack q = read_pack_csv(path);
+  ASSERT_EQ(q.grains.size(), 2u);
+  EXPECT_DOUBLE_EQ(q.grains[1].r, p.grains[1].r);
+  EXPECT_DOUBLE_EQ(q.box.hi[2], 1.0);
+  std::ifstream tmp(path + ".tmp");
+  EXPECT_FALSE(tmp.good());
+}

@@ -1,0 +1,71 @@
+// Verification: free fall (exact for velocity Verlet), terminal velocity under fluid drag,
+// a sphere at rest on a floor and a disk at rest on a wall with overlap m g / Kn.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sedrock/dem/system.hpp"
+
+using namespace sedrock::dem;
+
+namespace {
+SystemConfig base(int dim) {
+  SystemConfig c;
+  c.dimension = dim;
+  c.material.density_kg_m3 = 2650;
+  c.material.kn_N_m = 100;
+  c.dt_s = 1e-6;
+  c.gravity_m_s2 = dim == 3 ? Vec3(0, 0, -9.81) : Vec3(0, -9.81, 0);
+  return c;
+}
+}  // namespace
+
+TEST(Verification, FreeFallIsExact) {
+  System s(base(3));
+  s.add_grain(Vec3(0, 0, 1.0), 1e-4, 0);
+  s.run(10000);
+  const double t = 1e-2;
+  EXPECT_NEAR(s.position_m(0).z(), 1.0 - 0.5 * 9.81 * t * t, 1e-12);
+  EXPECT_NEAR(s.velocity_m_s(0).z(), -9.81 * t, 1e-12);
+}
+
+TEST(Verification, TerminalVelocityUnderDrag) {
+  // m dv/dt = -m g - α m v  =>  v(t) = -(g/α)(1 - e^{-αt}); tolerance O(dt²) ~ 1e-6 relative.
+  SystemConfig c = base(3);
+  c.material.alpha_per_s = 100;
+  System s(c);
+  s.add_grain(Vec3(0, 0, 1.0), 1e-4, 0);
+  s.run(30000);
+  const double t = 0.03;
+  EXPECT_NEAR(s.velocity_m_s(0).z(), -(9.81 / 100) * (1 - std::exp(-100 * t)), 1e-6);
+}
+
+TEST(Verification, SphereAtRestOnFloor) {
+  SystemConfig c = base(3);
+  c.material.gamma_n_per_s = 5e4;
+  System s(c);
+  const double r = 1e-4;
+  s.add_grain(Vec3(0, 0, r), r, 0);
+  s.add_wall(Vec3::Zero(), Vec3::UnitZ());
+  s.run(50000);
+  const double m = 4.0 / 3.0 * M_PI * 2650 * r * r * r;
+  const double overlap = r - s.position_m(0).z();
+  EXPECT_NEAR(overlap, m * 9.81 / 100, 1e-6 * m * 9.81 / 100);
+  EXPECT_NEAR(s.wall_normal_force_N(0), m * 9.81, 1e-6 * m * 9.81);
+}
+
+TEST(Verification, DiskAtRestOnWall2D) {
+  SystemConfig c = base(2);
+  c.material.gamma_n_per_s = 5e4;
+  c.disk_thickness_m = 1e-3;
+  System s(c);
+  const double r = 2e-4;
+  s.add_grain(Vec3(0, r, 0), r, 0);
+  s.add_wall(Vec3::Zero(), Vec3::UnitY());
+  c.dt_s = 1e-6;
+  s.run(50000);
+  const double m = M_PI * 2650 * r * r * 1e-3;
+  const double overlap = r - s.position_m(0).y();
+  EXPECT_NEAR(overlap, m * 9.81 / 100, 1e-6 * m * 9.81 / 100);
+  EXPECT_DOUBLE_EQ(s.position_m(0).z(), 0.0);
+}
