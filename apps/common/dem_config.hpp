@@ -1,0 +1,21 @@
+// Config sections shared by the DEM apps: [material], [solver] and [sizes] (all SI; see
+// docs/config-reference.md for every key and its unit).
+#pragma once
+#include "config.hpp"
+#include "sedrock/dem/size_distribution.hpp"
+#include "sedrock/dem/system.hpp"
+#include "summary.hpp"
+
+namespace sedrock::app {
+
+/// [material]: density_kg_m3, kn_N_m, kt_N_m, friction, cohesion_N, beta_s, gamma_n_per_s, alpha_per_s.
+dem::MaterialSI read_material(Config& c, const dem::MaterialSI& defaults);
+/// [solver]: dt_s, skin_m, threads, sort_every_builds, allow_large_dt.
+void read_solver(Config& c, dem::SystemConfig& sc);
+/// [sizes]: law ("uniform", "normal", "lognormal", "table"), r_min_m, r_max_m, mean_m, stddev_m,
+/// median_m, sigma_ln, table_radius_m, table_cdf, table_basis ("number" or "mass").
+dem::SizeDistribution read_sizes(Config& c, const dem::SizeDistribution& defaults);
+
+Json material_json(const dem::MaterialSI& m);
+
+}  // namespace sedrock::app

@@ -1,0 +1,53 @@
+// Output folder, summary.json, progress lines and the app error boundary.
+#include "summary.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "sedrock/dem/atomic_file.hpp"
+#include "sedrock/dem/errors.hpp"
+#include "sedrock/version.hpp"
+
+namespace sedrock::app {
+
+void make_output_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw dem::InputError("'--out': cannot create output folder '" + dir + "'");
+}
+
+void write_summary(const std::string& dir, Json summary) {
+  summary["version"] = kVersion;
+  dem::write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+}
+
+void print_progress(const std::string& stage, long step, const std::string& figure_name, double figure,
+                    double target, double elapsed_s, double eta_s) {
+  char buf[256];
+  if (eta_s >= 0)
+    std::snprintf(buf, sizeof buf, "[%s] step %ld  %s %.4g (target %.4g)  elapsed %.0f s  left ~%.0f s",
+                  stage.c_str(), step, figure_name.c_str(), figure, target, elapsed_s, eta_s);
+  else
+    std::snprintf(buf, sizeof buf, "[%s] step %ld  %s %.4g (target %.4g)  elapsed %.0f s", stage.c_str(),
+                  step, figure_name.c_str(), figure, target, elapsed_s);
+  std::cerr << buf << std::endl;
+}
+
+int run_app(const char* name, int argc, char** argv, int (*body)(int, char**)) {
+  try {
+    return body(argc, argv);
+  } catch (const dem::InputError& e) {
+    std::cerr << name << ": error: " << e.what() << std::endl;
+    return 2;
+  } catch (const dem::SimulationError& e) {
+    std::cerr << name << ": error: " << e.what() << std::endl;
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << name << ": error: " << e.what() << std::endl;
+    return 2;
+  }
+}
+
+}  // namespace sedrock::app

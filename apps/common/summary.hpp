@@ -1,0 +1,37 @@
+// summary.json and other outputs: written atomically into the output folder, with the version,
+// the seed and the config, so that scripts and tests read results without parsing logs.
+#pragma once
+#include <chrono>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace sedrock::app {
+
+using Json = nlohmann::ordered_json;
+
+/// Create the output folder (and parents); throws InputError if impossible.
+void make_output_dir(const std::string& dir);
+
+/// @brief Write `summary` to dir/summary.json atomically, adding "version".
+void write_summary(const std::string& dir, Json summary);
+
+/// Wall-clock seconds since construction.
+class Stopwatch {
+ public:
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+/// Print a progress line to stderr: step, figure of merit vs target, elapsed and time left.
+void print_progress(const std::string& stage, long step, const std::string& figure_name, double figure,
+                    double target, double elapsed_s, double eta_s);
+
+/// Run an app's body: InputError / runtime errors become "error: ..." on stderr and exit code 2.
+int run_app(const char* name, int argc, char** argv, int (*body)(int, char**));
+
+}  // namespace sedrock::app

@@ -1,0 +1,63 @@
+// sedrock-bench: DEM throughput on the shared benchmark jobs, the same work as the LAMMPS and
+// LIGGGHTS inputs beside it. Prints one JSON line with particle_steps_per_s.
+//   sedrock-bench --job sed3d --threads N [--steps 20000] [--final FILE]
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "sedrock/dem/pack.hpp"
+#include "sedrock/dem/system.hpp"
+#include "summary.hpp"
+
+using namespace sedrock;
+
+namespace {
+int body(int argc, char** argv) {
+  CLI::App cli{"sedrock DEM benchmark"};
+  std::string job = "sed3d", final_path, init = std::string(SEDROCK_BENCH_DIR) + "/sed3d_init.csv";
+  int threads = 1;
+  long steps = 20000;
+  cli.add_option("--job", job, "benchmark job (sed3d)")->check(CLI::IsMember({"sed3d"}));
+  cli.add_option("--threads", threads, "threads")->check(CLI::PositiveNumber);
+  cli.add_option("--steps", steps, "steps")->check(CLI::PositiveNumber);
+  cli.add_option("--init", init, "initial state CSV");
+  cli.add_option("--final", final_path, "write the final state as a pack CSV");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  }
+  // sed3d: 14,000 spheres settling in a 5 x 5 mm walled box (no lid), peers' spring-dashpot.
+  const dem::Pack pack = dem::read_pack_csv(init);
+  dem::SystemConfig c;
+  c.material.density_kg_m3 = 2650;
+  c.material.kn_N_m = 100;
+  c.material.kt_N_m = 66;
+  c.material.gamma_n_per_s = 5.784e4;
+  c.material.friction = 0.6;
+  c.dt_s = 1e-6;
+  c.skin_m = 5e-5;  // as the peers' "neighbor 5.0e-5 bin"
+  c.threads = threads;
+  dem::System sys(c);
+  sys.add_pack(pack);
+  dem::Box box;
+  box.hi = {5e-3, 5e-3, 12e-3};
+  sys.add_box_walls(box, /*with_top=*/false);
+  sys.initialize();
+  app::Stopwatch sw;
+  sys.run(steps);
+  const double secs = sw.seconds();
+  if (!final_path.empty()) dem::write_pack_csv(final_path, sys.to_pack(box), "sed3d final state");
+  app::Json j{{"job", job},
+              {"particles", sys.size()},
+              {"steps", steps},
+              {"threads", threads},
+              {"seconds", secs},
+              {"particle_steps_per_s", double(sys.size()) * double(steps) / secs},
+              {"neighbor_builds", sys.neighbor_builds()},
+              {"contacts", sys.stats().contacts}};
+  std::cout << j.dump() << std::endl;
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) { return app::run_app("sedrock-bench", argc, argv, body); }
