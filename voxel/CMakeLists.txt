@@ -1,6 +1,13 @@
 # sedrock::voxel — OpenVDB grids: rasterize, power cells (CGAL), cement, clay, measures, images.
-# (Owned by the voxel work; see docs/voxel.md.)
+# (Owned by the voxel work; see docs/voxel.md.) OpenVDB is included by label_grid.cpp only, CGAL
+# by power_cells.cpp only, FFTW by two_point.cpp only.
 find_package(OpenVDB REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(TIFF REQUIRED)
+find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 file(GLOB SEDROCK_VOXEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(NOT SEDROCK_VOXEL_SOURCES)
   return()
@@ -11,7 +18,8 @@ set_target_properties(sedrock_voxel PROPERTIES EXPORT_NAME voxel OUTPUT_NAME sed
 target_include_directories(sedrock_voxel PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(sedrock_voxel PUBLIC Eigen3::Eigen PRIVATE OpenVDB::openvdb)
+target_link_libraries(sedrock_voxel PUBLIC Eigen3::Eigen TBB::tbb
+  PRIVATE OpenVDB::openvdb CGAL::CGAL PkgConfig::FFTW TIFF::TIFF PNG::PNG)
 target_compile_options(sedrock_voxel PRIVATE -O2)
 install(TARGETS sedrock_voxel EXPORT sedrockTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
