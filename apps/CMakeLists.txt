@@ -8,7 +8,7 @@ if(NOT SEDROCK_APPCOMMON_SOURCES)
 endif()
 add_library(sedrock_appcommon STATIC ${SEDROCK_APPCOMMON_SOURCES})
 target_include_directories(sedrock_appcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(sedrock_appcommon PUBLIC sedrock::dem tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(sedrock_appcommon PUBLIC sedrock::dem sedrock::voxel tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # Each app folder with a CMakeLists.txt adds its own executable(s).
 file(GLOB SEDROCK_APP_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

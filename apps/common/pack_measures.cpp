@@ -1,0 +1,58 @@
+// Region porosity and profiles through the voxel library.
+#include "pack_measures.hpp"
+
+#include <cmath>
+
+#include "sedrock/dem/size_distribution.hpp"
+#include "sedrock/voxel/measures.hpp"
+#include "sedrock/voxel/rasterize.hpp"
+
+namespace sedrock::app {
+
+namespace {
+std::vector<voxel::Sphere> spheres_of(const dem::Pack& pack) {
+  std::vector<voxel::Sphere> s;
+  s.reserve(pack.grains.size());
+  for (const auto& g : pack.grains) s.push_back(voxel::Sphere{{g.x, g.y, g.z}, g.r});
+  return s;
+}
+}  // namespace
+
+double voxel_porosity(const dem::Pack& pack, const Region& region, double voxel_m) {
+  const auto lattice = voxel::make_lattice(voxel::box_from_region(region), voxel_m);
+  const auto grid = voxel::rasterize_spheres(spheres_of(pack), lattice);
+  return voxel::porosity(grid.to_volume());
+}
+
+std::vector<std::array<double, 2>> porosity_profile_z(const dem::Pack& pack, const Region& region, double z0,
+                                                      double z1, double bin_m, double voxel_m) {
+  std::vector<std::array<double, 2>> out;
+  const auto spheres = spheres_of(pack);
+  for (double z = z0; z + bin_m <= z1 + 1e-12; z += bin_m) {
+    Region r = region;
+    r[4] = z;
+    r[5] = z + bin_m;
+    const auto lattice = voxel::make_lattice(voxel::box_from_region(r), voxel_m);
+    out.push_back({z + 0.5 * bin_m, voxel::porosity(voxel::rasterize_spheres(spheres, lattice).to_volume())});
+  }
+  return out;
+}
+
+Region paper_region(const dem::Box& b) {
+  const double cx = 0.5 * (b.lo[0] + b.hi[0]), cy = 0.5 * (b.lo[1] + b.hi[1]);
+  return {cx - 0.3e-3, cx + 0.3e-3, cy - 0.3e-3, cy + 0.3e-3, b.lo[2] + 2.2e-3, b.lo[2] + 2.8e-3};
+}
+
+Region paper_layer(const dem::Box& b) {
+  return {b.lo[0] + 0.5e-3, b.hi[0] - 0.5e-3, b.lo[1] + 0.5e-3, b.hi[1] - 0.5e-3, b.lo[2] + 2.2e-3, b.lo[2] + 2.8e-3};
+}
+
+Json region_json(const Region& r) { return Json::array({r[0], r[1], r[2], r[3], r[4], r[5]}); }
+
+Json size_curve_json(const std::vector<double>& radii) {
+  const auto q = dem::radius_quantiles(radii, {0.1, 0.5, 0.9});
+  if (q.size() != 3) return Json::object();
+  return Json{{"r10_m", q[0]}, {"r50_m", q[1]}, {"r90_m", q[2]}};
+}
+
+}  // namespace sedrock::app

@@ -1,0 +1,32 @@
+// Measures of a pack that the depositional apps report: voxel porosity in a region (through
+// sedrock::voxel, the paper's centre-in-solid convention), the paper's region and layer for a
+// footprint, a porosity profile along the vertical, and the size curve.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "sedrock/dem/pack.hpp"
+#include "summary.hpp"
+
+namespace sedrock::app {
+
+using Region = std::array<double, 6>;  ///< x0,x1,y0,y1,z0,z1 (m)
+
+/// @brief Voxel porosity of `region` at voxel size `voxel_m` (fraction in [0, 1]).
+double voxel_porosity(const dem::Pack& pack, const Region& region, double voxel_m);
+
+/// @brief Porosity profile along z over the footprint of `region`, for z in [z0, z1] of the
+/// pack, in bins of `bin_m`. Returns pairs (z centre, porosity).
+std::vector<std::array<double, 2>> porosity_profile_z(const dem::Pack& pack, const Region& region,
+                                                      double z0, double z1, double bin_m, double voxel_m);
+
+/// The paper's fixed region x, y, z in [2.2, 2.8] mm, moved to the centre of the pack's footprint.
+Region paper_region(const dem::Box& box);
+/// The golden layer: z in [2.2, 2.8] mm, x and y from 0.5 mm inside the side walls.
+Region paper_layer(const dem::Box& box);
+
+Json region_json(const Region& r);
+/// d10, d50, d90 of the radii (m), for the input/output size curve report.
+Json size_curve_json(const std::vector<double>& radii);
+
+}  // namespace sedrock::app

@@ -1,0 +1,173 @@
+// sedrock-compact: compaction of a settled pack (Sec. III.B). The top wall (or the walls of the
+// chosen axes) moves in at a constant strain rate until the bulk volume reduction 1 - V/V0 is
+// reached (H0 = max z + r, the wall starts there); gravity on; other walls fixed. The method
+// "shift" instead maps z proportionally (Bryant / Bakke-Øren), for comparison.
+//
+//   sedrock-compact --pack FILE [--config FILE] [--out DIR] [--reduction F] [--rate 1/s]
+//                   [--method wall|shift] [--axes z|x,y|x,y,z] [--threads N] [--resume CKPT] [--force]
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "config.hpp"
+#include "dem_config.hpp"
+#include "pack_measures.hpp"
+#include "sedrock/dem/compaction.hpp"
+#include "sedrock/dem/errors.hpp"
+#include "sedrock/dem/pack_stats.hpp"
+#include "sedrock/dem/vtk_io.hpp"
+#include "summary.hpp"
+
+using namespace sedrock;
+
+namespace {
+
+std::array<bool, 3> parse_axes(const std::string& s) {
+  std::array<bool, 3> a{false, false, false};
+  std::stringstream ss(s);
+  std::string t;
+  while (std::getline(ss, t, ',')) {
+    if (t == "x") a[0] = true;
+    else if (t == "y") a[1] = true;
+    else if (t == "z") a[2] = true;
+    else throw dem::InputError("'axes': '" + t + "' is not x, y or z");
+  }
+  return a;
+}
+
+int body(int argc, char** argv) {
+  CLI::App cli{"sedrock-compact: compaction of a grain pack"};
+  std::string pack_path, config_path, out = "out/compact", method_cli, axes_cli, resume;
+  double reduction_cli = -1, rate_cli = -1;
+  int threads = 0;
+  bool force = false;
+  cli.add_option("--pack", pack_path, "settled pack (pack.csv)")->required();
+  cli.add_option("--config", config_path, "TOML config file (keys: docs/config-reference.md)");
+  cli.add_option("--out", out, "output folder");
+  cli.add_option("--reduction", reduction_cli, "bulk volume reduction 1 - V/V0, a fraction in (0, 1)");
+  cli.add_option("--rate", rate_cli, "wall strain rate (1/s)");
+  cli.add_option("--method", method_cli, "wall (dynamic, default) or shift (proportional vertical shift)");
+  cli.add_option("--axes", axes_cli, "compaction axes, e.g. z or x,y,z");
+  cli.add_option("--threads", threads, "threads");
+  cli.add_option("--resume", resume, "continue a wall compaction from a checkpoint");
+  cli.add_flag("--force", force, "run with a time step above sqrt(m_min/Kn)");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  }
+  app::Stopwatch clock;
+  app::Config cfg = config_path.empty() ? app::Config{} : app::Config::load(config_path);
+  dem::CompactionPlan plan;
+  plan.target_reduction = reduction_cli >= 0 ? reduction_cli : cfg.number("compact.reduction", 0.188);
+  plan.strain_rate_per_s = rate_cli > 0 ? rate_cli : cfg.number("compact.strain_rate_per_s", 2.0);
+  plan.relax_steps = cfg.integer("compact.relax_steps", 0);
+  plan.max_steps = cfg.integer("compact.max_steps", 50'000'000);
+  const std::string method = method_cli.empty() ? cfg.string("compact.method", "wall") : method_cli;
+  const std::string axes = axes_cli.empty() ? cfg.string("compact.axes", "z") : axes_cli;
+  plan.axes = parse_axes(axes);
+  const double wall_friction = cfg.number("compact.wall_friction", -1);  // < 0: the grains' μ
+  dem::SystemConfig sc;
+  dem::MaterialSI mat_defaults;
+  mat_defaults.kn_N_m = 100;
+  mat_defaults.kt_N_m = 66;
+  mat_defaults.gamma_n_per_s = 5.784e4;
+  mat_defaults.alpha_per_s = 100;
+  sc.material = app::read_material(cfg, mat_defaults);
+  sc.dt_s = 1e-6;
+  app::read_solver(cfg, sc);
+  if (threads > 0) sc.threads = threads;
+  if (force) sc.allow_large_dt = true;
+  const auto g = cfg.numbers("gravity_m_s2", {0, 0, -9.81});
+  if (g.size() != 3) throw dem::InputError("'gravity_m_s2' needs three numbers");
+  sc.gravity_m_s2 = dem::Vec3(g[0], g[1], g[2]);
+  const double voxel_m = cfg.number("output.voxel_m", 5e-6);
+  const long checkpoint_every = cfg.integer("output.checkpoint_every", 50000);
+  const long progress_every = cfg.integer("output.progress_every", 10000);
+  cfg.reject_unknown();
+  if (method != "wall" && method != "shift") throw dem::InputError("'method' must be wall or shift");
+  if (!(plan.target_reduction > 0 && plan.target_reduction < 1))
+    throw dem::InputError("'reduction' must be a fraction in (0, 1)");
+
+  const dem::Pack input = dem::read_pack_csv(pack_path);
+  if (input.dimension != 3) throw dem::InputError("'--pack': sedrock-compact needs a 3D pack");
+  app::make_output_dir(out);
+  const dem::Box box0 = input.box;
+  const double h0 = dem::pack_top(input) - box0.lo[2];
+  dem::Pack result;
+  dem::CompactionResult cres;
+  double inertial = 0;
+  long steps = 0;
+  if (method == "shift") {
+    result = dem::vertical_shift(input, plan.target_reduction);
+    cres.reduction = plan.target_reduction;
+  } else {
+    dem::CompactionGeometry geom;
+    dem::System sys = dem::make_compaction_system(input, plan, sc, wall_friction, geom);
+    if (!resume.empty()) {
+      sys = dem::System::load_checkpoint(resume);
+      std::cerr << "resuming from " << resume << " at step " << sys.step_count() << "\n";
+    }
+    dem::RunHooks hooks;
+    hooks.progress_every = progress_every;
+    hooks.progress = [](const dem::Progress& p) {
+      app::print_progress("compact", p.step, "reduction", p.figure, p.target, p.elapsed_s, p.eta_s);
+    };
+    hooks.periodic_every = checkpoint_every;
+    hooks.periodic = [&](dem::System& s) { s.save_checkpoint(out + "/checkpoint.bin"); };
+    cres = dem::compact(sys, plan, geom, hooks);
+    result = sys.to_pack(cres.final_box);
+    inertial = cres.max_inertial_number;
+    steps = cres.steps;
+  }
+  result.box.hi[2] = std::min(result.box.hi[2], box0.lo[2] + (1 - plan.target_reduction) * h0 + 1e-15);
+  if (method == "wall") result.box = cres.final_box;
+  const auto ov = dem::overlap_stats(result);
+  const auto region = app::paper_region(box0);
+  const auto layer = app::paper_layer(box0);
+  const double phi_region = app::voxel_porosity(result, region, voxel_m);
+  const double phi_layer = app::voxel_porosity(result, layer, voxel_m);
+  // Whole-pack porosity from volumes: bulk = box footprint × compacted height; solid = Σ V - Σ lens.
+  const double bulk = result.box.extent(0) * result.box.extent(1) * (result.box.hi[2] - result.box.lo[2]);
+  const double phi_whole = 1 - (ov.grain_volume_m3 - ov.lens_volume_m3) / bulk;
+  dem::write_pack_csv(out + "/pack.csv", result, "sedrock-compact method " + method);
+  dem::write_vtp(out + "/final.vtp", result);
+  app::Json summary{
+      {"app", "sedrock-compact"},
+      {"method", method},
+      {"input_pack", pack_path},
+      {"n_grains", result.grains.size()},
+      {"bulk_volume_reduction", cres.reduction},
+      {"h0_m", h0},
+      {"pack_height_m", result.box.hi[2] - result.box.lo[2]},
+      {"porosity_region", phi_region},
+      {"region_m", app::region_json(region)},
+      {"porosity_layer", phi_layer},
+      {"layer_m", app::region_json(layer)},
+      {"porosity_whole", phi_whole},
+      {"voxel_size_m", voxel_m},
+      {"overlap_volume_fraction", ov.overlap_volume_fraction()},
+      {"max_overlap_over_rmin", ov.max_overlap_m / dem::radius_quantiles(dem::radii(result), {0.0})[0]},
+      {"mean_overlap_m", ov.mean_overlap_m},
+      {"coordination_number", ov.coordination},
+      {"wall_stress_pa", cres.wall_stress_pa},
+      {"wall_stress_note", "scales with the (softened) contact stiffness kn_N_m"},
+      {"inertial_number", inertial},
+      {"strain_rate_per_s", method == "wall" ? plan.strain_rate_per_s : 0.0},
+      {"steps", steps},
+      {"threads", sc.threads},
+      {"wall_seconds", clock.seconds()},
+      {"seed", nullptr},
+      {"config", {{"file", config_path}, {"axes", axes}, {"material", app::material_json(sc.material)},
+                  {"wall_friction", wall_friction < 0 ? sc.material.friction : wall_friction}}}};
+  app::write_summary(out, summary);
+  std::cerr << "compaction (" << method << "): reduction " << cres.reduction << ", porosity region " << phi_region
+            << ", layer " << phi_layer << ", whole " << phi_whole << ", overlap volume fraction "
+            << ov.overlap_volume_fraction() << ", wall stress " << cres.wall_stress_pa << " Pa\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return app::run_app("sedrock-compact", argc, argv, body); }

@@ -1,0 +1,179 @@
+// sedrock-sediment: gravity sedimentation (Sec. III.A). Generate grains from a size distribution,
+// place them at random, settle under gravity until F_u/F_c < criterion; write pack.csv, VTK
+// snapshots and summary.json (porosity in the paper's region and in the golden layer).
+//
+//   sedrock-sediment [--config FILE] [--out DIR] [--seed N] [--grains N] [--threads N]
+//                    [--resume CHECKPOINT] [--force]
+// Defaults are the paper's Fig. 4 case; every config key: docs/config-reference.md.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <iostream>
+
+#include "config.hpp"
+#include "dem_config.hpp"
+#include "pack_measures.hpp"
+#include "sedrock/dem/errors.hpp"
+#include "sedrock/dem/pack_stats.hpp"
+#include "sedrock/dem/sedimentation.hpp"
+#include "sedrock/dem/vtk_io.hpp"
+#include "summary.hpp"
+
+using namespace sedrock;
+
+namespace {
+
+int body(int argc, char** argv) {
+  CLI::App cli{"sedrock-sediment: gravity sedimentation of a grain pack"};
+  std::string config_path, out = "out/sediment", resume;
+  long seed = -1, grains = -1;
+  int threads = 0;
+  bool force = false;
+  cli.add_option("--config", config_path, "TOML config file (keys: docs/config-reference.md)");
+  cli.add_option("--out", out, "output folder");
+  cli.add_option("--seed", seed, "random seed (overrides 'seed')");
+  cli.add_option("--grains", grains, "number of grains; the footprint scales, the pack height stays");
+  cli.add_option("--threads", threads, "threads (overrides 'solver.threads')");
+  cli.add_option("--resume", resume, "continue from a checkpoint written by an earlier run");
+  cli.add_flag("--force", force, "run with a time step above sqrt(m_min/Kn)");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  }
+  app::Stopwatch clock;
+  app::Config cfg = config_path.empty() ? app::Config{} : app::Config::load(config_path);
+
+  // --- configuration (SI); defaults: the paper's Fig. 4 ---
+  dem::SedimentSetup setup;
+  setup.seed = std::uint64_t(seed >= 0 ? seed : cfg.integer("seed", 1));
+  const long paper_grains = cfg.integer("pack.grains", 14000);
+  setup.n_grains = grains > 0 ? grains : paper_grains;
+  const auto box = cfg.numbers("pack.box_m", {0, 5e-3, 0, 5e-3, 0, 6e-3});
+  if (box.size() != 6) throw dem::InputError("'pack.box_m' needs six numbers x0,x1,y0,y1,z0,z1 (m)");
+  for (int a = 0; a < 3; ++a) {
+    setup.box.lo[std::size_t(a)] = box[std::size_t(2 * a)];
+    setup.box.hi[std::size_t(a)] = box[std::size_t(2 * a + 1)];
+  }
+  if (grains > 0 && grains != paper_grains) {
+    // Keep the height, scale the footprint with the number of grains (same centre).
+    const double s = std::sqrt(double(grains) / double(paper_grains));
+    for (int a = 0; a < 2; ++a) setup.box.hi[std::size_t(a)] = setup.box.lo[std::size_t(a)] + s * setup.box.extent(a);
+  }
+  setup.max_placement_solid_fraction = cfg.number("pack.max_placement_solid_fraction", 0.25);
+  setup.sizes = app::read_sizes(cfg, dem::SizeDistribution{});
+  dem::SystemConfig sc;
+  dem::MaterialSI mat_defaults;
+  mat_defaults.kn_N_m = 100;        // softened (see docs/physics-choices.md)
+  mat_defaults.kt_N_m = 66;
+  mat_defaults.gamma_n_per_s = 5.784e4;  // restitution 0.5 for a mean pair
+  mat_defaults.alpha_per_s = 100;   // fluid drag (Stokes in water ~ 1e2 1/s)
+  sc.material = app::read_material(cfg, mat_defaults);
+  sc.dt_s = 1e-6;
+  app::read_solver(cfg, sc);
+  if (threads > 0) sc.threads = threads;
+  if (force) sc.allow_large_dt = true;
+  const auto g = cfg.numbers("gravity_m_s2", {0, 0, -9.81});
+  if (g.size() != 3) throw dem::InputError("'gravity_m_s2' needs three numbers");
+  sc.gravity_m_s2 = dem::Vec3(g[0], g[1], g[2]);
+  dem::SettleOptions so;
+  so.criterion = cfg.number("settle.criterion", 0.01);
+  const std::string measure = cfg.string("settle.measure", "mean");
+  if (measure == "mean") so.measure = dem::EquilibriumMeasure::MeanRatio;
+  else if (measure == "max") so.measure = dem::EquilibriumMeasure::MaxRatio;
+  else throw dem::InputError(cfg.source() + ": 'settle.measure' must be mean or max");
+  so.check_every = cfg.integer("settle.check_every", 200);
+  so.max_steps = cfg.integer("settle.max_steps", 3'000'000);
+  so.min_steps = cfg.integer("settle.min_steps", 0);
+  const double voxel_m = cfg.number("output.voxel_m", 5e-6);
+  const long snapshot_every = cfg.integer("output.snapshot_every", 0);
+  const long checkpoint_every = cfg.integer("output.checkpoint_every", 50000);
+  const long progress_every = cfg.integer("output.progress_every", 10000);
+  cfg.reject_unknown();
+  if (!(voxel_m > 0)) throw dem::InputError("'output.voxel_m' must be positive");
+
+  app::make_output_dir(out);
+  dem::Pack placed;
+  dem::System sys = resume.empty() ? dem::make_sediment_system(setup, sc, placed)
+                                   : dem::System::load_checkpoint(resume);
+  if (!resume.empty()) {
+    std::cerr << "resuming from " << resume << " at step " << sys.step_count() << "\n";
+    placed.box = setup.box;
+  } else {
+    dem::write_vtp(out + "/initial.vtp", placed);
+  }
+  sys.initialize();
+  std::cerr << "sedrock-sediment: " << sys.size() << " grains, " << setup.sizes.describe() << "; C = "
+            << sys.gravity_number() << ", alpha_bar = " << sys.alpha_bar() << ", dt/sqrt(m_min/Kn) = "
+            << sc.dt_s / sys.critical_dt_s() << "\n";
+
+  dem::RunHooks hooks;
+  hooks.progress_every = progress_every;
+  hooks.progress = [](const dem::Progress& p) {
+    app::print_progress("settle", p.step, "Fu/Fc", p.figure, p.target, p.elapsed_s, p.eta_s);
+  };
+  hooks.periodic_every = checkpoint_every;
+  dem::Box out_box = setup.box;
+  hooks.periodic = [&](dem::System& s) {
+    s.save_checkpoint(out + "/checkpoint.bin");
+    if (snapshot_every > 0 && s.step_count() % snapshot_every == 0)
+      dem::write_vtp(out + "/snapshot_" + std::to_string(s.step_count()) + ".vtp", s.to_pack(out_box));
+  };
+  const dem::SettleResult res = dem::settle(sys, so, hooks);
+  if (!res.converged)
+    std::cerr << "warning: not settled after " << res.steps << " steps (ratio " << res.ratio << ")\n";
+
+  // --- outputs ---
+  dem::Pack pack = sys.to_pack(out_box);
+  const double top = dem::pack_top(pack);
+  pack.box.hi[2] = std::max(setup.box.hi[2], top);
+  const auto ov = dem::overlap_stats(pack);
+  const auto region = app::paper_region(setup.box);
+  const auto layer = app::paper_layer(setup.box);
+  const double phi_region = app::voxel_porosity(pack, region, voxel_m);
+  const double phi_layer = app::voxel_porosity(pack, layer, voxel_m);
+  const auto profile = app::porosity_profile_z(pack, layer, setup.box.lo[2], top, 0.2e-3, 10e-6);
+  dem::write_pack_csv(out + "/pack.csv", pack,
+                      "sedrock-sediment seed " + std::to_string(setup.seed) + ", " + std::to_string(res.steps) + " steps");
+  dem::write_vtp(out + "/final.vtp", pack);
+  app::Json prof = app::Json::array();
+  for (const auto& p : profile) prof.push_back({p[0], p[1]});
+  double rmin = 1e300;
+  for (const auto& gr : pack.grains) rmin = std::min(rmin, gr.r);
+  dem::Random rng_in(setup.seed + 7777);
+  app::Json summary{
+      {"app", "sedrock-sediment"},
+      {"n_grains", pack.grains.size()},
+      {"pack_height_m", top - setup.box.lo[2]},
+      {"porosity_region", phi_region},
+      {"region_m", app::region_json(region)},
+      {"porosity_layer", phi_layer},
+      {"layer_m", app::region_json(layer)},
+      {"voxel_size_m", voxel_m},
+      {"porosity_profile_z", prof},
+      {"steps", res.steps},
+      {"converged", res.converged},
+      {"unbalanced_force_ratio", res.ratio},
+      {"max_overlap_over_rmin", ov.max_overlap_m / rmin},
+      {"coordination_number", ov.coordination},
+      {"size_curve_input", app::size_curve_json(setup.sizes.sample(rng_in, 20000))},
+      {"size_curve_output", app::size_curve_json(dem::radii(pack))},
+      {"gravity_number_C", sys.gravity_number()},
+      {"alpha_bar", sys.alpha_bar()},
+      {"dt_s", sc.dt_s},
+      {"dt_over_critical", sc.dt_s / sys.critical_dt_s()},
+      {"box_m", app::region_json({setup.box.lo[0], setup.box.hi[0], setup.box.lo[1], setup.box.hi[1],
+                                  setup.box.lo[2], setup.box.hi[2]})},
+      {"threads", sc.threads},
+      {"wall_seconds", clock.seconds()},
+      {"seed", setup.seed},
+      {"config", {{"file", config_path}, {"material", app::material_json(sc.material)},
+                  {"sizes", setup.sizes.describe()}, {"criterion", so.criterion}, {"measure", measure}}}};
+  app::write_summary(out, summary);
+  std::cerr << "porosity: region " << phi_region << ", layer " << phi_layer << "; pack height "
+            << (top - setup.box.lo[2]) * 1e3 << " mm; " << res.steps << " steps; " << clock.seconds() << " s\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return app::run_app("sedrock-sediment", argc, argv, body); }

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Install every Debian 12 package sedrock needs to build, test and benchmark (run as root).
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO=sudo
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends \
+  build-essential cmake git pkg-config \
+  libeigen3-dev libopenvdb-dev libboost-iostreams-dev libcgal-dev libfftw3-dev libgsl-dev libtbb-dev \
+  libgtest-dev libgmock-dev libtiff-dev libpng-dev nlohmann-json3-dev libtomlplusplus-dev libcli11-dev \
+  libfmt-dev python3 python3-numpy >/dev/null
