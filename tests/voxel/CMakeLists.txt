@@ -1,2 +1,10 @@
 # voxel tests (owned by the voxel work)
+add_library(sedrock_voxel_testpack STATIC synthetic_pack.cpp)
+target_link_libraries(sedrock_voxel_testpack PUBLIC sedrock::voxel)
+target_compile_options(sedrock_voxel_testpack PRIVATE -O2)
+
 sedrock_add_test(NAME voxel_rasterize_test LABEL verification SOURCES test_rasterize.cpp LIBS sedrock::voxel)
+sedrock_add_test(NAME voxel_power_cells_test LABEL verification SOURCES test_power_cells.cpp LIBS sedrock::voxel)
+sedrock_add_test(NAME voxel_cement_golden_test LABEL golden SOURCES test_cement_golden.cpp
+                 LIBS sedrock_voxel_testpack)
+target_compile_options(voxel_power_cells_test PRIVATE -O2)

@@ -1,0 +1,237 @@
+// Eq. 16 cement overgrowth on voxels: owner cell by least power distance, l(r) from the owner's
+// power-cell faces, and the κ solver.
+#include "sedrock/voxel/cement.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <sstream>
+
+#include "sedrock/voxel/errors.hpp"
+#include "sphere_index.hpp"
+
+namespace sedrock::voxel {
+
+double cement_increment_mm(double radius_mm, double mean_radius_mm, double l_mm, const CementParams& p) {
+  if (!(l_mm > 0)) return 0;
+  const double size_factor = std::pow(mean_radius_mm / radius_mm, p.xi);
+  return size_factor * std::min(p.kappa * std::pow(l_mm, p.zeta), l_mm);
+}
+
+void validate_cement_params(const CementParams& p) {
+  if (!std::isfinite(p.xi)) throw InputError("cement parameter xi must be finite");
+  if (!std::isfinite(p.zeta)) throw InputError("cement parameter zeta must be finite");
+  if (!std::isfinite(p.kappa) || p.kappa < 0) throw InputError("cement parameter kappa must be finite and >= 0");
+}
+
+struct CementGeometry::Impl {
+  std::vector<Sphere> spheres;
+  PowerCells cells;
+  double mean_radius_m = 0;
+  double rmax = 0;
+  double search_gap = 0;  ///< Gcut: owners are exact among block candidates when the nearest gap ≤ this
+  std::unique_ptr<detail::SphereIndex> index;
+};
+
+CementGeometry::CementGeometry(const std::vector<Sphere>& spheres, const Box3& domain, const Box3& region,
+                               double mean_radius_m)
+    : impl_(std::make_unique<Impl>()) {
+  validate_spheres(spheres);
+  if (!std::isfinite(mean_radius_m) || mean_radius_m <= 0) {
+    throw InputError("cement: mean grain radius must be finite and positive");
+  }
+  if (spheres.empty()) throw InputError("cement: no grains");
+  const double rmax = detail::max_radius_m(spheres);
+  const double margin = 6 * rmax;
+  for (const Sphere& s : spheres) {
+    double d2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double c = s.centre_m[a];
+      const double e = c < region.lo_m[a] ? region.lo_m[a] - c : (c > region.hi_m[a] ? c - region.hi_m[a] : 0.0);
+      d2 += e * e;
+    }
+    if (d2 <= margin * margin) impl_->spheres.push_back(s);
+  }
+  if (impl_->spheres.empty()) throw InputError("cement: no grains near the region");
+  impl_->cells = compute_power_cells(impl_->spheres, domain);
+  impl_->mean_radius_m = mean_radius_m;
+  impl_->rmax = rmax;
+  impl_->search_gap = rmax;
+  impl_->index = std::make_unique<detail::SphereIndex>(impl_->spheres, 2 * rmax);
+}
+CementGeometry::~CementGeometry() = default;
+CementGeometry::CementGeometry(CementGeometry&&) noexcept = default;
+const std::vector<Sphere>& CementGeometry::spheres() const { return impl_->spheres; }
+const PowerCells& CementGeometry::cells() const { return impl_->cells; }
+double CementGeometry::mean_radius_m() const { return impl_->mean_radius_m; }
+std::size_t CementGeometry::hidden_count() const {
+  return static_cast<std::size_t>(std::count(impl_->cells.hidden.begin(), impl_->cells.hidden.end(), 1));
+}
+
+namespace {
+
+/// What Eq. 16 needs at one pore voxel centre: its owner's gap, l and size factor (mm).
+struct VoxelCementInput {
+  bool has_owner = false;
+  double gap_mm = 0;          ///< distance from the owner's surface
+  double l_mm = 0;            ///< owner's surface-to-cell distance along the ray through the voxel
+  double radius_mm = 0;       ///< owner's radius
+};
+
+/// Owner = least power distance among non-hidden candidates; exact when the nearest surface gap
+/// among the candidates is ≤ Gcut (the owner's centre is then within Rmax + gap of p). Otherwise
+/// the search is widened to Rmax + gap around p itself.
+VoxelCementInput evaluate_voxel(const CementGeometry::Impl& g, const std::array<double, 3>& p,
+                                const std::vector<std::uint32_t>& candidates, std::vector<std::uint32_t>& scratch) {
+  const std::vector<std::uint32_t>* cand = &candidates;
+  for (int pass = 0; pass < 2; ++pass) {
+    double min_gap = std::numeric_limits<double>::infinity();
+    double best_power = std::numeric_limits<double>::infinity();
+    std::int64_t owner = -1;
+    for (std::uint32_t s : *cand) {
+      const Sphere& sp = g.spheres[s];
+      const double dx = p[0] - sp.centre_m[0], dy = p[1] - sp.centre_m[1], dz = p[2] - sp.centre_m[2];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      min_gap = std::min(min_gap, std::sqrt(d2) - sp.radius_m);
+      if (g.cells.is_hidden(s)) continue;
+      const double power = d2 - sp.radius_m * sp.radius_m;
+      if (power < best_power) {
+        best_power = power;
+        owner = s;
+      }
+    }
+    if (min_gap <= 0) return {};  // inside a grain: not pore (the grid disagrees; leave it)
+    if (pass == 0 && !(min_gap <= g.search_gap)) {
+      scratch.clear();
+      const double radius = std::isfinite(min_gap) ? g.rmax + min_gap
+                                                   : 1e3 * (g.cells.domain.extent_m(0) + g.cells.domain.extent_m(1) +
+                                                            g.cells.domain.extent_m(2));
+      g.index->within(p, radius, scratch);
+      cand = &scratch;
+      continue;
+    }
+    if (owner < 0) return {};
+    const Sphere& o = g.spheres[static_cast<std::size_t>(owner)];
+    std::array<double, 3> u{p[0] - o.centre_m[0], p[1] - o.centre_m[1], p[2] - o.centre_m[2]};
+    const double dist = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    for (double& c : u) c /= dist;
+    VoxelCementInput in;
+    in.has_owner = true;
+    in.gap_mm = (dist - o.radius_m) * 1e3;
+    in.l_mm = surface_to_cell_m(g.cells, g.spheres, static_cast<std::size_t>(owner), u) * 1e3;
+    in.radius_mm = o.radius_m * 1e3;
+    return in;
+  }
+  return {};
+}
+
+/// Run `per_voxel(labels[li], input)` on every pore voxel of every block.
+template <class PerVoxel>
+void for_each_pore_voxel(LabelGrid& grid, const CementGeometry::Impl& g, bool writes, PerVoxel per_voxel) {
+  const VoxelLattice& lat = grid.lattice();
+  const double h = lat.voxel_m;
+  const double half_diag = 0.5 * std::sqrt(3.0) * (kBlockDim - 1) * h;
+  grid.update_blocks([&](std::int64_t bx, std::int64_t by, std::int64_t bz, std::uint8_t* labels) {
+    bool any_pore = false;
+    for (int t = 0; t < kBlockVoxels; ++t) any_pore = any_pore || labels[t] == 0;
+    if (!any_pore) return false;
+    const std::int64_t i0 = bx * kBlockDim, j0 = by * kBlockDim, k0 = bz * kBlockDim;
+    const std::array<double, 3> centre{lat.centre_m(0, i0) + 0.5 * (kBlockDim - 1) * h,
+                                       lat.centre_m(1, j0) + 0.5 * (kBlockDim - 1) * h,
+                                       lat.centre_m(2, k0) + 0.5 * (kBlockDim - 1) * h};
+    thread_local std::vector<std::uint32_t> cand, scratch;
+    cand.clear();
+    g.index->within(centre, half_diag + g.rmax + g.search_gap, cand);
+    bool changed = false;
+    for (int z = 0; z < kBlockDim; ++z)
+      for (int y = 0; y < kBlockDim; ++y)
+        for (int x = 0; x < kBlockDim; ++x) {
+          const std::int64_t i = i0 + x, j = j0 + y, k = k0 + z;
+          if (i >= lat.dims[0] || j >= lat.dims[1] || k >= lat.dims[2]) continue;
+          std::uint8_t& label = labels[block_local_index(x, y, z)];
+          if (label != 0) continue;
+          const std::array<double, 3> p{lat.centre_m(0, i), lat.centre_m(1, j), lat.centre_m(2, k)};
+          const VoxelCementInput in = evaluate_voxel(g, p, cand, scratch);
+          if (!in.has_owner) continue;
+          changed = per_voxel(label, in) || changed;
+        }
+    return writes && changed;
+  });
+}
+
+double pore_fraction(const LabelGrid& grid) {
+  const auto c = grid.label_counts();
+  return static_cast<double>(c[0]) / static_cast<double>(grid.lattice().count());
+}
+
+}  // namespace
+
+CementStats apply_cement(LabelGrid& grid, const CementGeometry& geometry, const CementParams& params) {
+  validate_cement_params(params);
+  const auto& g = geometry.impl();
+  const double mean_mm = g.mean_radius_m * 1e3;
+  CementStats stats;
+  stats.kappa = params.kappa;
+  const auto before = grid.label_counts();
+  stats.porosity_before = static_cast<double>(before[0]) / static_cast<double>(grid.lattice().count());
+  // gap ≤ f·min(κ·l^ζ, l)  ⇔  l > 0, gap ≤ f·l and gap/(f·l^ζ) ≤ κ: the second form is the one the
+  // κ solver inverts, so a solved κ reproduces the solver's voxel count exactly.
+  for_each_pore_voxel(grid, g, true, [&](std::uint8_t& label, const VoxelCementInput& in) {
+    const double f = std::pow(mean_mm / in.radius_mm, params.xi);
+    if (in.l_mm > 0 && in.gap_mm <= f * in.l_mm && in.gap_mm / (f * std::pow(in.l_mm, params.zeta)) <= params.kappa) {
+      label = static_cast<std::uint8_t>(Label::cement);
+      return true;
+    }
+    return false;
+  });
+  const auto after = grid.label_counts();
+  stats.cement_voxels = after[2] - before[2];
+  stats.porosity_after = static_cast<double>(after[0]) / static_cast<double>(grid.lattice().count());
+  return stats;
+}
+
+double solve_kappa_for_porosity(const LabelGrid& grid_in, const CementGeometry& geometry, const CementParams& params,
+                                double target) {
+  CementParams p = params;
+  p.kappa = 0;
+  validate_cement_params(p);
+  if (!std::isfinite(target) || target < 0 || target > 1) {
+    throw InputError("target porosity must be a fraction in [0, 1]");
+  }
+  const auto& g = geometry.impl();
+  const double mean_mm = g.mean_radius_m * 1e3;
+  const double n = static_cast<double>(grid_in.lattice().count());
+  const double phi0 = pore_fraction(grid_in);
+  std::ostringstream msg;
+  if (target > phi0 + 0.5 / n) {
+    msg << "target porosity " << target << " is unreachable: the porosity before cementation is " << phi0
+        << " and cement only lowers it";
+    throw InputError(msg.str());
+  }
+  // Collect every pore voxel's critical κ (the grid is not modified: writes = false).
+  std::vector<double> kc;
+  std::mutex mutex;
+  LabelGrid& grid = const_cast<LabelGrid&>(grid_in);  // update_blocks with writes disabled never stores
+  for_each_pore_voxel(grid, g, false, [&](std::uint8_t&, const VoxelCementInput& in) {
+    const double f = std::pow(mean_mm / in.radius_mm, p.xi);
+    if (!(in.l_mm > 0) || in.gap_mm > f * in.l_mm) return false;
+    const double k = in.gap_mm / (f * std::pow(in.l_mm, p.zeta));
+    std::lock_guard<std::mutex> lock(mutex);
+    kc.push_back(k);
+    return false;
+  });
+  const std::int64_t need = static_cast<std::int64_t>(std::ceil((phi0 - target) * n - 1e-9));
+  if (need <= 0) return 0.0;
+  if (need > static_cast<std::int64_t>(kc.size())) {
+    msg << "target porosity " << target << " is unreachable for xi=" << p.xi << ", zeta=" << p.zeta
+        << ": even kappa -> infinity (cement up to (Rmean/R)^xi * l in every cell) leaves porosity "
+        << phi0 - static_cast<double>(kc.size()) / n;
+    throw InputError(msg.str());
+  }
+  auto nth = kc.begin() + (need - 1);
+  std::nth_element(kc.begin(), nth, kc.end());
+  return *nth;
+}
+
+}  // namespace sedrock::voxel
