@@ -8,3 +8,5 @@ sedrock_add_test(NAME voxel_power_cells_test LABEL verification SOURCES test_pow
 sedrock_add_test(NAME voxel_cement_golden_test LABEL golden SOURCES test_cement_golden.cpp
                  LIBS sedrock_voxel_testpack)
 target_compile_options(voxel_power_cells_test PRIVATE -O2)
+sedrock_add_test(NAME voxel_measures_test LABEL verification SOURCES test_measures.cpp LIBS sedrock::voxel)
+target_compile_options(voxel_measures_test PRIVATE -O2)
