@@ -1,4 +1,5 @@
 # voxel tests (owned by the voxel work)
+find_package(TIFF REQUIRED)
 add_library(sedrock_voxel_testpack STATIC synthetic_pack.cpp)
 target_link_libraries(sedrock_voxel_testpack PUBLIC sedrock::voxel)
 target_compile_options(sedrock_voxel_testpack PRIVATE -O2)
@@ -10,3 +11,4 @@ sedrock_add_test(NAME voxel_cement_golden_test LABEL golden SOURCES test_cement_
 target_compile_options(voxel_power_cells_test PRIVATE -O2)
 sedrock_add_test(NAME voxel_measures_test LABEL verification SOURCES test_measures.cpp LIBS sedrock::voxel)
 target_compile_options(voxel_measures_test PRIVATE -O2)
+sedrock_add_test(NAME voxel_images_test LABEL unit SOURCES test_images.cpp LIBS sedrock::voxel TIFF::TIFF)

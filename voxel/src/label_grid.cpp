@@ -246,9 +246,12 @@ void LabelGrid::write_vdb(const std::string& path) const {
   openvdb::Int32Grid::Ptr out = impl_->grid->deepCopy();
   out->setName("labels");
   const double h = lattice_.voxel_m;
-  auto xform = openvdb::math::Transform::createLinearTransform(h);
-  xform->postTranslate(openvdb::Vec3d(lattice_.origin_m[0] + 0.5 * h, lattice_.origin_m[1] + 0.5 * h,
-                                      lattice_.origin_m[2] + 0.5 * h));
+  // The transform is in millimetres: OpenVDB rejects maps whose determinant is below ~1e-15 as
+  // singular, which metres would hit for voxels under 10 µm (5 µm → 1.25e-16).
+  const double mm = 1e3;
+  auto xform = openvdb::math::Transform::createLinearTransform(h * mm);
+  xform->postTranslate(openvdb::Vec3d((lattice_.origin_m[0] + 0.5 * h) * mm, (lattice_.origin_m[1] + 0.5 * h) * mm,
+                                      (lattice_.origin_m[2] + 0.5 * h) * mm));
   out->setTransform(xform);
   out->setGridClass(openvdb::GRID_UNKNOWN);
   out->insertMeta("sedrock_voxel_size_m", openvdb::DoubleMetadata(h));
@@ -256,6 +259,7 @@ void LabelGrid::write_vdb(const std::string& path) const {
                                           lattice_.origin_m[0], lattice_.origin_m[1], lattice_.origin_m[2])));
   out->insertMeta("sedrock_dims", openvdb::Vec3IMetadata(openvdb::Vec3i(
                                       int(lattice_.dims[0]), int(lattice_.dims[1]), int(lattice_.dims[2]))));
+  out->insertMeta("sedrock_transform_unit", openvdb::StringMetadata("mm"));
   out->insertMeta("sedrock_labels", openvdb::StringMetadata("0 pore, 1 grain, 2 cement, 3 clay"));
   const std::string tmp = path + ".tmp";
   try {

@@ -77,7 +77,10 @@ class LabelGrid {
   std::size_t memory_bytes() const;
 
   /// @brief Write an OpenVDB file holding one Int32Grid named `labels`; its transform maps index
-  /// (i,j,k) to the voxel centre origin + (i+½,j+½,k+½)·h (OpenVDB's cell-centred convention).
+  /// (i,j,k) to the voxel centre origin + (i+½,j+½,k+½)·h (OpenVDB's cell-centred convention),
+  /// in millimetres (metadata `sedrock_transform_unit` = "mm": OpenVDB treats a metre-scale map of
+  /// voxels under 10 µm as singular). Metadata also holds `sedrock_voxel_size_m`,
+  /// `sedrock_origin_m` (lower corner of voxel 0) and `sedrock_dims`.
   /// Written to `path.tmp` and renamed. Throws IoError.
   void write_vdb(const std::string& path) const;
   /// @brief Read a file written by write_vdb (grid `labels`, lattice from its metadata).
