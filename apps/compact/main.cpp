@@ -60,12 +60,16 @@ int body(int argc, char** argv) {
   app::Stopwatch clock;
   app::Config cfg = config_path.empty() ? app::Config{} : app::Config::load(config_path);
   dem::CompactionPlan plan;
-  plan.target_reduction = reduction_cli >= 0 ? reduction_cli : cfg.number("compact.reduction", 0.188);
-  plan.strain_rate_per_s = rate_cli > 0 ? rate_cli : cfg.number("compact.strain_rate_per_s", 2.0);
+  plan.target_reduction = cfg.number("compact.reduction", 0.188);
+  if (reduction_cli >= 0) plan.target_reduction = reduction_cli;
+  plan.strain_rate_per_s = cfg.number("compact.strain_rate_per_s", 2.0);
+  if (rate_cli > 0) plan.strain_rate_per_s = rate_cli;
   plan.relax_steps = cfg.integer("compact.relax_steps", 0);
   plan.max_steps = cfg.integer("compact.max_steps", 50'000'000);
-  const std::string method = method_cli.empty() ? cfg.string("compact.method", "wall") : method_cli;
-  const std::string axes = axes_cli.empty() ? cfg.string("compact.axes", "z") : axes_cli;
+  std::string method = cfg.string("compact.method", "wall");
+  if (!method_cli.empty()) method = method_cli;
+  std::string axes = cfg.string("compact.axes", "z");
+  if (!axes_cli.empty()) axes = axes_cli;
   plan.axes = parse_axes(axes);
   const double wall_friction = cfg.number("compact.wall_friction", -1);  // < 0: the grains' μ
   dem::SystemConfig sc;
@@ -73,7 +77,7 @@ int body(int argc, char** argv) {
   mat_defaults.kn_N_m = 100;
   mat_defaults.kt_N_m = 66;
   mat_defaults.gamma_n_per_s = 5.784e4;
-  mat_defaults.alpha_per_s = 100;
+  mat_defaults.alpha_per_s = 10;    // weak fluid drag (1/s); see docs/physics-choices.md
   sc.material = app::read_material(cfg, mat_defaults);
   sc.dt_s = 1e-6;
   app::read_solver(cfg, sc);

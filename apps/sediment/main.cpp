@@ -45,7 +45,8 @@ int body(int argc, char** argv) {
 
   // --- configuration (SI); defaults: the paper's Fig. 4 ---
   dem::SedimentSetup setup;
-  setup.seed = std::uint64_t(seed >= 0 ? seed : cfg.integer("seed", 1));
+  setup.seed = std::uint64_t(cfg.integer("seed", 1));
+  if (seed >= 0) setup.seed = std::uint64_t(seed);
   const long paper_grains = cfg.integer("pack.grains", 14000);
   setup.n_grains = grains > 0 ? grains : paper_grains;
   const auto box = cfg.numbers("pack.box_m", {0, 5e-3, 0, 5e-3, 0, 6e-3});
@@ -66,7 +67,7 @@ int body(int argc, char** argv) {
   mat_defaults.kn_N_m = 100;        // softened (see docs/physics-choices.md)
   mat_defaults.kt_N_m = 66;
   mat_defaults.gamma_n_per_s = 5.784e4;  // restitution 0.5 for a mean pair
-  mat_defaults.alpha_per_s = 100;   // fluid drag (Stokes in water ~ 1e2 1/s)
+  mat_defaults.alpha_per_s = 10;    // weak fluid drag (1/s); see docs/physics-choices.md
   sc.material = app::read_material(cfg, mat_defaults);
   sc.dt_s = 1e-6;
   app::read_solver(cfg, sc);
@@ -84,6 +85,7 @@ int body(int argc, char** argv) {
   so.check_every = cfg.integer("settle.check_every", 200);
   so.max_steps = cfg.integer("settle.max_steps", 3'000'000);
   so.min_steps = cfg.integer("settle.min_steps", 0);
+  so.max_floating_fraction = cfg.number("settle.max_floating_fraction", 0.01);
   const double voxel_m = cfg.number("output.voxel_m", 5e-6);
   const long snapshot_every = cfg.integer("output.snapshot_every", 0);
   const long checkpoint_every = cfg.integer("output.checkpoint_every", 50000);

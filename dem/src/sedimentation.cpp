@@ -47,7 +47,8 @@ SettleResult settle(System& sys, const SettleOptions& opt, const RunHooks& hooks
       }
       hooks.progress(p);
     }
-    if (check && s >= opt.min_steps && ratio < opt.criterion) {
+    const double floating = double(st.floating) / double(sys.size());
+    if (check && s >= opt.min_steps && ratio < opt.criterion && floating <= opt.max_floating_fraction) {
       res.converged = true;
       break;
     }

@@ -360,8 +360,10 @@ void System::compute_forces() {
 
   // Body force and unbalanced-force statistics.
   double sum_u = 0, max_u = 0;
+  long floating = 0;
   for (int i = 0; i < n; ++i) {
     Vec3& f = p_.f[std::size_t(i)];
+    if (f.squaredNorm() == 0 && p_.t[std::size_t(i)].squaredNorm() == 0) ++floating;
     f += p_.m[std::size_t(i)] * g_;
     if (two_d) {
       f.z() = 0;
@@ -381,6 +383,7 @@ void System::compute_forces() {
     nc += a.nc;
   }
   st.contacts = nc;
+  st.floating = floating;
   st.wall_contacts = wall_nc;
   st.mean_unbalanced_N = n > 0 ? sum_u / n * F_ : 0;
   st.max_unbalanced_N = max_u * F_;

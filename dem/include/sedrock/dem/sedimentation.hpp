@@ -19,6 +19,9 @@ struct SettleOptions {
   long check_every = 200;                                ///< steps between criterion checks
   long max_steps = 5'000'000;                            ///< give up (not converged) after this
   long min_steps = 0;                                    ///< never stop before this
+  /// The ratio alone is fooled while grains are still falling (a few impacts make the mean contact
+  /// force large): also require that at most this fraction of grains touch nothing.
+  double max_floating_fraction = 0.01;
 };
 
 struct SettleResult {

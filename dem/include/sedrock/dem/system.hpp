@@ -49,6 +49,7 @@ struct StepStats {
   long contacts = 0;             ///< grain-grain contacts
   long wall_contacts = 0;
   double max_overlap_m = 0;
+  long floating = 0;             ///< grains touching nothing (contact force exactly zero)
   /// The paper's equilibrium measure: mean unbalanced / mean contact force.
   double mean_ratio() const { return mean_contact_N > 0 ? mean_unbalanced_N / mean_contact_N : 1e300; }
   double max_ratio() const { return max_contact_N > 0 ? max_unbalanced_N / max_contact_N : 1e300; }

@@ -1,0 +1,22 @@
+# Golden values from the paper at a CI scale: the apps run end to end and their summary.json is
+# checked. The sedimentation suite leaves its pack for the compaction suite (ctest fixture).
+find_package(nlohmann_json REQUIRED)
+set(SEDROCK_GOLDEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/runs)
+foreach(t sediment compaction app_errors)
+  if(t STREQUAL app_errors)
+    set(src test_app_errors.cpp)
+  else()
+    set(src test_golden_${t}.cpp)
+  endif()
+  add_executable(test_golden_${t} ${src} golden_util.cpp)
+  target_link_libraries(test_golden_${t} PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_golden_${t} PRIVATE
+    SEDROCK_SEDIMENT_EXE="$<TARGET_FILE:sedrock-sediment>"
+    SEDROCK_COMPACT_EXE="$<TARGET_FILE:sedrock-compact>"
+    SEDROCK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
+    SEDROCK_GOLDEN_DIR="${SEDROCK_GOLDEN_DIR}")
+  add_dependencies(test_golden_${t} sedrock-sediment sedrock-compact)
+endforeach()
+gtest_discover_tests(test_golden_sediment PROPERTIES LABELS golden TIMEOUT 900 FIXTURES_SETUP golden_poly_pack)
+gtest_discover_tests(test_golden_compaction PROPERTIES LABELS golden TIMEOUT 900 FIXTURES_REQUIRED golden_poly_pack)
+gtest_discover_tests(test_golden_app_errors PROPERTIES LABELS unit TIMEOUT 300)

@@ -1,0 +1,26 @@
+// Running apps from golden tests.
+#include "golden_util.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+namespace golden {
+int run(const std::string& command) {
+  std::cerr << "+ " << command << std::endl;
+  const int rc = std::system(command.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+nlohmann::json read_summary(const std::string& dir) {
+  std::ifstream f(dir + "/summary.json");
+  if (!f) throw std::runtime_error("no summary.json in " + dir);
+  return nlohmann::json::parse(f);
+}
+std::string run_dir(const std::string& name) {
+  const std::string d = std::string(SEDROCK_GOLDEN_DIR) + "/" + name;
+  std::filesystem::create_directories(d);
+  return d;
+}
+}  // namespace golden

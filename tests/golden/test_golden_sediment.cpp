@@ -1,0 +1,31 @@
+// Golden: sedimentation porosity at a CI scale (5,000 polydisperse / 3,000 monodisperse grains, the paper's 6 mm box height, the
+// footprint scaled (2.99 / 2.31 mm) so the layer z in [2.2, 2.8] mm exists). Tolerances from DESIGN.md:
+// packs are stochastic; the paper's own region scatters by +-1.5 points between packs.
+#include <gtest/gtest.h>
+
+#include "golden_util.hpp"
+
+namespace {
+const std::string kSed = SEDROCK_SEDIMENT_EXE;
+const std::string kCfg = SEDROCK_CONFIG_DIR;
+}  // namespace
+
+TEST(GoldenSediment, PolydisperseLayerPorosity) {
+  const std::string out = golden::run_dir("poly");
+  ASSERT_EQ(golden::run(kSed + " --config " + kCfg + "/paper/fig4-sedimentation.toml --grains 5000 --threads 1 --out " + out), 0);
+  const auto s = golden::read_summary(out);
+  EXPECT_TRUE(s["converged"].get<bool>());
+  // Paper (Fig. 4): 40% voxel porosity at 5 um. Tolerance +-2.5 points.
+  EXPECT_NEAR(s["porosity_layer"].get<double>(), 0.40, 0.025);
+  // Settled under gravity with a softened stiffness: overlaps must stay far below 1% of Rmin.
+  EXPECT_LT(s["max_overlap_over_rmin"].get<double>(), 0.01);
+  EXPECT_LT(s["unbalanced_force_ratio"].get<double>(), 0.01);
+}
+
+TEST(GoldenSediment, MonodisperseLayerPorosity) {
+  const std::string out = golden::run_dir("mono");
+  ASSERT_EQ(golden::run(kSed + " --config " + kCfg + "/paper/monodisperse-sedimentation.toml --grains 3000 --threads 1 --out " + out), 0);
+  const auto s = golden::read_summary(out);
+  // Paper: 41.9% (experiment 40.2%, simulations 40 +- 2%). Tolerance +-2 points.
+  EXPECT_NEAR(s["porosity_layer"].get<double>(), 0.419, 0.02);
+}
