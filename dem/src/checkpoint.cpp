@@ -88,6 +88,8 @@ struct CheckpointIO {
     std::vector<char> wf(s.wall_friction_set_.begin(), s.wall_friction_set_.end());
     io.vec(wf);
     s.wall_friction_set_.assign(wf.begin(), wf.end());
+    io.vec(s.wall_ref_point_);
+    s.wall_cand_.clear();  // derived: rebuilt on the next step (a superset gives identical forces)
     io.pod(s.step_);
     io.pod(s.time_);
     io.pod(s.stats_);

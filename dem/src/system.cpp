@@ -83,6 +83,8 @@ int System::add_wall(const Vec3& point_m, const Vec3& normal) {
   w.area = 1.0 / (L_ * L_);
   walls_.push_back(w);
   wall_shear_.emplace_back(p_.size(), Vec3::Zero());
+  wall_cand_.clear();
+  wall_ref_point_.clear();  // forces a rebuild with the new wall
   return int(walls_.size()) - 1;
 }
 
@@ -215,6 +217,7 @@ void System::initialize() {
     std::cerr << "warning: dt = " << config_.dt_s << " s is above 0.2 sqrt(m_min/Kn) = " << 0.2 * crit
               << " s; contacts may be poorly resolved\n";
   nlist_.build(p_, config_.dimension, false);
+  build_wall_candidates(true);
   compute_forces();
 }
 
@@ -224,8 +227,39 @@ int System::index_of_id(std::int64_t id) const {
   return -1;
 }
 
+bool System::walls_moved_too_far() const {
+  if (wall_ref_point_.size() != walls_.size()) return true;
+  const double lim2 = 0.25 * nlist_.skin * nlist_.skin;
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    if ((walls_[w].point - wall_ref_point_[w]).squaredNorm() > lim2) return true;
+  return false;
+}
+
+void System::build_wall_candidates(bool reset_reference) {
+  // Grains within r + skin of a wall: while no grain moves more than skin/2 and no wall more
+  // than skin/2, every grain-wall contact is among them.
+  const std::size_t n = p_.size();
+  wall_cand_.assign(walls_.size(), {});
+  // Without a reset (after a restart) grains and walls may already have moved up to skin/2 since
+  // the reference: widen the margin to 2 skin.
+  const double margin = reset_reference ? nlist_.skin : 2 * nlist_.skin;
+  if (reset_reference) wall_ref_point_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const Wall& wl = walls_[w];
+    if (reset_reference) wall_ref_point_[w] = wl.point;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double s = (p_.x[i] - wl.point).dot(wl.normal);
+      if (s < p_.r[i] + margin) wall_cand_[w].push_back(int(i));
+      else wall_shear_[w][i].setZero();
+    }
+  }
+}
+
 void System::rebuild_if_needed() {
-  if (!nlist_.needs_rebuild(p_)) return;
+  if (!nlist_.needs_rebuild(p_) && !walls_moved_too_far()) {
+    if (wall_cand_.size() != walls_.size()) build_wall_candidates(false);
+    return;
+  }
   const bool sort = config_.sort_every_builds > 0 && (nlist_.builds % config_.sort_every_builds) == 0;
   nlist_.build(p_, config_.dimension, sort, [this](const std::vector<int>& perm) {
     for (auto& ws : wall_shear_) {
@@ -234,6 +268,7 @@ void System::rebuild_if_needed() {
       ws.swap(b);
     }
   });
+  build_wall_candidates(true);
 }
 
 void System::compute_forces() {
@@ -329,7 +364,7 @@ void System::compute_forces() {
     Vec3* wsh = wall_shear_[w].data();
     Vec3 fsum = Vec3::Zero();
     int ncw = 0;
-    for (int i = 0; i < n; ++i) {
+    for (int i : wall_cand_[w]) {
       const double s = (p_.x[std::size_t(i)] - wl.point).dot(wl.normal);
       const double ri = p_.r[std::size_t(i)];
       if (s >= ri) {

@@ -132,6 +132,8 @@ class System {
   void compute_forces();
   void update_walls_before_drift();
   void rebuild_if_needed();
+  bool walls_moved_too_far() const;
+  void build_wall_candidates(bool reset_reference);
 
   SystemConfig config_;
   Scales scales_;
@@ -146,6 +148,8 @@ class System {
   std::vector<Wall> walls_;
   std::vector<std::vector<Vec3>> wall_shear_;      // [wall][particle]
   std::vector<bool> wall_friction_set_;            // wall friction given explicitly
+  std::vector<std::vector<int>> wall_cand_;        // [wall] grains within r + skin at the last build
+  std::vector<Vec3> wall_ref_point_;               // wall points at the last build
   long step_ = 0;
   double time_ = 0;
   StepStats stats_;
