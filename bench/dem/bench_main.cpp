@@ -43,6 +43,7 @@ int body(int argc, char** argv) {
   box.hi = {5e-3, 5e-3, 12e-3};
   sys.add_box_walls(box, /*with_top=*/false);
   sys.initialize();
+  sys.set_stats_interval(1000);  // as the peers' thermo output: statistics now and then
   app::Stopwatch sw;
   sys.run(steps);
   const double secs = sw.seconds();

@@ -73,6 +73,7 @@ CompactionResult compact(System& sys, const CompactionPlan& plan, const Compacti
   const auto t0 = std::chrono::steady_clock::now();
   const long start = sys.step_count();
   sys.initialize();
+  sys.set_stats_interval(1000);  // only the wall forces are needed every step
   auto set_speed = [&](double rate) {
     for (int a = 0; a < 3; ++a) {
       const int w = geom.moving_wall[std::size_t(a)];

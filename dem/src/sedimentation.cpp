@@ -18,12 +18,14 @@ SettleResult settle(System& sys, const SettleOptions& opt, const RunHooks& hooks
   SettleResult res;
   double first_log = 0, first_step = -1;
   sys.initialize();
+  sys.set_stats_interval(opt.check_every);
   while (sys.step_count() < opt.max_steps) {
     sys.step();
     const long s = sys.step_count();
     if (hooks.periodic && hooks.periodic_every > 0 && s % hooks.periodic_every == 0) hooks.periodic(sys);
     const bool check = s % opt.check_every == 0;
-    const bool report = hooks.progress && hooks.progress_every > 0 && s % hooks.progress_every == 0;
+    // Progress is reported on check steps only (the statistics are computed there).
+    const bool report = check && hooks.progress && hooks.progress_every > 0 && (s / opt.check_every) % std::max(1L, hooks.progress_every / opt.check_every) == 0;
     if (!check && !report) continue;
     const auto& st = sys.stats();
     const double ratio = opt.measure == EquilibriumMeasure::MeanRatio ? st.mean_ratio() : st.max_ratio();

@@ -278,6 +278,7 @@ void System::compute_forces() {
   const double dt = dt_;
   const ContactParams law = law_;
   const bool two_d = config_.dimension == 2;
+  const bool want = stats_interval_ <= 1 || (step_ + 1) % stats_interval_ == 0 || !stats_valid_;
   struct Acc {
     double sum_c = 0, max_c = 0, max_ov = 0;
     long nc = 0;
@@ -288,9 +289,13 @@ void System::compute_forces() {
   {
     const int tid = omp_get_thread_num();
     const int lo = int(std::int64_t(n) * tid / nt), hi = int(std::int64_t(n) * (tid + 1) / nt);
-    for (int i = lo; i < hi; ++i) {
-      p_.f[std::size_t(i)].setZero();
-      p_.t[std::size_t(i)].setZero();
+    {
+      Vec3* __restrict f0 = p_.f.data();
+      Vec3* __restrict t0 = p_.t.data();
+      for (int i = lo; i < hi; ++i) {
+        f0[i].setZero();
+        t0[i].setZero();
+      }
     }
     auto& defer = deferred_[std::size_t(tid)];
     defer.clear();
@@ -335,11 +340,13 @@ void System::compute_forces() {
         } else {
           defer.push_back(Deferred{j, F, R[j] * tq});
         }
-        const double fm = F.norm();
-        a.sum_c += fm;
-        a.max_c = std::max(a.max_c, fm);
-        a.max_ov = std::max(a.max_ov, overlap);
-        ++a.nc;
+        if (want) {
+          const double fm = F.norm();
+          a.sum_c += fm;
+          a.max_c = std::max(a.max_c, fm);
+          a.max_ov = std::max(a.max_ov, overlap);
+          ++a.nc;
+        }
       }
       Fo[i] += fi;
       To[i] += ti;
@@ -380,9 +387,11 @@ void System::compute_forces() {
       p_.t[std::size_t(i)] += ri * (-nrm.cross(F));
       fsum += F;
       ++ncw;
-      const double fm = F.norm();
-      wall_sum += fm;
-      wall_max = std::max(wall_max, fm);
+      if (want) {
+        const double fm = F.norm();
+        wall_sum += fm;
+        wall_max = std::max(wall_max, fm);
+      }
     }
     wall_force[w] = fsum;
     wall_contacts[w] = ncw;
@@ -398,16 +407,19 @@ void System::compute_forces() {
   long floating = 0;
   for (int i = 0; i < n; ++i) {
     Vec3& f = p_.f[std::size_t(i)];
-    if (f.squaredNorm() == 0 && p_.t[std::size_t(i)].squaredNorm() == 0) ++floating;
+    if (want && f.squaredNorm() == 0 && p_.t[std::size_t(i)].squaredNorm() == 0) ++floating;
     f += p_.m[std::size_t(i)] * g_;
     if (two_d) {
       f.z() = 0;
       p_.t[std::size_t(i)].x() = p_.t[std::size_t(i)].y() = 0;
     }
-    const double fu = f.norm();
-    sum_u += fu;
-    max_u = std::max(max_u, fu);
+    if (want) {
+      const double fu = f.norm();
+      sum_u += fu;
+      max_u = std::max(max_u, fu);
+    }
   }
+  if (!want) return;
   StepStats st;
   double sum_c = wall_sum, max_c = wall_max, max_ov = 0;
   long nc = 0;
@@ -426,6 +438,7 @@ void System::compute_forces() {
   st.max_contact_N = max_c * F_;
   st.max_overlap_m = max_ov * L_;
   stats_ = st;
+  stats_valid_ = true;
 }
 
 void System::update_walls_before_drift() {
@@ -444,27 +457,40 @@ void System::step() {
   const bool two_d = config_.dimension == 2;
   const int nt = std::min(config_.threads, std::max(1, n / 64));
   // First half kick and drift: v(n+1/2) = v(n)(1 - α dt/2) + dt/2 F/m ; x += dt v(n+1/2)
+  // Raw pointers hoisted out of the loops: the compiler cannot prove the vectors do not alias.
+  Vec3* __restrict X = p_.x.data();
+  Vec3* __restrict V = p_.v.data();
+  Vec3* __restrict W = p_.w.data();
+  const Vec3* __restrict F = p_.f.data();
+  const Vec3* __restrict T = p_.t.data();
+  const double* __restrict IM = p_.inv_m.data();
+  const double* __restrict II = p_.inv_I.data();
 #pragma omp parallel for num_threads(nt) schedule(static)
   for (int i = 0; i < n; ++i) {
-    const std::size_t k = std::size_t(i);
-    p_.v[k] = p_.v[k] * damp_pre + (half * p_.inv_m[k]) * p_.f[k];
-    p_.w[k] = p_.w[k] * damp_pre + (half * p_.inv_I[k]) * p_.t[k];
+    V[i] = V[i] * damp_pre + (half * IM[i]) * F[i];
+    W[i] = W[i] * damp_pre + (half * II[i]) * T[i];
     if (two_d) {
-      p_.v[k].z() = 0;
-      p_.w[k].x() = p_.w[k].y() = 0;
+      V[i].z() = 0;
+      W[i].x() = W[i].y() = 0;
     }
-    p_.x[k] += dt * p_.v[k];
+    X[i] += dt * V[i];
   }
   update_walls_before_drift();
   rebuild_if_needed();
   compute_forces();
   // Second half kick with the implicit half of the drag: v(n+1) = (v(n+1/2) + dt/2 F/m)/(1 + α dt/2)
   const double inv_post = 1.0 / (1.0 + alpha_ * half);
+  // The list rebuild may have reordered the particles: take the pointers again.
+  Vec3* __restrict V2 = p_.v.data();
+  Vec3* __restrict W2 = p_.w.data();
+  const Vec3* __restrict F2 = p_.f.data();
+  const Vec3* __restrict T2 = p_.t.data();
+  const double* __restrict IM2 = p_.inv_m.data();
+  const double* __restrict II2 = p_.inv_I.data();
 #pragma omp parallel for num_threads(nt) schedule(static)
   for (int i = 0; i < n; ++i) {
-    const std::size_t k = std::size_t(i);
-    p_.v[k] = (p_.v[k] + (half * p_.inv_m[k]) * p_.f[k]) * inv_post;
-    p_.w[k] = (p_.w[k] + (half * p_.inv_I[k]) * p_.t[k]) * inv_post;
+    V2[i] = (V2[i] + (half * IM2[i]) * F2[i]) * inv_post;
+    W2[i] = (W2[i] + (half * II2[i]) * T2[i]) * inv_post;
   }
   ++step_;
   time_ += dt;

@@ -40,7 +40,12 @@ struct ContactForce {
 /// |Ft| > c + μ Kn Un rescales Ft to the limit and resets the history to match. Damping is added
 /// after the slip test and does not enter the history. The normal force is not clamped at zero,
 /// so the restitution of the linear dashpot has its closed form.
-inline ContactForce linear_contact(const Vec3& n, double overlap, const Vec3& v_rel, Vec3& shear,
+#if defined(__GNUC__)
+#define SEDROCK_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define SEDROCK_ALWAYS_INLINE inline
+#endif
+SEDROCK_ALWAYS_INLINE ContactForce linear_contact(const Vec3& n, double overlap, const Vec3& v_rel, Vec3& shear,
                                    double m_eff, double dt, const ContactParams& p) {
   ContactForce out;
   const double vn = v_rel.dot(n);

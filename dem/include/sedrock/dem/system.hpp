@@ -89,7 +89,10 @@ class System {
   long step_count() const { return step_; }
   double time_s() const { return time_ * (dimensionless_ ? scales_.time_s() : 1.0); }
   const StepStats& stats() const { return stats_; }
-  /// Request full statistics on the next force evaluation (cheap; always on by default).
+  /// @brief Compute stats() only every `k` steps (1: every step, the default). The force sums for
+  /// the unbalanced-force ratio cost a square root per contact; protocols that check every k
+  /// steps set this. Wall forces are always computed.
+  void set_stats_interval(long k) { stats_interval_ = k < 1 ? 1 : k; }
   double dt_s() const { return config_.dt_s; }
 
   // ---- results (SI) ----
@@ -153,6 +156,8 @@ class System {
   long step_ = 0;
   double time_ = 0;
   StepStats stats_;
+  long stats_interval_ = 1;
+  bool stats_valid_ = false;
   struct Deferred {
     int j;
     Vec3 f, t;
