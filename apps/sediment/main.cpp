@@ -61,6 +61,14 @@ int body(int argc, char** argv) {
     for (int a = 0; a < 2; ++a) setup.box.hi[std::size_t(a)] = setup.box.lo[std::size_t(a)] + s * setup.box.extent(a);
   }
   setup.max_placement_solid_fraction = cfg.number("pack.max_placement_solid_fraction", 0.25);
+  const std::string placement = cfg.string("pack.placement", "random");
+  if (placement != "random" && placement != "drop")
+    throw dem::InputError(cfg.source() + ": 'pack.placement' must be random or drop");
+  dem::DropOptions drop;
+  drop.interval_steps = cfg.integer("drop.interval_steps", drop.interval_steps);
+  drop.release_height_m = cfg.number("drop.release_height_m", drop.release_height_m);
+  drop.release_slab_m = cfg.number("drop.release_slab_m", drop.release_slab_m);
+  drop.release_speed_m_s = cfg.number("drop.release_speed_m_s", drop.release_speed_m_s);
   setup.sizes = app::read_sizes(cfg, dem::SizeDistribution{});
   dem::SystemConfig sc;
   dem::MaterialSI mat_defaults;
@@ -95,8 +103,15 @@ int body(int argc, char** argv) {
 
   app::make_output_dir(out);
   dem::Pack placed;
-  dem::System sys = resume.empty() ? dem::make_sediment_system(setup, sc, placed)
-                                   : dem::System::load_checkpoint(resume);
+  dem::RunHooks drop_hooks;
+  drop_hooks.progress_every = progress_every;
+  drop_hooks.progress = [](const dem::Progress& p) {
+    app::print_progress("drop", p.step, "grains released", p.figure, p.target, 0, -1);
+  };
+  dem::System sys = !resume.empty()          ? dem::System::load_checkpoint(resume)
+                    : placement == "random" ? dem::make_sediment_system(setup, sc, placed)
+                                            : dem::drop_grains(setup, sc, drop, drop_hooks);
+  if (placement == "drop") placed = sys.to_pack(setup.box);
   if (!resume.empty()) {
     std::cerr << "resuming from " << resume << " at step " << sys.step_count() << "\n";
     placed.box = setup.box;
@@ -169,7 +184,7 @@ int body(int argc, char** argv) {
       {"wall_seconds", clock.seconds()},
       {"seed", setup.seed},
       {"config", {{"file", config_path}, {"material", app::material_json(sc.material)},
-                  {"sizes", setup.sizes.describe()}, {"criterion", so.criterion}, {"measure", measure}}}};
+                  {"sizes", setup.sizes.describe()}, {"placement", placement}, {"criterion", so.criterion}, {"measure", measure}}}};
   app::write_summary(out, summary);
   std::cerr << "porosity: region " << phi_region << ", layer " << phi_layer << "; pack height "
             << (top - setup.box.lo[2]) * 1e3 << " mm; " << res.steps << " steps; " << clock.seconds() << " s\n";

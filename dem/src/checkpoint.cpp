@@ -64,6 +64,7 @@ struct CheckpointIO {
     io.pod(s.config_.gravity_m_s2);
     io.pod(s.config_.dt_s);
     io.pod(s.config_.skin_m);
+    io.pod(s.config_.scale_radius_m);
     io.pod(s.config_.threads);
     io.pod(s.config_.sort_every_builds);
     io.pod(s.config_.disk_thickness_m);

@@ -91,3 +91,79 @@ System make_sediment_system(const SedimentSetup& setup, const SystemConfig& conf
 }
 
 }  // namespace sedrock::dem
+
+namespace sedrock::dem {
+
+System drop_grains(const SedimentSetup& setup, const SystemConfig& config, const DropOptions& drop,
+                   const RunHooks& hooks) {
+  if (setup.n_grains < 1) throw InputError("'grains' must be >= 1");
+  if (drop.interval_steps < 0) throw InputError("'drop.interval_steps' must be >= 0 (0: automatic)");
+  if (!(drop.release_speed_m_s >= 0) || !std::isfinite(drop.release_speed_m_s))
+    throw InputError("'drop.release_speed_m_s' must be finite and >= 0");
+  setup.sizes.validate();
+  Random rng(setup.seed);
+  const auto radii = setup.sizes.sample(rng, std::size_t(setup.n_grains));
+  double rmax = 0;
+  for (double r : radii) rmax = std::max(rmax, r);
+  const Box& b = setup.box;
+  for (int a = 0; a < 2; ++a)
+    if (!(b.extent(a) > 2 * rmax)) throw InputError("'box' is not wider than the largest grain");
+  const double z_release = drop.release_height_m > 0 ? drop.release_height_m : b.hi[2] - rmax;
+  if (!(z_release > b.lo[2] + rmax)) throw InputError("'drop.release_height_m' is below the floor");
+  if (!(drop.release_slab_m >= 0)) throw InputError("'drop.release_slab_m' must be >= 0");
+  const double z_slab_lo = std::max(b.lo[2] + rmax, z_release - drop.release_slab_m);
+  // Automatic interval: grains cross the slab at about the release speed (or fall through it
+  // from rest); release no faster than keeps the slab below 10% solid.
+  long interval = drop.interval_steps;
+  if (interval == 0) {
+    const double slab = std::max(z_release - z_slab_lo, 2 * rmax);
+    const double g = std::max(config.gravity_m_s2.norm(), 1e-12);
+    const double v = std::max(drop.release_speed_m_s, std::sqrt(g * slab));
+    const double residence_steps = slab / v / config.dt_s;
+    const double slab_volume = b.extent(0) * b.extent(1) * slab;
+    const double grain_volume = 4.0 / 3.0 * M_PI * setup.sizes.mean_r3();
+    interval = std::max(1L, long(std::ceil(grain_volume * residence_steps / (0.1 * slab_volume))));
+  }
+  SystemConfig c = config;
+  c.dimension = 3;
+  c.scale_radius_m = rmax;
+  System sys(c);
+  sys.add_box_walls(b, /*with_top=*/false);
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    const double r = radii[k];
+    bool placed = false;
+    for (int t = 0; t < drop.max_attempts && !placed; ++t) {
+      const Vec3 x(rng.uniform(b.lo[0] + r, b.hi[0] - r), rng.uniform(b.lo[1] + r, b.hi[1] - r),
+                   rng.uniform(z_slab_lo, z_release));
+      placed = true;
+      for (std::size_t i = 0; i < sys.size(); ++i) {
+        const double rs = sys.radius_m(int(i)) + r;
+        if ((sys.position_m(int(i)) - x).squaredNorm() < rs * rs) {
+          placed = false;
+          break;
+        }
+      }
+      if (placed) {
+        const int i = sys.add_grain(x, r, std::int64_t(k));
+        sys.set_velocity(i, Vec3(0, 0, -drop.release_speed_m_s));
+      }
+    }
+    if (!placed)
+      throw InputError("more grains than fit: no free release spot for grain " + std::to_string(k) +
+                       " at z = " + std::to_string(z_release) + " m (the pack reached the release height)");
+    sys.initialize();  // first grain: scales and forces; later: re-checks dt for the new grain
+    for (long s = 0; s < interval; ++s) {
+      sys.step();
+      if (hooks.progress && hooks.progress_every > 0 && sys.step_count() % hooks.progress_every == 0) {
+        Progress p;
+        p.step = sys.step_count();
+        p.figure = double(k + 1);
+        p.target = double(radii.size());
+        hooks.progress(p);
+      }
+    }
+  }
+  return sys;
+}
+
+}  // namespace sedrock::dem

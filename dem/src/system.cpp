@@ -38,6 +38,7 @@ System::System(const SystemConfig& c) : config_(c), dimensionless_(c.dimensionle
   require_finite_nonneg(m.alpha_per_s, "alpha_per_s");
   require_finite_positive(c.dt_s, "dt_s");
   require_finite_nonneg(c.skin_m, "skin_m");
+  require_finite_nonneg(c.scale_radius_m, "scale_radius_m");
   require_finite_positive(c.disk_thickness_m, "disk_thickness_m");
   if (!c.gravity_m_s2.allFinite()) throw InputError("'gravity_m_s2' must be finite");
   if (c.threads < 1) throw InputError("'threads' must be >= 1");
@@ -155,10 +156,12 @@ double System::critical_dt_s() const {
 
 void System::initialize() {
   if (p_.size() == 0) throw InputError("no grains: the system is empty");
+  const bool first_time = !initialized_;
   if (!initialized_) {
     // Scales of the largest grain (Eq. 12), and conversion of everything stored so far (SI).
-    double rmax = 0;
-    for (double r : p_.r) rmax = std::max(rmax, r);
+    double rmax = config_.scale_radius_m;
+    if (!(rmax > 0))
+      for (double r : p_.r) rmax = std::max(rmax, r);
     scales_ = dimensionless_ ? Scales::of_largest_grain(rmax, config_.material.density_kg_m3,
                                                         config_.material.kn_N_m, config_.dimension,
                                                         config_.disk_thickness_m)
@@ -216,9 +219,13 @@ void System::initialize() {
   if (config_.dt_s > 0.2 * crit)
     std::cerr << "warning: dt = " << config_.dt_s << " s is above 0.2 sqrt(m_min/Kn) = " << 0.2 * crit
               << " s; contacts may be poorly resolved\n";
-  nlist_.build(p_, config_.dimension, false);
-  build_wall_candidates(true);
-  compute_forces();
+  if (first_time) {
+    // First force evaluation. Later calls only re-check the time step: evaluating the forces
+    // again would advance the tangential histories twice in one step.
+    nlist_.build(p_, config_.dimension, false);
+    build_wall_candidates(true);
+    compute_forces();
+  }
 }
 
 int System::index_of_id(std::int64_t id) const {

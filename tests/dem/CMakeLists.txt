@@ -2,5 +2,5 @@ sedrock_add_test(NAME test_dem_unit LABEL unit
   SOURCES test_pack_io.cpp test_contact_law.cpp test_generation.cpp test_neighbor_list.cpp test_pack_stats.cpp
   LIBS sedrock::dem)
 sedrock_add_test(NAME test_dem_verification LABEL verification
-  SOURCES test_collisions.cpp test_rest_and_fall.cpp test_scaling_restart.cpp test_walls.cpp
+  SOURCES test_collisions.cpp test_rest_and_fall.cpp test_scaling_restart.cpp test_walls.cpp test_protocols.cpp
   LIBS sedrock::dem)

@@ -42,6 +42,22 @@ struct SedimentSetup {
   std::uint64_t seed = 1;
 };
 
+/// Dropping grains one by one (the paper's alternative to random placement).
+struct DropOptions {
+  long interval_steps = 0;      ///< steps between two releases (0: automatic, slab < 10% solid)
+  double release_speed_m_s = 0.2; ///< downward speed of a released grain
+  double release_height_m = 0;  ///< top of the release slab (0: the box top minus Rmax)
+  double release_slab_m = 1e-3; ///< grains are released at random heights in [top - slab, top]
+  int max_attempts = 200;       ///< random positions tried for a free spot at release height
+};
+
+/// @brief Build an empty walled box (floor and sides), then release the grains one by one at random
+/// positions in the release slab (no overlap with grains there), every interval_steps, each at rest; the grains fall under gravity.
+/// Returns once every grain is released; settle() then finishes. Throws InputError when no free
+/// release spot is found (the pack has grown up to the release height: "more grains than fit").
+System drop_grains(const SedimentSetup& setup, const SystemConfig& config, const DropOptions& drop,
+                   const RunHooks& hooks = {});
+
 /// @brief Draw the radii, place them and build the system with a floor and side walls (no lid).
 /// `placed` receives the initial pack (its box may be taller than setup.box).
 System make_sediment_system(const SedimentSetup& setup, const SystemConfig& config, Pack& placed);

@@ -33,6 +33,7 @@ struct SystemConfig {
   Vec3 gravity_m_s2 = Vec3(0, 0, -9.81);  ///< body acceleration
   double dt_s = 1e-6;                     ///< time step
   double skin_m = 0;                      ///< Verlet skin (0: 0.3 Rmax)
+  double scale_radius_m = 0;              ///< R* of Eq. 12 (0: the largest grain at initialize())
   int threads = 1;
   int sort_every_builds = 20;             ///< spatial sort every this many list builds (0: never)
   double disk_thickness_m = 1.0;          ///< 2D: disk thickness for mass and stress
