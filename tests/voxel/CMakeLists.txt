@@ -13,3 +13,5 @@ sedrock_add_test(NAME voxel_measures_test LABEL verification SOURCES test_measur
 target_compile_options(voxel_measures_test PRIVATE -O2)
 sedrock_add_test(NAME voxel_images_test LABEL unit SOURCES test_images.cpp LIBS sedrock::voxel TIFF::TIFF)
 sedrock_add_test(NAME voxel_clay_test LABEL unit SOURCES test_clay.cpp LIBS sedrock::voxel)
+add_executable(voxel_make_synthetic_pack make_synthetic_pack.cpp)
+target_link_libraries(voxel_make_synthetic_pack PRIVATE sedrock_voxel_testpack)
