@@ -4,3 +4,6 @@ add_executable(sedrock-diagenesis main.cpp options.cpp)
 target_link_libraries(sedrock-diagenesis PRIVATE sedrock::voxel sedrock::dem tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json CLI11::CLI11)
 install(TARGETS sedrock-diagenesis RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_executable(sedrock-fig8-demo fig8_demo.cpp)
+target_link_libraries(sedrock-fig8-demo PRIVATE sedrock::voxel)
+install(TARGETS sedrock-fig8-demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
