@@ -15,3 +15,9 @@ sedrock_add_test(NAME voxel_images_test LABEL unit SOURCES test_images.cpp LIBS 
 sedrock_add_test(NAME voxel_clay_test LABEL unit SOURCES test_clay.cpp LIBS sedrock::voxel)
 add_executable(voxel_make_synthetic_pack make_synthetic_pack.cpp)
 target_link_libraries(voxel_make_synthetic_pack PRIVATE sedrock_voxel_testpack)
+if(TARGET sedrock-diagenesis)
+  add_test(NAME voxel_diagenesis_app COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/diagenesis_app_test.sh
+           $<TARGET_FILE:sedrock-diagenesis> $<TARGET_FILE:voxel_make_synthetic_pack>
+           ${CMAKE_CURRENT_BINARY_DIR}/app_test)
+  set_tests_properties(voxel_diagenesis_app PROPERTIES LABELS verification TIMEOUT 300)
+endif()
