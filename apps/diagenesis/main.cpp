@@ -169,8 +169,12 @@ int run(const diagenesis::Options& o) {
   files.push_back("profiles.csv");
   if (o.write_s2) {
     if (lattice.count() <= 300LL * 300 * 300) {
-      dem::write_file_atomic((out / "s2.csv").string(), csv_s2(voxel::two_point_correlation(vol)));
+      const std::int64_t smallest = std::min({lattice.dims[0], lattice.dims[1], lattice.dims[2]});
+      const std::int64_t max_lag = std::min<std::int64_t>(64, smallest / 2);
+      dem::write_file_atomic((out / "s2.csv").string(),
+                             csv_s2(voxel::two_point_correlation(vol, voxel::Label::pore, max_lag)));
       files.push_back("s2.csv");
+      summary["s2_max_lag_m"] = static_cast<double>(max_lag) * lattice.voxel_m;
     } else {
       summary["s2_skipped"] = "image larger than 300^3 voxels (padded FFT memory)";
     }

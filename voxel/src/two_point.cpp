@@ -22,8 +22,13 @@ TwoPointCorrelation two_point_correlation(const LabelVolume& v, Label phase, std
   for (int a = 0; a < 3; ++a)
     if (n[a] > 1) smallest = smallest == 0 ? n[a] : std::min(smallest, n[a]);
   if (max_lag < 0) max_lag = smallest / 2;
+  // Zero padding to n + max_lag (even) per axis: a circular lag Δ ≤ max_lag then never wraps a
+  // product back into the image, so C(Δ) counts only pairs inside it.
   std::array<std::int64_t, 3> p;
-  for (int a = 0; a < 3; ++a) p[a] = n[a] > 1 ? 2 * n[a] : 1;
+  for (int a = 0; a < 3; ++a) {
+    const std::int64_t pad = std::min(max_lag, n[a] - 1);
+    p[a] = n[a] > 1 ? n[a] + pad + ((n[a] + pad) % 2) : 1;
+  }
   const std::int64_t total = p[0] * p[1] * p[2];
   const std::int64_t complex_count = p[2] * p[1] * (p[0] / 2 + 1);
   double* in = fftw_alloc_real(static_cast<std::size_t>(total));

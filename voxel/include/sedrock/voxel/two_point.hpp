@@ -17,9 +17,10 @@ struct TwoPointCorrelation {
 };
 
 /// @brief S2 of the voxels with label `phase` for lags |Δ_a| ≤ max_lag (voxels; default: half the
-/// smallest extent > 1). The image is zero-padded to twice its size in each axis, so the FFT
-/// autocorrelation C(Δ) = Σx I(x)·I(x+Δ) counts only pairs inside the image; S2(Δ) = C(Δ)/Π(n_a −
-/// |Δ_a|) (the number of such pairs). S2(0) is the phase fraction. Memory: 16·Π(2n_a) bytes.
+/// smallest extent > 1). The image is zero-padded to n_a + max_lag in each axis (rounded up to
+/// even), so the circular FFT autocorrelation C(Δ) = Σx I(x)·I(x+Δ) never wraps for |Δ_a| ≤ max_lag
+/// and counts only pairs inside the image; S2(Δ) = C(Δ)/Π(n_a − |Δ_a|) (the number of such pairs).
+/// S2(0) is the phase fraction. Memory: about 16·Π(n_a + max_lag) bytes.
 TwoPointCorrelation two_point_correlation(const LabelVolume& volume, Label phase = Label::pore,
                                           std::int64_t max_lag = -1);
 
