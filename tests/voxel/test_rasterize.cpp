@@ -114,3 +114,23 @@ TEST(MeasuresUnit, ProfilesAndSpecificSurfaceOfASphere) {
   EXPECT_LT(prof[75], 1.0 - kPi / 9 + 0.01);  // central slice: π R² / (3 mm)²
   EXPECT_EQ(connected_porosity(vol, 0), porosity(vol));
 }
+
+// Connectivity is per axis: a straight pore tunnel along x connects the x faces only; a dead-end
+// branch off it counts (it is connected to both faces through the tunnel); an isolated pore does not.
+TEST(MeasuresUnit, ConnectedPorosityIsDirectional) {
+  LabelVolume v;
+  v.lattice = make_lattice(box_from_region({0, 10, 0, 10, 0, 10}), 1.0);
+  v.labels.assign(1000, 1);
+  for (int i = 0; i < 10; ++i) v.labels[v.index(i, 5, 5)] = 0;  // tunnel along x
+  v.labels[v.index(3, 6, 5)] = 0;                               // dead-end branch
+  v.labels[v.index(3, 7, 5)] = 0;
+  v.labels[v.index(8, 1, 1)] = 0;                               // isolated voxel
+  EXPECT_DOUBLE_EQ(connected_porosity(v, 0), 12.0 / 1000);
+  EXPECT_DOUBLE_EQ(connected_porosity(v, 1), 0.0);
+  EXPECT_DOUBLE_EQ(connected_porosity(v, 2), 0.0);
+  EXPECT_DOUBLE_EQ(porosity(v), 13.0 / 1000);
+  // Diagonal neighbours do not connect (6-connectivity).
+  v.labels.assign(1000, 1);
+  for (int i = 0; i < 10; ++i) v.labels[v.index(i, i % 2, 0)] = 0;
+  EXPECT_DOUBLE_EQ(connected_porosity(v, 0), 0.0);
+}
