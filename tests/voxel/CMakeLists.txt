@@ -21,3 +21,6 @@ if(TARGET sedrock-diagenesis)
            ${CMAKE_CURRENT_BINARY_DIR}/app_test)
   set_tests_properties(voxel_diagenesis_app PROPERTIES LABELS verification TIMEOUT 300)
 endif()
+find_package(OpenVDB REQUIRED)
+sedrock_add_test(NAME voxel_vdb_transform_test LABEL unit SOURCES test_vdb_transform.cpp
+                 LIBS sedrock::voxel OpenVDB::openvdb)

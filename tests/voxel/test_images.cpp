@@ -38,8 +38,8 @@ TEST(ImagesUnit, TiffRoundTripWithScale) {
   TIFFGetField(tif, TIFFTAG_XRESOLUTION, &xres);
   TIFFGetField(tif, TIFFTAG_RESOLUTIONUNIT, &unit);
   TIFFClose(tif);
-  EXPECT_NEAR(xres, 1000.0, 1e-3);  // 10 µm voxels: 1000 pixels per cm
-  EXPECT_EQ(unit, RESUNIT_CENTIMETER);
+  EXPECT_NEAR(xres, 0.1, 1e-7);  // 10 µm voxels: 0.1 pixel per micron (ImageJ convention)
+  EXPECT_EQ(unit, RESUNIT_NONE);
   fs::remove(path);
 }
 

@@ -28,7 +28,9 @@ void write_tiff(const std::string& path, const LabelVolume& v) {
   TIFF* tif = TIFFOpen(tmp.c_str(), bytes > (std::int64_t{1} << 31) ? "w8" : "w");
   if (!tif) throw IoError("cannot open " + tmp + " for writing");
   const double h = v.lattice.voxel_m;
-  const double px_per_cm = 0.01 / h;
+  // ImageJ's convention (and tifffile's imagej=True writer): XResolution in pixels per *unit* of
+  // the description (here micron) with ResolutionUnit NONE; Fiji then shows h µm per pixel.
+  const double px_per_um = 1e-6 / h;
   std::ostringstream desc;
   desc.precision(12);
   desc << "ImageJ=1.54f\nimages=" << d[2] << "\nslices=" << d[2] << "\nunit=micron\nspacing=" << h * 1e6
@@ -49,9 +51,9 @@ void write_tiff(const std::string& path, const LabelVolume& v) {
     TIFFSetField(tif, TIFFTAG_PLANARCONFIG, PLANARCONFIG_CONTIG);
     TIFFSetField(tif, TIFFTAG_COMPRESSION, COMPRESSION_NONE);
     TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, static_cast<std::uint32_t>(d[1]));
-    TIFFSetField(tif, TIFFTAG_RESOLUTIONUNIT, RESUNIT_CENTIMETER);
-    TIFFSetField(tif, TIFFTAG_XRESOLUTION, static_cast<float>(px_per_cm));
-    TIFFSetField(tif, TIFFTAG_YRESOLUTION, static_cast<float>(px_per_cm));
+    TIFFSetField(tif, TIFFTAG_RESOLUTIONUNIT, RESUNIT_NONE);
+    TIFFSetField(tif, TIFFTAG_XRESOLUTION, static_cast<float>(px_per_um));
+    TIFFSetField(tif, TIFFTAG_YRESOLUTION, static_cast<float>(px_per_um));
     TIFFSetField(tif, TIFFTAG_SUBFILETYPE, FILETYPE_PAGE);
     TIFFSetField(tif, TIFFTAG_PAGENUMBER, static_cast<std::uint16_t>(std::min<std::int64_t>(k, 65535)),
                  static_cast<std::uint16_t>(std::min<std::int64_t>(d[2], 65535)));

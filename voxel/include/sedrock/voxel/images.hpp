@@ -12,9 +12,10 @@
 namespace sedrock::voxel {
 
 /// @brief Write the labels as a multi-page uint8 TIFF, one page per z slice (page k = voxels with
-/// index k), x along image columns, y along rows. Scale: XResolution = YResolution = 1/h in pixels
-/// per centimetre (ResolutionUnit = centimetre); the first page's ImageDescription is an ImageJ
-/// header (images, slices, unit=micron, spacing = h in µm, xorigin/yorigin/zorigin in pixels) plus
+/// index k), x along image columns, y along rows. Scale in ImageJ's convention (what Fiji reads and
+/// tifffile's imagej writer produces): XResolution = YResolution = 1/h in pixels per micron with
+/// ResolutionUnit = none, and the first page's ImageDescription an ImageJ header (images, slices,
+/// unit=micron, spacing = h in µm, xorigin/yorigin/zorigin in pixels), followed by
 /// `sedrock_voxel_m=`, `sedrock_origin_m=x,y,z` (lower corner of voxel 0, m) and the label legend.
 /// Throws IoError.
 void write_tiff(const std::string& path, const LabelVolume& volume);
