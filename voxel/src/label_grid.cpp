@@ -18,17 +18,51 @@ namespace {
 std::once_flag g_vdb_init;
 void init_vdb() { std::call_once(g_vdb_init, [] { openvdb::initialize(); }); }
 
-using Int32Leaf = openvdb::Int32Grid::TreeType::LeafNodeType;
+// In memory the labels live in a uint8 tree (1 byte per voxel of a mixed block, a quarter of an
+// Int32 tree); the .vdb file holds the Int32Grid the file format asks for, converted on write/read.
+using LabelTree = openvdb::tree::Tree4<std::uint8_t, 5, 4, 3>::Type;
+using LabelVdbGrid = openvdb::Grid<LabelTree>;
+using Int32Leaf = LabelTree::LeafNodeType;  // (name kept: the block leaf type)
 static_assert(Int32Leaf::DIM == kBlockDim, "blocks must be OpenVDB leaf nodes");
+
+openvdb::Int32Grid::Ptr to_int32(const LabelVdbGrid& g) {
+  auto out = openvdb::Int32Grid::create(0);
+  auto& tree = out->tree();
+  for (auto it = g.tree().cbeginValueOn(); it; ++it) {
+    if (it.isVoxelValue()) continue;
+    tree.addTile(it.getLevel(), it.getCoord(), int(*it), true);
+  }
+  for (auto leaf = g.tree().cbeginLeaf(); leaf; ++leaf) {
+    auto* l = new openvdb::Int32Grid::TreeType::LeafNodeType(leaf->origin(), 0, false);
+    for (auto v = leaf->cbeginValueOn(); v; ++v) l->setValueOn(v.pos(), int(*v));
+    tree.addLeaf(l);
+  }
+  return out;
+}
+
+LabelVdbGrid::Ptr from_int32(const openvdb::Int32Grid& g) {
+  auto out = LabelVdbGrid::create(0);
+  auto& tree = out->tree();
+  for (auto it = g.tree().cbeginValueOn(); it; ++it) {
+    if (it.isVoxelValue()) continue;
+    tree.addTile(it.getLevel(), it.getCoord(), static_cast<std::uint8_t>(*it), true);
+  }
+  for (auto leaf = g.tree().cbeginLeaf(); leaf; ++leaf) {
+    auto* l = new Int32Leaf(leaf->origin(), 0, false);
+    for (auto v = leaf->cbeginValueOn(); v; ++v) l->setValueOn(v.pos(), static_cast<std::uint8_t>(*v));
+    tree.addLeaf(l);
+  }
+  return out;
+}
 }  // namespace
 
 struct LabelGrid::Impl {
-  openvdb::Int32Grid::Ptr grid;
+  LabelVdbGrid::Ptr grid;
 };
 
 LabelGrid::LabelGrid(const VoxelLattice& lattice) : lattice_(lattice), impl_(std::make_unique<Impl>()) {
   init_vdb();
-  impl_->grid = openvdb::Int32Grid::create(0);
+  impl_->grid = LabelVdbGrid::create(0);
   impl_->grid->setName("labels");
 }
 LabelGrid::~LabelGrid() = default;
@@ -68,7 +102,7 @@ void LabelGrid::set(std::int64_t i, std::int64_t j, std::int64_t k, Label label)
   if (v == 0) {
     impl_->grid->tree().setValueOff(c, 0);
   } else {
-    impl_->grid->tree().setValueOn(c, v);
+    impl_->grid->tree().setValueOn(c, static_cast<std::uint8_t>(v));
   }
 }
 
@@ -103,7 +137,7 @@ void LabelGrid::write_block(std::int64_t bx, std::int64_t by, std::int64_t bz, c
       }
   if (uniform) {
     if (buf[0] == 0 && !tree.probeConstLeaf(origin) && tree.getValue(origin) == 0) return;
-    tree.addTile(1, origin, int(buf[0]), buf[0] != 0);
+    tree.addTile(1, origin, buf[0], buf[0] != 0);
     return;
   }
   auto* leaf = new Int32Leaf(origin, 0, false);
@@ -112,7 +146,7 @@ void LabelGrid::write_block(std::int64_t bx, std::int64_t by, std::int64_t bz, c
       for (int z = 0; z < kBlockDim; ++z) {
         const std::uint8_t v = buf[block_local_index(x, y, z)];
         const openvdb::Index off = Int32Leaf::coordToOffset(origin.offsetBy(x, y, z));
-        if (v != 0) leaf->setValueOn(off, int(v));
+        if (v != 0) leaf->setValueOn(off, v);
       }
   tree.addLeaf(leaf);
 }
@@ -161,7 +195,7 @@ void LabelGrid::update_blocks(const BlockFn& fn) {
           for (int y = 0; y < kBlockDim; ++y)
             for (int z = 0; z < kBlockDim; ++z) {
               const std::uint8_t v = buf[block_local_index(x, y, z)];
-              if (v != 0) res.leaf->setValueOn(Int32Leaf::coordToOffset(origin.offsetBy(x, y, z)), int(v));
+              if (v != 0) res.leaf->setValueOn(Int32Leaf::coordToOffset(origin.offsetBy(x, y, z)), v);
             }
       }
     });
@@ -173,7 +207,7 @@ void LabelGrid::update_blocks(const BlockFn& fn) {
       const openvdb::Coord origin(int(bx * kBlockDim), int(by * kBlockDim), int(bz * kBlockDim));
       if (res.uniform) {
         if (res.tile_value == 0 && !tree.probeConstLeaf(origin) && tree.getValue(origin) == 0) continue;
-        tree.addTile(1, origin, res.tile_value, res.tile_value != 0);
+        tree.addTile(1, origin, static_cast<std::uint8_t>(res.tile_value), res.tile_value != 0);
       } else {
         tree.addLeaf(res.leaf.release());
       }
@@ -243,7 +277,7 @@ std::size_t LabelGrid::memory_bytes() const { return impl_->grid->memUsage(); }
 
 void LabelGrid::write_vdb(const std::string& path) const {
   init_vdb();
-  openvdb::Int32Grid::Ptr out = impl_->grid->deepCopy();
+  openvdb::Int32Grid::Ptr out = to_int32(*impl_->grid);
   out->setName("labels");
   const double h = lattice_.voxel_m;
   // The transform is in millimetres: OpenVDB rejects maps whose determinant is below ~1e-15 as
@@ -303,7 +337,8 @@ LabelGrid LabelGrid::read_vdb(const std::string& path) {
     throw IoError(path + ": missing sedrock lattice metadata: " + e.what());
   }
   LabelGrid g(lat);
-  g.impl_->grid = grid;
+  g.impl_->grid = from_int32(*grid);
+  g.impl_->grid->setName("labels");
   return g;
 }
 
