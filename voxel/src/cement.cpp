@@ -77,36 +77,55 @@ struct VoxelCementInput {
   double gap_mm = 0;          ///< distance from the owner's surface
   double l_mm = 0;            ///< owner's surface-to-cell distance along the ray through the voxel
   double radius_mm = 0;       ///< owner's radius
+  std::size_t owner = 0;      ///< owner's index in CementGeometry::spheres()
 };
 
-/// Owner = least power distance among non-hidden candidates; exact when the nearest surface gap
-/// among the candidates is ≤ Gcut (the owner's centre is then within Rmax + gap of p). Otherwise
-/// the search is widened to Rmax + gap around p itself.
+/// (R̄/R)^ξ for every sphere, computed once.
+std::vector<double> size_factors(const CementGeometry::Impl& g, double xi) {
+  std::vector<double> f(g.spheres.size());
+  for (std::size_t i = 0; i < f.size(); ++i) f[i] = std::pow(g.mean_radius_m / g.spheres[i].radius_m, xi);
+  return f;
+}
+
+/// l^ζ with exact fast paths for the paper's ζ ∈ {1, 0, −1}.
+inline double power_of(double l, double zeta) {
+  if (zeta == 1.0) return l;
+  if (zeta == 0.0) return 1.0;
+  if (zeta == -1.0) return 1.0 / l;
+  return std::pow(l, zeta);
+}
+
+/// Owner = least power distance among non-hidden candidates. Exact when the owner's gap is ≤ Gcut:
+/// the true nearest-surface gap is then ≤ Gcut too, and the true owner's centre lies within
+/// Rmax + gap of p, inside the block's candidate ball. Otherwise the search is widened to
+/// Rmax + gap around p itself (the owner's gap bounds the nearest gap from above).
 VoxelCementInput evaluate_voxel(const CementGeometry::Impl& g, const std::array<double, 3>& p,
                                 const std::vector<std::uint32_t>& candidates, std::vector<std::uint32_t>& scratch) {
   const std::vector<std::uint32_t>* cand = &candidates;
   for (int pass = 0; pass < 2; ++pass) {
-    double min_gap = std::numeric_limits<double>::infinity();
     double best_power = std::numeric_limits<double>::infinity();
+    double best_d2 = 0;
     std::int64_t owner = -1;
     for (std::uint32_t s : *cand) {
+      if (g.cells.is_hidden(s)) continue;
       const Sphere& sp = g.spheres[s];
       const double dx = p[0] - sp.centre_m[0], dy = p[1] - sp.centre_m[1], dz = p[2] - sp.centre_m[2];
       const double d2 = dx * dx + dy * dy + dz * dz;
-      min_gap = std::min(min_gap, std::sqrt(d2) - sp.radius_m);
-      if (g.cells.is_hidden(s)) continue;
       const double power = d2 - sp.radius_m * sp.radius_m;
       if (power < best_power) {
         best_power = power;
+        best_d2 = d2;
         owner = s;
       }
     }
-    if (min_gap <= 0) return {};  // inside a grain: not pore (the grid disagrees; leave it)
-    if (pass == 0 && !(min_gap <= g.search_gap)) {
+    if (owner >= 0 && best_power <= 0) return {};  // inside a grain: not pore (the grid disagrees; leave it)
+    const double gap = owner >= 0 ? std::sqrt(best_d2) - g.spheres[static_cast<std::size_t>(owner)].radius_m
+                                  : std::numeric_limits<double>::infinity();
+    if (pass == 0 && !(gap <= g.search_gap)) {
       scratch.clear();
-      const double radius = std::isfinite(min_gap) ? g.rmax + min_gap
-                                                   : 1e3 * (g.cells.domain.extent_m(0) + g.cells.domain.extent_m(1) +
-                                                            g.cells.domain.extent_m(2));
+      const double radius = std::isfinite(gap) ? g.rmax + gap
+                                               : 1e3 * (g.cells.domain.extent_m(0) + g.cells.domain.extent_m(1) +
+                                                        g.cells.domain.extent_m(2));
       g.index->within(p, radius, scratch);
       cand = &scratch;
       continue;
@@ -114,13 +133,14 @@ VoxelCementInput evaluate_voxel(const CementGeometry::Impl& g, const std::array<
     if (owner < 0) return {};
     const Sphere& o = g.spheres[static_cast<std::size_t>(owner)];
     std::array<double, 3> u{p[0] - o.centre_m[0], p[1] - o.centre_m[1], p[2] - o.centre_m[2]};
-    const double dist = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    const double dist = std::sqrt(best_d2);
     for (double& c : u) c /= dist;
     VoxelCementInput in;
     in.has_owner = true;
     in.gap_mm = (dist - o.radius_m) * 1e3;
     in.l_mm = surface_to_cell_m(g.cells, g.spheres, static_cast<std::size_t>(owner), u) * 1e3;
     in.radius_mm = o.radius_m * 1e3;
+    in.owner = static_cast<std::size_t>(owner);
     return in;
   }
   return {};
@@ -170,16 +190,16 @@ double pore_fraction(const LabelGrid& grid) {
 CementStats apply_cement(LabelGrid& grid, const CementGeometry& geometry, const CementParams& params) {
   validate_cement_params(params);
   const auto& g = geometry.impl();
-  const double mean_mm = g.mean_radius_m * 1e3;
   CementStats stats;
   stats.kappa = params.kappa;
   const auto before = grid.label_counts();
   stats.porosity_before = static_cast<double>(before[0]) / static_cast<double>(grid.lattice().count());
   // gap ≤ f·min(κ·l^ζ, l)  ⇔  l > 0, gap ≤ f·l and gap/(f·l^ζ) ≤ κ: the second form is the one the
   // κ solver inverts, so a solved κ reproduces the solver's voxel count exactly.
+  const std::vector<double> factor = size_factors(g, params.xi);
   for_each_pore_voxel(grid, g, true, [&](std::uint8_t& label, const VoxelCementInput& in) {
-    const double f = std::pow(mean_mm / in.radius_mm, params.xi);
-    if (in.l_mm > 0 && in.gap_mm <= f * in.l_mm && in.gap_mm / (f * std::pow(in.l_mm, params.zeta)) <= params.kappa) {
+    const double f = factor[in.owner];
+    if (in.l_mm > 0 && in.gap_mm <= f * in.l_mm && in.gap_mm / (f * power_of(in.l_mm, params.zeta)) <= params.kappa) {
       label = static_cast<std::uint8_t>(Label::cement);
       return true;
     }
@@ -200,7 +220,6 @@ double solve_kappa_for_porosity(const LabelGrid& grid_in, const CementGeometry& 
     throw InputError("target porosity must be a fraction in [0, 1]");
   }
   const auto& g = geometry.impl();
-  const double mean_mm = g.mean_radius_m * 1e3;
   const double n = static_cast<double>(grid_in.lattice().count());
   const double phi0 = pore_fraction(grid_in);
   std::ostringstream msg;
@@ -213,10 +232,11 @@ double solve_kappa_for_porosity(const LabelGrid& grid_in, const CementGeometry& 
   std::vector<double> kc;
   std::mutex mutex;
   LabelGrid& grid = const_cast<LabelGrid&>(grid_in);  // update_blocks with writes disabled never stores
+  const std::vector<double> factor = size_factors(g, p.xi);
   for_each_pore_voxel(grid, g, false, [&](std::uint8_t&, const VoxelCementInput& in) {
-    const double f = std::pow(mean_mm / in.radius_mm, p.xi);
+    const double f = factor[in.owner];
     if (!(in.l_mm > 0) || in.gap_mm > f * in.l_mm) return false;
-    const double k = in.gap_mm / (f * std::pow(in.l_mm, p.zeta));
+    const double k = in.gap_mm / (f * power_of(in.l_mm, p.zeta));
     std::lock_guard<std::mutex> lock(mutex);
     kc.push_back(k);
     return false;
