@@ -5,8 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <sstream>
+
+#include <tbb/enumerable_thread_specific.h>
 
 #include "sedrock/voxel/errors.hpp"
 #include "sphere_index.hpp"
@@ -146,38 +147,37 @@ VoxelCementInput evaluate_voxel(const CementGeometry::Impl& g, const std::array<
   return {};
 }
 
-/// Run `per_voxel(labels[li], input)` on every pore voxel of every block.
+/// Run `per_voxel(labels[li], input)` on every pore voxel of block (bx, by, bz); true if any call
+/// returned true.
 template <class PerVoxel>
-void for_each_pore_voxel(LabelGrid& grid, const CementGeometry::Impl& g, bool writes, PerVoxel per_voxel) {
-  const VoxelLattice& lat = grid.lattice();
+bool cement_block(const VoxelLattice& lat, const CementGeometry::Impl& g, std::int64_t bx, std::int64_t by,
+                  std::int64_t bz, std::uint8_t* labels, PerVoxel& per_voxel) {
+  bool any_pore = false;
+  for (int t = 0; t < kBlockVoxels; ++t) any_pore = any_pore || labels[t] == 0;
+  if (!any_pore) return false;
   const double h = lat.voxel_m;
   const double half_diag = 0.5 * std::sqrt(3.0) * (kBlockDim - 1) * h;
-  grid.update_blocks([&](std::int64_t bx, std::int64_t by, std::int64_t bz, std::uint8_t* labels) {
-    bool any_pore = false;
-    for (int t = 0; t < kBlockVoxels; ++t) any_pore = any_pore || labels[t] == 0;
-    if (!any_pore) return false;
-    const std::int64_t i0 = bx * kBlockDim, j0 = by * kBlockDim, k0 = bz * kBlockDim;
-    const std::array<double, 3> centre{lat.centre_m(0, i0) + 0.5 * (kBlockDim - 1) * h,
-                                       lat.centre_m(1, j0) + 0.5 * (kBlockDim - 1) * h,
-                                       lat.centre_m(2, k0) + 0.5 * (kBlockDim - 1) * h};
-    thread_local std::vector<std::uint32_t> cand, scratch;
-    cand.clear();
-    g.index->within(centre, half_diag + g.rmax + g.search_gap, cand);
-    bool changed = false;
-    for (int z = 0; z < kBlockDim; ++z)
-      for (int y = 0; y < kBlockDim; ++y)
-        for (int x = 0; x < kBlockDim; ++x) {
-          const std::int64_t i = i0 + x, j = j0 + y, k = k0 + z;
-          if (i >= lat.dims[0] || j >= lat.dims[1] || k >= lat.dims[2]) continue;
-          std::uint8_t& label = labels[block_local_index(x, y, z)];
-          if (label != 0) continue;
-          const std::array<double, 3> p{lat.centre_m(0, i), lat.centre_m(1, j), lat.centre_m(2, k)};
-          const VoxelCementInput in = evaluate_voxel(g, p, cand, scratch);
-          if (!in.has_owner) continue;
-          changed = per_voxel(label, in) || changed;
-        }
-    return writes && changed;
-  });
+  const std::int64_t i0 = bx * kBlockDim, j0 = by * kBlockDim, k0 = bz * kBlockDim;
+  const std::array<double, 3> centre{lat.centre_m(0, i0) + 0.5 * (kBlockDim - 1) * h,
+                                     lat.centre_m(1, j0) + 0.5 * (kBlockDim - 1) * h,
+                                     lat.centre_m(2, k0) + 0.5 * (kBlockDim - 1) * h};
+  thread_local std::vector<std::uint32_t> cand, scratch;
+  cand.clear();
+  g.index->within(centre, half_diag + g.rmax + g.search_gap, cand);
+  bool changed = false;
+  for (int z = 0; z < kBlockDim; ++z)
+    for (int y = 0; y < kBlockDim; ++y)
+      for (int x = 0; x < kBlockDim; ++x) {
+        const std::int64_t i = i0 + x, j = j0 + y, k = k0 + z;
+        if (i >= lat.dims[0] || j >= lat.dims[1] || k >= lat.dims[2]) continue;
+        std::uint8_t& label = labels[block_local_index(x, y, z)];
+        if (label != 0) continue;
+        const std::array<double, 3> p{lat.centre_m(0, i), lat.centre_m(1, j), lat.centre_m(2, k)};
+        const VoxelCementInput in = evaluate_voxel(g, p, cand, scratch);
+        if (!in.has_owner) continue;
+        changed = per_voxel(label, in) || changed;
+      }
+  return changed;
 }
 
 double pore_fraction(const LabelGrid& grid) {
@@ -197,13 +197,17 @@ CementStats apply_cement(LabelGrid& grid, const CementGeometry& geometry, const 
   // gap ≤ f·min(κ·l^ζ, l)  ⇔  l > 0, gap ≤ f·l and gap/(f·l^ζ) ≤ κ: the second form is the one the
   // κ solver inverts, so a solved κ reproduces the solver's voxel count exactly.
   const std::vector<double> factor = size_factors(g, params.xi);
-  for_each_pore_voxel(grid, g, true, [&](std::uint8_t& label, const VoxelCementInput& in) {
+  auto per_voxel = [&](std::uint8_t& label, const VoxelCementInput& in) {
     const double f = factor[in.owner];
     if (in.l_mm > 0 && in.gap_mm <= f * in.l_mm && in.gap_mm / (f * power_of(in.l_mm, params.zeta)) <= params.kappa) {
       label = static_cast<std::uint8_t>(Label::cement);
       return true;
     }
     return false;
+  };
+  const VoxelLattice& lat = grid.lattice();
+  grid.update_blocks([&](std::int64_t bx, std::int64_t by, std::int64_t bz, std::uint8_t* labels) {
+    return cement_block(lat, g, bx, by, bz, labels, per_voxel);
   });
   const auto after = grid.label_counts();
   stats.cement_voxels = after[2] - before[2];
@@ -228,19 +232,24 @@ double solve_kappa_for_porosity(const LabelGrid& grid_in, const CementGeometry& 
         << " and cement only lowers it";
     throw InputError(msg.str());
   }
-  // Collect every pore voxel's critical κ (the grid is not modified: writes = false).
-  std::vector<double> kc;
-  std::mutex mutex;
-  LabelGrid& grid = const_cast<LabelGrid&>(grid_in);  // update_blocks with writes disabled never stores
+  // Collect every pore voxel's critical κ (read-only pass, one vector per thread).
+  tbb::enumerable_thread_specific<std::vector<double>> per_thread;
   const std::vector<double> factor = size_factors(g, p.xi);
-  for_each_pore_voxel(grid, g, false, [&](std::uint8_t&, const VoxelCementInput& in) {
-    const double f = factor[in.owner];
-    if (!(in.l_mm > 0) || in.gap_mm > f * in.l_mm) return false;
-    const double k = in.gap_mm / (f * power_of(in.l_mm, p.zeta));
-    std::lock_guard<std::mutex> lock(mutex);
-    kc.push_back(k);
-    return false;
+  const VoxelLattice& lat = grid_in.lattice();
+  grid_in.visit_blocks([&](std::int64_t bx, std::int64_t by, std::int64_t bz, const std::uint8_t* block) {
+    std::uint8_t labels[kBlockVoxels];
+    std::copy(block, block + kBlockVoxels, labels);
+    std::vector<double>& out = per_thread.local();
+    auto per_voxel = [&](std::uint8_t&, const VoxelCementInput& in) {
+      const double f = factor[in.owner];
+      if (!(in.l_mm > 0) || in.gap_mm > f * in.l_mm) return false;
+      out.push_back(in.gap_mm / (f * power_of(in.l_mm, p.zeta)));
+      return false;
+    };
+    cement_block(lat, g, bx, by, bz, labels, per_voxel);
   });
+  std::vector<double> kc;
+  for (const auto& v : per_thread) kc.insert(kc.end(), v.begin(), v.end());
   const std::int64_t need = static_cast<std::int64_t>(std::ceil((phi0 - target) * n - 1e-9));
   if (need <= 0) return 0.0;
   if (need > static_cast<std::int64_t>(kc.size())) {

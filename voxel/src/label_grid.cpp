@@ -215,6 +215,19 @@ void LabelGrid::update_blocks(const BlockFn& fn) {
   }
 }
 
+void LabelGrid::visit_blocks(const BlockVisitFn& fn) const {
+  const auto bd = block_dims();
+  const std::int64_t nblocks = bd[0] * bd[1] * bd[2];
+  tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, nblocks, 16), [&](const tbb::blocked_range<std::int64_t>& r) {
+    std::uint8_t buf[kBlockVoxels];
+    for (std::int64_t b = r.begin(); b != r.end(); ++b) {
+      const std::int64_t bx = b % bd[0], by = (b / bd[0]) % bd[1], bz = b / (bd[0] * bd[1]);
+      read_block(bx, by, bz, buf);
+      fn(bx, by, bz, buf);
+    }
+  });
+}
+
 std::array<std::int64_t, 4> LabelGrid::label_counts() const {
   std::array<std::int64_t, 4> counts{0, 0, 0, 0};
   const auto bd = block_dims();

@@ -69,6 +69,11 @@ class LabelGrid {
   /// and shared read-only data; it must be safe to call concurrently.
   void update_blocks(const BlockFn& fn);
 
+  /// @brief Read-only block callback: block (bx, by, bz) and a copy of its labels.
+  using BlockVisitFn = std::function<void(std::int64_t bx, std::int64_t by, std::int64_t bz, const std::uint8_t* labels)>;
+  /// @brief Run `fn` on every block, in parallel (TBB); the grid is not changed.
+  void visit_blocks(const BlockVisitFn& fn) const;
+
   /// Voxel count per label (index = label value) over the lattice.
   std::array<std::int64_t, 4> label_counts() const;
   /// Dense copy (LabelVolume::labels has lattice.count() entries).
