@@ -77,3 +77,42 @@ TEST(ClayUnit, BadParametersAndTooMuchClayRejected) {
   p.flake_length_m = -1;
   EXPECT_THROW(apply_clay(g, two_touching(), p), InputError);
 }
+
+// Orientation: flakes normal to the surface stand out into the pore (mean distance from the grain
+// surface about half the 20 µm length); parallel flakes lie flat (about half their thickness plus
+// half a voxel). We ask normal > 2 × parallel, a loose bound on a stochastic mean.
+TEST(ClayUnit, NormalFlakesStandOutParallelFlakesLieFlat) {
+  const auto spheres = two_touching();
+  double mean_gap[2];
+  int c = 0;
+  for (FlakeOrientation o : {FlakeOrientation::normal, FlakeOrientation::parallel}) {
+    LabelGrid g = base_grid();
+    ClayParams p;
+    p.lining_fraction = 0.003;
+    p.lining_orientation = o;
+    p.seed = 9;
+    apply_clay(g, spheres, p);
+    const auto v = g.to_volume();
+    const auto& lat = v.lattice;
+    double sum = 0;
+    std::int64_t n = 0;
+    for (std::int64_t k = 0; k < lat.dims[2]; ++k)
+      for (std::int64_t j = 0; j < lat.dims[1]; ++j)
+        for (std::int64_t i = 0; i < lat.dims[0]; ++i) {
+          if (v.at(i, j, k) != 3) continue;
+          double gap = 1;
+          for (const auto& s : spheres) {
+            const double dx = lat.centre_m(0, i) - s.centre_m[0], dy = lat.centre_m(1, j) - s.centre_m[1],
+                         dz = lat.centre_m(2, k) - s.centre_m[2];
+            gap = std::min(gap, std::sqrt(dx * dx + dy * dy + dz * dz) - s.radius_m);
+          }
+          sum += gap;
+          ++n;
+        }
+    mean_gap[c++] = sum / static_cast<double>(n);
+  }
+  std::printf("mean distance from the surface: normal %.2f um, parallel %.2f um\n", mean_gap[0] * 1e6,
+              mean_gap[1] * 1e6);
+  EXPECT_GT(mean_gap[0], 2 * mean_gap[1]);
+  EXPECT_NEAR(mean_gap[0], 10e-6, 4e-6);
+}
