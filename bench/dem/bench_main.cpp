@@ -20,7 +20,9 @@ int body(int argc, char** argv) {
   cli.add_option("--threads", threads, "threads")->check(CLI::PositiveNumber);
   cli.add_option("--steps", steps, "steps")->check(CLI::PositiveNumber);
   cli.add_option("--init", init, "initial state CSV");
+  double skin_m = 5e-5;
   cli.add_option("--final", final_path, "write the final state as a pack CSV");
+  cli.add_option("--skin", skin_m, "Verlet skin (m); the peers' inputs use 5e-5")->check(CLI::PositiveNumber);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -35,7 +37,7 @@ int body(int argc, char** argv) {
   c.material.gamma_n_per_s = 5.784e4;
   c.material.friction = 0.6;
   c.dt_s = 1e-6;
-  c.skin_m = 5e-5;  // as the peers' "neighbor 5.0e-5 bin"
+  c.skin_m = skin_m;  // default as the peers' "neighbor 5.0e-5 bin"
   c.threads = threads;
   dem::System sys(c);
   sys.add_pack(pack);
@@ -52,6 +54,7 @@ int body(int argc, char** argv) {
               {"particles", sys.size()},
               {"steps", steps},
               {"threads", threads},
+              {"skin_m", skin_m},
               {"seconds", secs},
               {"particle_steps_per_s", double(sys.size()) * double(steps) / secs},
               {"neighbor_builds", sys.neighbor_builds()},

@@ -79,7 +79,7 @@ struct CheckpointIO {
     io.vec(p.id); io.vec(p.tag); io.vec(p.x); io.vec(p.v); io.vec(p.w); io.vec(p.f); io.vec(p.t);
     io.vec(p.r); io.vec(p.m); io.vec(p.inv_m); io.vec(p.inv_I);
     auto& nl = s.nlist_;
-    io.pod(nl.skin); io.vec(nl.offsets); io.vec(nl.partners); io.vec(nl.shear); io.vec(nl.ref_x);
+    io.pod(nl.skin); io.vec(nl.offsets); io.vec(nl.partners); io.vec(nl.shear); io.vec(nl.touching); io.vec(nl.ref_x);
     io.pod(nl.builds);
     io.vec(s.walls_);
     std::uint64_t nw = s.wall_shear_.size();

@@ -40,10 +40,10 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
   // 1. Gather the live histories by the lower tag of each pair.
   std::vector<int> hist_start(std::size_t(n) + 1, 0);
   std::vector<HistoryEntry> hist;
-  if (offsets.size() == std::size_t(n) + 1) {
+  if (offsets.size() == std::size_t(n) + 1 && touching.size() == shear.size()) {
     for (int i = 0; i < n; ++i)
       for (int k = offsets[i]; k < offsets[i + 1]; ++k)
-        if (shear[std::size_t(k)].squaredNorm() > 0) {
+        if (touching[std::size_t(k)] && shear[std::size_t(k)].squaredNorm() > 0) {
           const int ta = p.tag[std::size_t(i)], tb = p.tag[std::size_t(partners[std::size_t(k)])];
           ++hist_start[std::size_t(std::min(ta, tb)) + 1];
         }
@@ -53,7 +53,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
     for (int i = 0; i < n; ++i)
       for (int k = offsets[i]; k < offsets[i + 1]; ++k) {
         const Vec3& s = shear[std::size_t(k)];
-        if (s.squaredNorm() > 0) {
+        if (touching[std::size_t(k)] && s.squaredNorm() > 0) {
           const int ta = p.tag[std::size_t(i)], tb = p.tag[std::size_t(partners[std::size_t(k)])];
           const int lo = std::min(ta, tb), hi = std::max(ta, tb);
           hist[std::size_t(fill[std::size_t(lo)]++)] = HistoryEntry{hi, ta < tb ? s : Vec3(-s)};
@@ -118,6 +118,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
   offsets.assign(std::size_t(n) + 1, 0);
   partners.clear();
   shear.clear();
+  touching.clear();
   partners.reserve(std::size_t(n) * 8);
   shear.reserve(std::size_t(n) * 8);
   const int zr = dimension == 2 ? 0 : 1;
@@ -153,6 +154,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
                   break;
                 }
             }
+            touching.push_back(s.squaredNorm() > 0 ? 1 : 0);
             shear.push_back(s);
           }
         }

@@ -262,8 +262,8 @@ void System::build_wall_candidates(bool reset_reference) {
   }
 }
 
-void System::rebuild_if_needed() {
-  if (!nlist_.needs_rebuild(p_) && !walls_moved_too_far()) {
+void System::rebuild_if_needed(bool grains_moved) {
+  if (!grains_moved && !walls_moved_too_far()) {
     if (wall_cand_.size() != walls_.size()) build_wall_candidates(false);
     return;
   }
@@ -308,6 +308,7 @@ void System::compute_forces() {
     defer.clear();
     Acc a;
 #pragma omp barrier
+    const Vec3 g = g_;
     const Vec3* X = p_.x.data();
     const Vec3* Vv = p_.v.data();
     const Vec3* W = p_.w.data();
@@ -318,6 +319,8 @@ void System::compute_forces() {
     const int* off = nlist_.offsets.data();
     const int* part = nlist_.partners.data();
     Vec3* sh = nlist_.shear.data();
+    unsigned char* touch = nlist_.touching.data();
+    const double* IMm = p_.inv_m.data();
     for (int i = lo; i < hi; ++i) {
       const Vec3 xi = X[i];
       const double ri = R[i];
@@ -328,14 +331,20 @@ void System::compute_forces() {
         const double rs = ri + R[j];
         const double d2 = d.squaredNorm();
         if (d2 >= rs * rs) {
-          sh[k].setZero();
+          // Apart: forget the history. Test before writing: most listed pairs never touch,
+          // and a store per pair per step would dirty the whole history array.
+          touch[k] = 0;
           continue;
         }
+        if (!touch[k]) {  // a new contact: no tangential history yet
+          sh[k].setZero();
+          touch[k] = 1;
+        }
         const double dist = std::sqrt(d2);
-        const Vec3 nrm = d / dist;
+        const Vec3 nrm = d * (1.0 / dist);
         const double overlap = rs - dist;
         const Vec3 vrel = Vv[j] - Vv[i] - (ri * W[i] + R[j] * W[j]).cross(nrm);
-        const double meff = Mm[i] * Mm[j] / (Mm[i] + Mm[j]);
+        const double meff = law.gamma_n != 0 ? 1.0 / (IMm[i] + IMm[j]) : 0.0;  // only the dashpot needs it
         const ContactForce cf = linear_contact(nrm, overlap, vrel, sh[k], meff, dt, law);
         const Vec3& F = cf.force_on_b;
         const Vec3 tq = -nrm.cross(F);  // torque on i: (ri n) x (-F); on j: (-rj n) x F
@@ -355,7 +364,7 @@ void System::compute_forces() {
           ++a.nc;
         }
       }
-      Fo[i] += fi;
+      Fo[i] += fi + Mm[i] * g;  // body force (Eq. 13: C m̄ ĝ) added here, in parallel
       To[i] += ti;
     }
     acc[std::size_t(tid)] = a;
@@ -412,10 +421,11 @@ void System::compute_forces() {
   // Body force and unbalanced-force statistics.
   double sum_u = 0, max_u = 0;
   long floating = 0;
+  if (!two_d && !want) return;
   for (int i = 0; i < n; ++i) {
     Vec3& f = p_.f[std::size_t(i)];
-    if (want && f.squaredNorm() == 0 && p_.t[std::size_t(i)].squaredNorm() == 0) ++floating;
-    f += p_.m[std::size_t(i)] * g_;
+    // A grain that touches nothing carries exactly its weight (no contact term was added).
+    if (want && f == p_.m[std::size_t(i)] * g_ && p_.t[std::size_t(i)].squaredNorm() == 0) ++floating;
     if (two_d) {
       f.z() = 0;
       p_.t[std::size_t(i)].x() = p_.t[std::size_t(i)].y() = 0;
@@ -472,7 +482,11 @@ void System::step() {
   const Vec3* __restrict T = p_.t.data();
   const double* __restrict IM = p_.inv_m.data();
   const double* __restrict II = p_.inv_I.data();
-#pragma omp parallel for num_threads(nt) schedule(static)
+  // The Verlet-list check (largest displacement since the last build) rides along.
+  const bool have_ref = nlist_.ref_x.size() == p_.size();
+  const Vec3* __restrict REF = have_ref ? nlist_.ref_x.data() : nullptr;
+  double worst = have_ref ? 0.0 : 1e300;
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(max : worst)
   for (int i = 0; i < n; ++i) {
     V[i] = V[i] * damp_pre + (half * IM[i]) * F[i];
     W[i] = W[i] * damp_pre + (half * II[i]) * T[i];
@@ -481,9 +495,10 @@ void System::step() {
       W[i].x() = W[i].y() = 0;
     }
     X[i] += dt * V[i];
+    if (REF) worst = std::max(worst, (X[i] - REF[i]).squaredNorm());
   }
   update_walls_before_drift();
-  rebuild_if_needed();
+  rebuild_if_needed(worst > 0.25 * nlist_.skin * nlist_.skin);
   compute_forces();
   // Second half kick with the implicit half of the drag: v(n+1) = (v(n+1/2) + dt/2 F/m)/(1 + α dt/2)
   const double inv_post = 1.0 / (1.0 + alpha_ * half);
@@ -534,7 +549,8 @@ double System::elastic_energy_J() const {
     for (int k = nlist_.offsets[i]; k < nlist_.offsets[i + 1]; ++k) {
       const std::size_t j = std::size_t(nlist_.partners[std::size_t(k)]);
       const double ov = p_.r[i] + p_.r[j] - (p_.x[j] - p_.x[i]).norm();
-      if (ov > 0) e += 0.5 * law_.kn * ov * ov + 0.5 * law_.kt * nlist_.shear[std::size_t(k)].squaredNorm();
+      if (ov > 0 && nlist_.touching[std::size_t(k)])
+        e += 0.5 * law_.kn * ov * ov + 0.5 * law_.kt * nlist_.shear[std::size_t(k)].squaredNorm();
     }
   for (std::size_t w = 0; w < walls_.size(); ++w)
     for (std::size_t i = 0; i < p_.size(); ++i) {

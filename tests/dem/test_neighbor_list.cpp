@@ -48,6 +48,7 @@ TEST(NeighborList, HistoryCarriedThroughReorder) {
       const int ti = p.tag[std::size_t(i)], tj = p.tag[std::size_t(nl.partners[std::size_t(k)])];
       const double v = std::min(ti, tj) * 1000.0 + std::max(ti, tj);
       nl.shear[std::size_t(k)] = (ti < tj ? 1.0 : -1.0) * Vec3(v, 1, 0);
+      nl.touching[std::size_t(k)] = 1;
     }
   const std::size_t pairs = nl.pair_count();
   nl.build(p, 3, true);

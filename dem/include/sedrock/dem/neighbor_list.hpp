@@ -15,6 +15,9 @@ class NeighborList {
   std::vector<int> offsets;        ///< size N+1
   std::vector<int> partners;       ///< j for each pair
   std::vector<Vec3> shear;         ///< tangential history per pair, in the i -> j frame
+  /// 1 while the pair touches: `shear` is valid only then (a new contact starts from zero). A byte
+  /// per pair keeps the loop over apart pairs from streaming through the history array.
+  std::vector<unsigned char> touching;
   std::vector<Vec3> ref_x;         ///< positions at the last build
   long builds = 0;
 

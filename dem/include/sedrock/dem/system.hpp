@@ -135,7 +135,8 @@ class System {
   friend struct CheckpointIO;
   void compute_forces();
   void update_walls_before_drift();
-  void rebuild_if_needed();
+  /// Rebuild the Verlet list if a grain moved more than skin/2 (`grains_moved`) or a wall did.
+  void rebuild_if_needed(bool grains_moved);
   bool walls_moved_too_far() const;
   void build_wall_candidates(bool reset_reference);
 
