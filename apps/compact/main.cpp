@@ -20,6 +20,7 @@
 #include "summary.hpp"
 
 using namespace sedrock;
+using app::Json;
 
 namespace {
 
@@ -101,7 +102,7 @@ int body(int argc, char** argv) {
   const double h0 = dem::pack_top(input) - box0.lo[2];
   dem::Pack result;
   dem::CompactionResult cres;
-  double inertial = 0;
+  double inertial = 0, unbalanced = 0;
   long steps = 0;
   if (method == "shift") {
     result = dem::vertical_shift(input, plan.target_reduction);
@@ -123,6 +124,7 @@ int body(int argc, char** argv) {
     cres = dem::compact(sys, plan, geom, hooks);
     result = sys.to_pack(cres.final_box);
     inertial = cres.max_inertial_number;
+    unbalanced = sys.stats().mean_ratio();
     steps = cres.steps;
   }
   result.box.hi[2] = std::min(result.box.hi[2], box0.lo[2] + (1 - plan.target_reduction) * h0 + 1e-15);
@@ -132,9 +134,13 @@ int body(int argc, char** argv) {
   const auto layer = app::paper_layer(box0);
   const double phi_region = app::voxel_porosity(result, region, voxel_m);
   const double phi_layer = app::voxel_porosity(result, layer, voxel_m);
+  const auto profile = app::porosity_profile_z(result, layer, box0.lo[2], result.box.hi[2], 0.2e-3, 10e-6);
+  Json prof = Json::array();
+  for (const auto& p : profile) prof.push_back({p[0], p[1]});
   // Whole-pack porosity from volumes: bulk = box footprint × compacted height; solid = Σ V - Σ lens.
   const double bulk = result.box.extent(0) * result.box.extent(1) * (result.box.hi[2] - result.box.lo[2]);
   const double phi_whole = 1 - (ov.grain_volume_m3 - ov.lens_volume_m3) / bulk;
+  result.seed = input.seed;
   dem::write_pack_csv(out + "/pack.csv", result, "sedrock-compact method " + method);
   dem::write_vtp(out + "/final.vtp", result);
   app::Json summary{
@@ -150,6 +156,7 @@ int body(int argc, char** argv) {
       {"porosity_layer", phi_layer},
       {"layer_m", app::region_json(layer)},
       {"porosity_whole", phi_whole},
+      {"porosity_profile_z", prof},
       {"voxel_size_m", voxel_m},
       {"overlap_volume_fraction", ov.overlap_volume_fraction()},
       {"max_overlap_over_rmin", ov.max_overlap_m / dem::radius_quantiles(dem::radii(result), {0.0})[0]},
@@ -162,7 +169,8 @@ int body(int argc, char** argv) {
       {"steps", steps},
       {"threads", sc.threads},
       {"wall_seconds", clock.seconds()},
-      {"seed", nullptr},
+      {"seed", input.seed >= 0 ? Json(input.seed) : Json(nullptr)},  // the input pack's (no draws here)
+      {"unbalanced_force_ratio", unbalanced},
       {"config", {{"file", config_path}, {"axes", axes}, {"material", app::material_json(sc.material)},
                   {"wall_friction", wall_friction < 0 ? sc.material.friction : wall_friction}}}};
   app::write_summary(out, summary);

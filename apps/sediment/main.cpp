@@ -143,6 +143,7 @@ int body(int argc, char** argv) {
   dem::Pack pack = sys.to_pack(out_box);
   const double top = dem::pack_top(pack);
   pack.box.hi[2] = std::max(setup.box.hi[2], top);
+  pack.seed = std::int64_t(setup.seed);
   const auto ov = dem::overlap_stats(pack);
   const auto region = app::paper_region(setup.box);
   const auto layer = app::paper_layer(setup.box);

@@ -113,6 +113,10 @@ Pack parse_pack_csv(const std::string& text, const std::string& source) {
             throw InputError(where(source, lineno) + "'# box' has upper bound below lower bound");
         }
         pack.has_box = true;
+      } else if (key == "seed") {
+        std::string tok;
+        double v;
+        if (hs >> tok && parse_number(tok, v) && v >= 0 && v == std::floor(v)) pack.seed = std::int64_t(v);
       }
       continue;
     }
@@ -203,6 +207,7 @@ void write_pack_csv(const std::string& path, const Pack& pack, const std::string
     std::string l;
     while (std::getline(cs, l)) o << "# " << l << "\n";
   }
+  if (pack.seed >= 0) o << "# seed " << pack.seed << "\n";
   o << std::setprecision(17);
   o << "# box " << pack.box.lo[0] << ' ' << pack.box.hi[0] << ' ' << pack.box.lo[1] << ' '
     << pack.box.hi[1] << ' ' << pack.box.lo[2] << ' ' << pack.box.hi[2] << "\n";

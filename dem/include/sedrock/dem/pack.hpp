@@ -27,6 +27,7 @@ struct Pack {
   Box box;            ///< the confining box (from `# box`, else the grains' bounds)
   bool has_box = false;  ///< true if the file gave `# box`
   int dimension = 3;  ///< 2 for disks (z column absent or all zero), 3 for spheres
+  std::int64_t seed = -1;  ///< the seed that made the pack (`# seed N`), -1 if unknown
 };
 
 /// Bounds of the grains (centre ± r) as a box.
