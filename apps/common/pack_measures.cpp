@@ -2,6 +2,7 @@
 #include "pack_measures.hpp"
 
 #include <cmath>
+#include <iostream>
 
 #include "sedrock/dem/size_distribution.hpp"
 #include "sedrock/voxel/measures.hpp"
@@ -36,6 +37,16 @@ std::vector<std::array<double, 2>> porosity_profile_z(const dem::Pack& pack, con
     out.push_back({z + 0.5 * bin_m, voxel::porosity(voxel::rasterize_spheres(spheres, lattice).to_volume())});
   }
   return out;
+}
+
+bool region_is_valid(const Region& r) { return r[1] > r[0] && r[3] > r[2] && r[5] > r[4]; }
+
+Json porosity_or_null(const dem::Pack& pack, const Region& region, double voxel_m, const std::string& what) {
+  if (!region_is_valid(region)) {
+    std::cerr << "warning: the " << what << " is empty for this footprint; its porosity is null\n";
+    return Json(nullptr);
+  }
+  return Json(voxel_porosity(pack, region, voxel_m));
 }
 
 Region paper_region(const dem::Box& b) {

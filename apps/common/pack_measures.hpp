@@ -15,6 +15,13 @@ using Region = std::array<double, 6>;  ///< x0,x1,y0,y1,z0,z1 (m)
 /// @brief Voxel porosity of `region` at voxel size `voxel_m` (fraction in [0, 1]).
 double voxel_porosity(const dem::Pack& pack, const Region& region, double voxel_m);
 
+/// True if every axis of the region has positive extent.
+bool region_is_valid(const Region& r);
+
+/// Porosity as JSON, or null (with a warning on stderr naming `what`) when the region is empty,
+/// e.g. the golden layer of a footprint narrower than 1 mm.
+Json porosity_or_null(const dem::Pack& pack, const Region& region, double voxel_m, const std::string& what);
+
 /// @brief Porosity profile along z over the footprint of `region`, for z in [z0, z1] of the
 /// pack, in bins of `bin_m`. Returns pairs (z centre, porosity).
 std::vector<std::array<double, 2>> porosity_profile_z(const dem::Pack& pack, const Region& region,

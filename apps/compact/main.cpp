@@ -132,17 +132,19 @@ int body(int argc, char** argv) {
   const auto ov = dem::overlap_stats(result);
   const auto region = app::paper_region(box0);
   const auto layer = app::paper_layer(box0);
-  const double phi_region = app::voxel_porosity(result, region, voxel_m);
-  const double phi_layer = app::voxel_porosity(result, layer, voxel_m);
-  const auto profile = app::porosity_profile_z(result, layer, box0.lo[2], result.box.hi[2], 0.2e-3, 10e-6);
+  result.seed = input.seed;
+  dem::write_pack_csv(out + "/pack.csv", result, "sedrock-compact method " + method);  // before the measures
+  dem::write_vtp(out + "/final.vtp", result);
+  const Json phi_region = app::porosity_or_null(result, region, voxel_m, "paper's region");
+  const Json phi_layer = app::porosity_or_null(result, layer, voxel_m, "golden layer");
+  const auto profile = app::region_is_valid(layer)
+                           ? app::porosity_profile_z(result, layer, box0.lo[2], result.box.hi[2], 0.2e-3, 10e-6)
+                           : std::vector<std::array<double, 2>>{};
   Json prof = Json::array();
   for (const auto& p : profile) prof.push_back({p[0], p[1]});
   // Whole-pack porosity from volumes: bulk = box footprint × compacted height; solid = Σ V - Σ lens.
   const double bulk = result.box.extent(0) * result.box.extent(1) * (result.box.hi[2] - result.box.lo[2]);
   const double phi_whole = 1 - (ov.grain_volume_m3 - ov.lens_volume_m3) / bulk;
-  result.seed = input.seed;
-  dem::write_pack_csv(out + "/pack.csv", result, "sedrock-compact method " + method);
-  dem::write_vtp(out + "/final.vtp", result);
   app::Json summary{
       {"app", "sedrock-compact"},
       {"method", method},
@@ -174,8 +176,8 @@ int body(int argc, char** argv) {
       {"config", {{"file", config_path}, {"axes", axes}, {"material", app::material_json(sc.material)},
                   {"wall_friction", wall_friction < 0 ? sc.material.friction : wall_friction}}}};
   app::write_summary(out, summary);
-  std::cerr << "compaction (" << method << "): reduction " << cres.reduction << ", porosity region " << phi_region
-            << ", layer " << phi_layer << ", whole " << phi_whole << ", overlap volume fraction "
+  std::cerr << "compaction (" << method << "): reduction " << cres.reduction << ", porosity region " << phi_region.dump()
+            << ", layer " << phi_layer.dump() << ", whole " << phi_whole << ", overlap volume fraction "
             << ov.overlap_volume_fraction() << ", wall stress " << cres.wall_stress_pa << " Pa\n";
   return 0;
 }

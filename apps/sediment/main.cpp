@@ -147,12 +147,15 @@ int body(int argc, char** argv) {
   const auto ov = dem::overlap_stats(pack);
   const auto region = app::paper_region(setup.box);
   const auto layer = app::paper_layer(setup.box);
-  const double phi_region = app::voxel_porosity(pack, region, voxel_m);
-  const double phi_layer = app::voxel_porosity(pack, layer, voxel_m);
-  const auto profile = app::porosity_profile_z(pack, layer, setup.box.lo[2], top, 0.2e-3, 10e-6);
+  // The pack first: a failure in the measures below must not lose the run.
   dem::write_pack_csv(out + "/pack.csv", pack,
                       "sedrock-sediment seed " + std::to_string(setup.seed) + ", " + std::to_string(res.steps) + " steps");
   dem::write_vtp(out + "/final.vtp", pack);
+  const app::Json phi_region = app::porosity_or_null(pack, region, voxel_m, "paper's region");
+  const app::Json phi_layer = app::porosity_or_null(pack, layer, voxel_m, "golden layer");
+  const auto profile = app::region_is_valid(layer)
+                           ? app::porosity_profile_z(pack, layer, setup.box.lo[2], top, 0.2e-3, 10e-6)
+                           : std::vector<std::array<double, 2>>{};
   app::Json prof = app::Json::array();
   for (const auto& p : profile) prof.push_back({p[0], p[1]});
   double rmin = 1e300;
@@ -187,7 +190,7 @@ int body(int argc, char** argv) {
       {"config", {{"file", config_path}, {"material", app::material_json(sc.material)},
                   {"sizes", setup.sizes.describe()}, {"placement", placement}, {"criterion", so.criterion}, {"measure", measure}}}};
   app::write_summary(out, summary);
-  std::cerr << "porosity: region " << phi_region << ", layer " << phi_layer << "; pack height "
+  std::cerr << "porosity: region " << phi_region.dump() << ", layer " << phi_layer.dump() << "; pack height "
             << (top - setup.box.lo[2]) * 1e3 << " mm; " << res.steps << " steps; " << clock.seconds() << " s\n";
   return 0;
 }
