@@ -56,4 +56,26 @@ Json material_json(const dem::MaterialSI& m) {
               {"gamma_n_per_s", m.gamma_n_per_s}, {"alpha_per_s", m.alpha_per_s}};
 }
 
+dem::MaterialSI depositional_material_defaults() {
+  dem::MaterialSI m;
+  m.kn_N_m = 100;
+  m.kt_N_m = 66;
+  m.gamma_n_per_s = 5.784e4;
+  m.alpha_per_s = 10;
+  return m;
+}
+
+dem::SystemConfig read_system_config(Config& c, int threads_override, bool force) {
+  dem::SystemConfig sc;
+  sc.material = read_material(c, depositional_material_defaults());
+  sc.dt_s = 1e-6;
+  read_solver(c, sc);
+  if (threads_override > 0) sc.threads = threads_override;
+  if (force) sc.allow_large_dt = true;
+  const auto g = c.numbers("gravity_m_s2", {0, 0, -9.81});
+  if (g.size() != 3) throw dem::InputError(c.source() + ": 'gravity_m_s2' needs three numbers");
+  sc.gravity_m_s2 = dem::Vec3(g[0], g[1], g[2]);
+  return sc;
+}
+
 }  // namespace sedrock::app

@@ -18,4 +18,12 @@ dem::SizeDistribution read_sizes(Config& c, const dem::SizeDistribution& default
 
 Json material_json(const dem::MaterialSI& m);
 
+/// The depositional apps' defaults: Kn = 100 N/m, kt = 66 N/m (softened), γn = 5.784e4 1/s
+/// (restitution 0.5 for a mean pair), α = 10 1/s, μ = 0.6, ρ = 2650 kg/m³ (physics-choices.md).
+dem::MaterialSI depositional_material_defaults();
+
+/// @brief [material], [solver] and `gravity_m_s2` of a depositional app, dt = 1e-6 s by default;
+/// `threads_override` > 0 and `force` are the command line's --threads and --force.
+dem::SystemConfig read_system_config(Config& c, int threads_override, bool force);
+
 }  // namespace sedrock::app

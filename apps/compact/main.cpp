@@ -73,20 +73,7 @@ int body(int argc, char** argv) {
   if (!axes_cli.empty()) axes = axes_cli;
   plan.axes = parse_axes(axes);
   const double wall_friction = cfg.number("compact.wall_friction", -1);  // < 0: the grains' μ
-  dem::SystemConfig sc;
-  dem::MaterialSI mat_defaults;
-  mat_defaults.kn_N_m = 100;
-  mat_defaults.kt_N_m = 66;
-  mat_defaults.gamma_n_per_s = 5.784e4;
-  mat_defaults.alpha_per_s = 10;    // weak fluid drag (1/s); see docs/physics-choices.md
-  sc.material = app::read_material(cfg, mat_defaults);
-  sc.dt_s = 1e-6;
-  app::read_solver(cfg, sc);
-  if (threads > 0) sc.threads = threads;
-  if (force) sc.allow_large_dt = true;
-  const auto g = cfg.numbers("gravity_m_s2", {0, 0, -9.81});
-  if (g.size() != 3) throw dem::InputError("'gravity_m_s2' needs three numbers");
-  sc.gravity_m_s2 = dem::Vec3(g[0], g[1], g[2]);
+  const dem::SystemConfig sc = app::read_system_config(cfg, threads, force);
   const double voxel_m = cfg.number("output.voxel_m", 5e-6);
   const long checkpoint_every = cfg.integer("output.checkpoint_every", 50000);
   const long progress_every = cfg.integer("output.progress_every", 10000);

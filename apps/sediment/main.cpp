@@ -70,20 +70,7 @@ int body(int argc, char** argv) {
   drop.release_slab_m = cfg.number("drop.release_slab_m", drop.release_slab_m);
   drop.release_speed_m_s = cfg.number("drop.release_speed_m_s", drop.release_speed_m_s);
   setup.sizes = app::read_sizes(cfg, dem::SizeDistribution{});
-  dem::SystemConfig sc;
-  dem::MaterialSI mat_defaults;
-  mat_defaults.kn_N_m = 100;        // softened (see docs/physics-choices.md)
-  mat_defaults.kt_N_m = 66;
-  mat_defaults.gamma_n_per_s = 5.784e4;  // restitution 0.5 for a mean pair
-  mat_defaults.alpha_per_s = 10;    // weak fluid drag (1/s); see docs/physics-choices.md
-  sc.material = app::read_material(cfg, mat_defaults);
-  sc.dt_s = 1e-6;
-  app::read_solver(cfg, sc);
-  if (threads > 0) sc.threads = threads;
-  if (force) sc.allow_large_dt = true;
-  const auto g = cfg.numbers("gravity_m_s2", {0, 0, -9.81});
-  if (g.size() != 3) throw dem::InputError("'gravity_m_s2' needs three numbers");
-  sc.gravity_m_s2 = dem::Vec3(g[0], g[1], g[2]);
+  const dem::SystemConfig sc = app::read_system_config(cfg, threads, force);
   dem::SettleOptions so;
   so.criterion = cfg.number("settle.criterion", 0.01);
   const std::string measure = cfg.string("settle.measure", "mean");
