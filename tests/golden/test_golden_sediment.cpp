@@ -11,15 +11,22 @@ const std::string kCfg = SEDROCK_CONFIG_DIR;
 }  // namespace
 
 TEST(GoldenSediment, PolydisperseLayerPorosity) {
-  const std::string out = golden::run_dir("poly");
-  ASSERT_EQ(golden::run(kSed + " --config " + kCfg + "/paper/fig4-sedimentation.toml --grains 5000 --threads 1 --out " + out), 0);
-  const auto s = golden::read_summary(out);
-  EXPECT_TRUE(s["converged"].get<bool>());
+  // Two packs (seeds 1 and 2): the golden figure is their mean, so that it measures the model
+  // rather than one realization (one 2 x 2 x 0.6 mm layer scatters by about +-1 point).
+  double sum = 0;
+  for (const char* seed : {"1", "2"}) {
+    const std::string out = golden::run_dir(std::string(seed) == "1" ? "poly" : "poly2");
+    ASSERT_EQ(golden::run(kSed + " --config " + kCfg + "/paper/fig4-sedimentation.toml --grains 5000 --threads 1 --seed " +
+                          seed + " --out " + out), 0);
+    const auto s = golden::read_summary(out);
+    EXPECT_TRUE(s["converged"].get<bool>());
+    // Settled under gravity with a softened stiffness: overlaps must stay far below 1% of Rmin.
+    EXPECT_LT(s["max_overlap_over_rmin"].get<double>(), 0.01);
+    EXPECT_LT(s["unbalanced_force_ratio"].get<double>(), 0.01);
+    sum += s["porosity_layer"].get<double>();
+  }
   // Paper (Fig. 4): 40% voxel porosity at 5 um. Tolerance +-2.5 points.
-  EXPECT_NEAR(s["porosity_layer"].get<double>(), 0.40, 0.025);
-  // Settled under gravity with a softened stiffness: overlaps must stay far below 1% of Rmin.
-  EXPECT_LT(s["max_overlap_over_rmin"].get<double>(), 0.01);
-  EXPECT_LT(s["unbalanced_force_ratio"].get<double>(), 0.01);
+  EXPECT_NEAR(sum / 2, 0.40, 0.025);
 }
 
 TEST(GoldenSediment, MonodisperseLayerPorosity) {
