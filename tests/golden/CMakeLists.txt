@@ -13,9 +13,10 @@ foreach(t sediment compaction app_errors)
   target_compile_definitions(test_golden_${t} PRIVATE
     SEDROCK_SEDIMENT_EXE="$<TARGET_FILE:sedrock-sediment>"
     SEDROCK_COMPACT_EXE="$<TARGET_FILE:sedrock-compact>"
+    SEDROCK_DIAGENESIS_EXE="$<TARGET_FILE:sedrock-diagenesis>"
     SEDROCK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
     SEDROCK_GOLDEN_DIR="${SEDROCK_GOLDEN_DIR}")
-  add_dependencies(test_golden_${t} sedrock-sediment sedrock-compact)
+  add_dependencies(test_golden_${t} sedrock-sediment sedrock-compact sedrock-diagenesis)
 endforeach()
 gtest_discover_tests(test_golden_sediment PROPERTIES LABELS golden TIMEOUT 900 FIXTURES_SETUP golden_poly_pack)
 gtest_discover_tests(test_golden_compaction PROPERTIES LABELS golden TIMEOUT 900 FIXTURES_REQUIRED golden_poly_pack)

@@ -1,11 +1,13 @@
 // Golden: compaction of the CI-scale polydisperse pack (left by the sedimentation suite) by 18.8%
-// bulk volume reduction, top wall only, and the proportional vertical shift from the same pack.
+// bulk volume reduction (top wall only) and the proportional vertical shift from the same pack,
+// then Eq. 16 cement on the result (the chain of Figs. 4, 5, 9, 10).
 #include <gtest/gtest.h>
 
 #include "golden_util.hpp"
 
 namespace {
 const std::string kCompact = SEDROCK_COMPACT_EXE;
+const std::string kDiagenesis = SEDROCK_DIAGENESIS_EXE;
 const std::string kCfg = SEDROCK_CONFIG_DIR;
 }  // namespace
 
@@ -24,4 +26,20 @@ TEST(GoldenCompaction, WallCompactionAndVerticalShift) {
   EXPECT_GT(s["porosity_whole"].get<double>(), w["porosity_whole"].get<double>());
   // Quasi-static: inertial number well below 1e-3.
   EXPECT_LT(w["inertial_number"].get<double>(), 1e-3);
+
+  // The chain goes on: Eq. 16 cement on this DEM-compacted pack, in the same layer.
+  std::string layer;
+  for (const auto& v : w["layer_m"]) layer += (layer.empty() ? "" : ",") + std::to_string(v.get<double>());
+  const std::string cem = golden::run_dir("cement"), cem0 = golden::run_dir("cement_zeta0");
+  ASSERT_EQ(golden::run(kDiagenesis + " --pack " + wall + "/pack.csv --region " + layer +
+                        " --voxel 5e-6 --xi 1 --zeta 1 --kappa 0.435 --threads 1 --out " + cem), 0);
+  ASSERT_EQ(golden::run(kDiagenesis + " --pack " + wall + "/pack.csv --region " + layer +
+                        " --voxel 5e-6 --xi 1 --zeta 0 --target-porosity 0.18 --threads 1 --out " + cem0), 0);
+  const auto c = golden::read_summary(cem), c0 = golden::read_summary(cem0);
+  // Paper (Fig. 9): xi = 1, zeta = 1, kappa = 0.435 takes 28.7% to 18.0%. Tolerance +-2 points.
+  EXPECT_NEAR(c["porosity_after"].get<double>(), 0.18, 0.02);
+  // Paper (Fig. 10d): kappa = 7.9e-3 mm for 18% at zeta = 0. Tolerance: a factor of 2.
+  const double k0 = c0["kappa"].get<double>();
+  EXPECT_GT(k0, 7.9e-3 / 2);
+  EXPECT_LT(k0, 7.9e-3 * 2);
 }
