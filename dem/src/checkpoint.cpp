@@ -90,6 +90,7 @@ struct CheckpointIO {
     io.vec(wf);
     s.wall_friction_set_.assign(wf.begin(), wf.end());
     io.vec(s.wall_ref_point_);
+    io.vec(s.row_contacts_);  // decides the thread split, hence the summation order
     s.wall_cand_.clear();  // derived: rebuilt on the next step (a superset gives identical forces)
     io.pod(s.step_);
     io.pod(s.time_);

@@ -274,6 +274,11 @@ void System::rebuild_if_needed(bool grains_moved) {
       for (std::size_t k = 0; k < perm.size(); ++k) b[k] = ws[std::size_t(perm[k])];
       ws.swap(b);
     }
+    if (row_contacts_.size() == perm.size()) {
+      std::vector<int> b(perm.size());
+      for (std::size_t k = 0; k < perm.size(); ++k) b[k] = row_contacts_[std::size_t(perm[k])];
+      row_contacts_.swap(b);
+    }
   });
   build_wall_candidates(true);
 }
@@ -292,10 +297,34 @@ void System::compute_forces() {
   };
   std::vector<Acc> acc(static_cast<std::size_t>(nt), Acc{});
 
+  // Balance the threads by work, not by particle count: split where the running count of listed
+  // pairs (plus a little per particle) crosses equal shares. A dense base and a loose top of a
+  // settling pack would otherwise leave one thread waiting for the other.
+  // Cost model per row: 1 per listed pair, 3 more per pair in contact at the last evaluation
+  // (a contact costs several times an apart pair), 2 per particle.
+  if (row_contacts_.size() != std::size_t(n)) row_contacts_.assign(std::size_t(n), 0);
+  std::vector<int> bounds(std::size_t(nt) + 1, n);
+  bounds[0] = 0;
+  if (nt > 1) {
+    const int* off = nlist_.offsets.data();
+    double total = 0;
+    for (int i = 0; i < n; ++i) total += double(off[i + 1] - off[i]) + 3.0 * row_contacts_[std::size_t(i)] + 2.0;
+    double run = 0;
+    int i = 0;
+    for (int t = 1; t < nt; ++t) {
+      const double share = total * t / nt;
+      while (i < n && run < share) {
+        run += double(off[i + 1] - off[i]) + 3.0 * row_contacts_[std::size_t(i)] + 2.0;
+        ++i;
+      }
+      bounds[std::size_t(t)] = i;
+    }
+  }
+  int* row_contacts = row_contacts_.data();
 #pragma omp parallel num_threads(nt)
   {
     const int tid = omp_get_thread_num();
-    const int lo = int(std::int64_t(n) * tid / nt), hi = int(std::int64_t(n) * (tid + 1) / nt);
+    const int lo = bounds[std::size_t(tid)], hi = bounds[std::size_t(tid) + 1];
     {
       Vec3* __restrict f0 = p_.f.data();
       Vec3* __restrict t0 = p_.t.data();
@@ -325,6 +354,7 @@ void System::compute_forces() {
       const Vec3 xi = X[i];
       const double ri = R[i];
       Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+      int contacts_i = 0;
       for (int k = off[i]; k < off[i + 1]; ++k) {
         const int j = part[k];
         const Vec3 d = X[j] - xi;
@@ -340,6 +370,7 @@ void System::compute_forces() {
           sh[k].setZero();
           touch[k] = 1;
         }
+        ++contacts_i;
         const double dist = std::sqrt(d2);
         const Vec3 nrm = d * (1.0 / dist);
         const double overlap = rs - dist;
@@ -365,6 +396,7 @@ void System::compute_forces() {
         }
       }
       Fo[i] += fi + Mm[i] * g;  // body force (Eq. 13: C m̄ ĝ) added here, in parallel
+      row_contacts[i] = contacts_i;
       To[i] += ti;
     }
     acc[std::size_t(tid)] = a;

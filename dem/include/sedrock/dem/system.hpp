@@ -155,6 +155,7 @@ class System {
   std::vector<bool> wall_friction_set_;            // wall friction given explicitly
   std::vector<std::vector<int>> wall_cand_;        // [wall] grains within r + skin at the last build
   std::vector<Vec3> wall_ref_point_;               // wall points at the last build
+  std::vector<int> row_contacts_;                  // contacts per list row: the thread split's cost model
   long step_ = 0;
   double time_ = 0;
   StepStats stats_;
