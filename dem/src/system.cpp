@@ -321,6 +321,8 @@ void System::compute_forces() {
     }
   }
   int* row_contacts = row_contacts_.data();
+  const std::size_t nw_par = walls_.size();
+  wall_partial_.assign(std::size_t(nt) * nw_par, WallPartial{});
 #pragma omp parallel num_threads(nt)
   {
     const int tid = omp_get_thread_num();
@@ -400,6 +402,40 @@ void System::compute_forces() {
       To[i] += ti;
     }
     acc[std::size_t(tid)] = a;
+
+    // Walls: each grain of this thread's range against each plane, the same contact law.
+    for (std::size_t w = 0; w < nw_par; ++w) {
+      const Wall& wl = walls_[w];
+      Vec3* wsh = wall_shear_[w].data();
+      const std::vector<int>& cand = wall_cand_[w];
+      WallPartial wp;
+      auto first = std::lower_bound(cand.begin(), cand.end(), lo);
+      auto last = std::lower_bound(first, cand.end(), hi);
+      for (auto it = first; it != last; ++it) {
+        const int i = *it;
+        const double sdist = (X[i] - wl.point).dot(wl.normal);
+        const double ri = R[i];
+        if (sdist >= ri) {
+          wsh[i].setZero();
+          continue;
+        }
+        const Vec3 nrm = -wl.normal;  // from the grain (A) to the wall (B)
+        const double overlap = ri - sdist;
+        const Vec3 vrel = wl.velocity - Vv[i] - (ri * W[i]).cross(nrm);
+        const ContactForce cf = linear_contact(nrm, overlap, vrel, wsh[i], Mm[i], dt, wl.contact);
+        const Vec3& F = cf.force_on_b;
+        Fo[i] -= F;
+        To[i] += ri * (-nrm.cross(F));
+        wp.force += F;
+        ++wp.contacts;
+        if (want) {
+          const double fm = F.norm();
+          wp.sum_abs += fm;
+          wp.max_abs = std::max(wp.max_abs, fm);
+        }
+      }
+      wall_partial_[std::size_t(tid) * nw_par + w] = wp;
+    }
   }
   // Cross-range contributions, applied in a fixed order: deterministic at a given thread count.
   for (auto& defer : deferred_)
@@ -408,46 +444,23 @@ void System::compute_forces() {
       p_.t[std::size_t(d.j)] += d.t;
     }
 
-  // Walls: each grain against each plane, the same contact law.
+  // Wall results: per-thread partial sums combined in thread order (deterministic).
   const std::size_t nw = walls_.size();
-  std::vector<Vec3> wall_force(nw, Vec3::Zero());
-  std::vector<int> wall_contacts(nw, 0);
   double wall_sum = 0, wall_max = 0;
   long wall_nc = 0;
   for (std::size_t w = 0; w < nw; ++w) {
-    const Wall& wl = walls_[w];
-    Vec3* wsh = wall_shear_[w].data();
     Vec3 fsum = Vec3::Zero();
     int ncw = 0;
-    for (int i : wall_cand_[w]) {
-      const double s = (p_.x[std::size_t(i)] - wl.point).dot(wl.normal);
-      const double ri = p_.r[std::size_t(i)];
-      if (s >= ri) {
-        wsh[i].setZero();
-        continue;
-      }
-      const Vec3 nrm = -wl.normal;  // from the grain (A) to the wall (B)
-      const double overlap = ri - s;
-      const Vec3 vrel = wl.velocity - p_.v[std::size_t(i)] - (ri * p_.w[std::size_t(i)]).cross(nrm);
-      const ContactForce cf = linear_contact(nrm, overlap, vrel, wsh[i], p_.m[std::size_t(i)], dt, wl.contact);
-      const Vec3& F = cf.force_on_b;
-      p_.f[std::size_t(i)] -= F;
-      p_.t[std::size_t(i)] += ri * (-nrm.cross(F));
-      fsum += F;
-      ++ncw;
-      if (want) {
-        const double fm = F.norm();
-        wall_sum += fm;
-        wall_max = std::max(wall_max, fm);
-      }
+    for (int t = 0; t < nt; ++t) {
+      const WallPartial& wp = wall_partial_[std::size_t(t) * nw + w];
+      fsum += wp.force;
+      ncw += wp.contacts;
+      wall_sum += wp.sum_abs;
+      wall_max = std::max(wall_max, wp.max_abs);
     }
-    wall_force[w] = fsum;
-    wall_contacts[w] = ncw;
+    walls_[w].force = fsum;
+    walls_[w].contacts = ncw;
     wall_nc += ncw;
-  }
-  for (std::size_t w = 0; w < nw; ++w) {
-    walls_[w].force = wall_force[w];
-    walls_[w].contacts = wall_contacts[w];
   }
 
   // Body force and unbalanced-force statistics.

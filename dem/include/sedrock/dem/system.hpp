@@ -166,6 +166,12 @@ class System {
     Vec3 f, t;
   };
   std::vector<std::vector<Deferred>> deferred_;
+  struct WallPartial {
+    Vec3 force = Vec3::Zero();
+    int contacts = 0;
+    double sum_abs = 0, max_abs = 0;
+  };
+  std::vector<WallPartial> wall_partial_;  // [thread][wall]
 };
 
 }  // namespace sedrock::dem
