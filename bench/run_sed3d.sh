@@ -8,7 +8,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-$here/../build}
 work=$(mktemp -d)
-cp "$here"/dem/sed3d.data "$here"/dem/sed3d_lammps.in "$work"/
+cp "$here"/dem/sed3d.data "$here"/dem/sed3d_lammps.in "$here"/dem/sed3d_liggghts.in "$work"/
 mkdir -p "$work/out"
 py=/usr/bin/python3
 for t in 1 2; do
@@ -27,5 +27,12 @@ if command -v lmp >/dev/null; then
   done
 else
   echo "lammps not installed (apt-get install lammps) — peer figures: see docs/benchmarks.md"
+fi
+if command -v liggghts >/dev/null; then
+  cd "$work"
+  liggghts -in sed3d_liggghts.in -var tag lig1 -log log.lig1 >/dev/null
+  loop=$(grep "^Loop time" log.lig1 | awk '{print $4}')
+  echo "liggghts ranks=1: loop ${loop} s, particle_steps_per_s $($py -c "print(f'{14000*20000/$loop:.4g}')")"
+  $py "$here/dem/packing.py" out/sed3d_lig1.dump
 fi
 rm -rf "$work"
