@@ -224,7 +224,7 @@ void System::initialize() {
     // again would advance the tangential histories twice in one step.
     nlist_.build(p_, config_.dimension, false);
     build_wall_candidates(true);
-    compute_forces();
+    compute_forces(false);
   }
 }
 
@@ -283,7 +283,7 @@ void System::rebuild_if_needed(bool grains_moved) {
   build_wall_candidates(true);
 }
 
-void System::compute_forces() {
+void System::compute_forces(bool second_kick) {
   const int n = int(p_.size());
   const int nt = std::min(config_.threads, std::max(1, n / 64));
   deferred_.resize(std::size_t(nt));
@@ -436,13 +436,34 @@ void System::compute_forces() {
       }
       wall_partial_[std::size_t(tid) * nw_par + w] = wp;
     }
-  }
-  // Cross-range contributions, applied in a fixed order: deterministic at a given thread count.
-  for (auto& defer : deferred_)
-    for (const auto& d : defer) {
-      p_.f[std::size_t(d.j)] += d.f;
-      p_.t[std::size_t(d.j)] += d.t;
+
+    // Cross-range contributions to this thread's particles, in a fixed order (source thread,
+    // then list order): deterministic at a given thread count.
+#pragma omp barrier
+    for (int t = 0; t < nt; ++t)
+      for (const auto& d : deferred_[std::size_t(t)])
+        if (d.j >= lo && d.j < hi) {
+          Fo[d.j] += d.f;
+          To[d.j] += d.t;
+        }
+    if (two_d)
+      for (int i = lo; i < hi; ++i) {
+        Fo[i].z() = 0;
+        To[i].x() = To[i].y() = 0;
+      }
+    // Second half kick of step() with the implicit half of the drag:
+    // v(n+1) = (v(n+1/2) + dt/2 F/m) / (1 + α dt/2), here while the forces are hot in cache.
+    if (second_kick) {
+      Vec3* V2 = p_.v.data();
+      Vec3* W2 = p_.w.data();
+      const double* II2 = p_.inv_I.data();
+      const double half = 0.5 * dt, inv_post = 1.0 / (1.0 + alpha_ * half);
+      for (int i = lo; i < hi; ++i) {
+        V2[i] = (V2[i] + (half * IMm[i]) * Fo[i]) * inv_post;
+        W2[i] = (W2[i] + (half * II2[i]) * To[i]) * inv_post;
+      }
     }
+  }
 
   // Wall results: per-thread partial sums combined in thread order (deterministic).
   const std::size_t nw = walls_.size();
@@ -466,22 +487,16 @@ void System::compute_forces() {
   // Body force and unbalanced-force statistics.
   double sum_u = 0, max_u = 0;
   long floating = 0;
-  if (!two_d && !want) return;
-  for (int i = 0; i < n; ++i) {
-    Vec3& f = p_.f[std::size_t(i)];
-    // A grain that touches nothing carries exactly its weight (no contact term was added).
-    if (want && f == p_.m[std::size_t(i)] * g_ && p_.t[std::size_t(i)].squaredNorm() == 0) ++floating;
-    if (two_d) {
-      f.z() = 0;
-      p_.t[std::size_t(i)].x() = p_.t[std::size_t(i)].y() = 0;
-    }
-    if (want) {
-      const double fu = f.norm();
-      sum_u += fu;
-      max_u = std::max(max_u, fu);
-    }
-  }
   if (!want) return;
+  for (int i = 0; i < n; ++i) {
+    const Vec3& f = p_.f[std::size_t(i)];
+    // A grain that touches nothing carries exactly its weight (no contact term was added).
+    // (In 2D the z component was zeroed; the weight has none.)
+    if (f == p_.m[std::size_t(i)] * g_ && p_.t[std::size_t(i)].squaredNorm() == 0) ++floating;
+    const double fu = f.norm();
+    sum_u += fu;
+    max_u = std::max(max_u, fu);
+  }
   StepStats st;
   double sum_c = wall_sum, max_c = wall_max, max_ov = 0;
   long nc = 0;
@@ -544,21 +559,7 @@ void System::step() {
   }
   update_walls_before_drift();
   rebuild_if_needed(worst > 0.25 * nlist_.skin * nlist_.skin);
-  compute_forces();
-  // Second half kick with the implicit half of the drag: v(n+1) = (v(n+1/2) + dt/2 F/m)/(1 + α dt/2)
-  const double inv_post = 1.0 / (1.0 + alpha_ * half);
-  // The list rebuild may have reordered the particles: take the pointers again.
-  Vec3* __restrict V2 = p_.v.data();
-  Vec3* __restrict W2 = p_.w.data();
-  const Vec3* __restrict F2 = p_.f.data();
-  const Vec3* __restrict T2 = p_.t.data();
-  const double* __restrict IM2 = p_.inv_m.data();
-  const double* __restrict II2 = p_.inv_I.data();
-#pragma omp parallel for num_threads(nt) schedule(static)
-  for (int i = 0; i < n; ++i) {
-    V2[i] = (V2[i] + (half * IM2[i]) * F2[i]) * inv_post;
-    W2[i] = (W2[i] + (half * II2[i]) * T2[i]) * inv_post;
-  }
+  compute_forces(/*second_kick=*/true);
   ++step_;
   time_ += dt;
 }

@@ -133,7 +133,9 @@ class System {
 
  private:
   friend struct CheckpointIO;
-  void compute_forces();
+  /// Forces and torques of the current state; with `second_kick` also the closing half kick of
+  /// step(), fused into the same parallel region.
+  void compute_forces(bool second_kick);
   void update_walls_before_drift();
   /// Rebuild the Verlet list if a grain moved more than skin/2 (`grains_moved`) or a wall did.
   void rebuild_if_needed(bool grains_moved);
