@@ -7,17 +7,6 @@
 
 namespace sedrock::dem {
 
-bool NeighborList::needs_rebuild(const Particles& p) const {
-  if (ref_x.size() != p.size()) return true;
-  const double lim2 = 0.25 * skin * skin;
-  const std::size_t n = p.size();
-  const Vec3* __restrict x = p.x.data();
-  const Vec3* __restrict r = ref_x.data();
-  double worst = 0;  // branch-free scan (vectorizes)
-  for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, (x[i] - r[i]).squaredNorm());
-  return worst > lim2;
-}
-
 namespace {
 
 template <class T>

@@ -62,7 +62,6 @@ TEST(Verification, DiskAtRestOnWall2D) {
   const double r = 2e-4;
   s.add_grain(Vec3(0, r, 0), r, 0);
   s.add_wall(Vec3::Zero(), Vec3::UnitY());
-  c.dt_s = 1e-6;
   s.run(50000);
   const double m = M_PI * 2650 * r * r * 1e-3;
   const double overlap = r - s.position_m(0).y();

@@ -18,11 +18,9 @@ class NeighborList {
   /// 1 while the pair touches: `shear` is valid only then (a new contact starts from zero). A byte
   /// per pair keeps the loop over apart pairs from streaming through the history array.
   std::vector<unsigned char> touching;
-  std::vector<Vec3> ref_x;         ///< positions at the last build
+  std::vector<Vec3> ref_x;         ///< positions at the last build (System rebuilds when a grain moved > skin/2)
   long builds = 0;
 
-  /// True if any particle moved more than skin/2 since the last build.
-  bool needs_rebuild(const Particles& p) const;
   /// @brief Rebuild from scratch, carrying over non-zero histories (by tag). With `reorder`, the
   /// particles are first sorted by cell for memory locality; `on_permute(perm)` is then called so
   /// that the owner can permute its own per-particle arrays (new index k = old index perm[k]).
