@@ -1,10 +1,15 @@
 // Binary checkpoints: the complete solver state, so that a resumed run is bitwise identical to the
-// uninterrupted one at the same thread count (same binary). Format: magic, format version, then
-// each field as raw bytes with its element count. Written atomically.
+// uninterrupted one at the same thread count (same binary).
+//
+// Format 2: magic "SDRKCKP2", the format number (uint32), then every field written on its own
+// (scalars as their bytes, arrays as a uint64 count followed by the elements; a struct is never
+// written as a block, so a change of a struct cannot be misread silently: it changes the format
+// number), the producer string (app and stage), and last a 64-bit FNV-1a checksum of everything
+// before it. The reader checks the magic, the format, the checksum, the producer if asked, and
+// every index against its array before the state is used. Written atomically.
 #include <cstring>
 #include <fstream>
 #include <sstream>
-#include <type_traits>
 
 #include "sedrock/dem/atomic_file.hpp"
 #include "sedrock/dem/errors.hpp"
@@ -13,114 +18,264 @@
 namespace sedrock::dem {
 
 namespace {
-constexpr char kMagic[8] = {'S', 'D', 'R', 'K', 'C', 'K', 'P', '1'};
-constexpr std::uint32_t kFormat = 1;
+constexpr char kMagic[8] = {'S', 'D', 'R', 'K', 'C', 'K', 'P', '2'};
+constexpr std::uint32_t kFormat = 2;
+
+std::uint64_t fnv1a(const char* data, std::size_t n) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
 
 struct Writer {
   std::ostringstream o;
   template <class T>
-  void pod(const T& v) {
-    // Raw bytes: T is a plain aggregate of doubles/ints (Eigen fixed-size vectors included).
+  void raw(const T& v) {
+    static_assert(std::is_arithmetic_v<T>, "fields are written one scalar at a time");
     o.write(reinterpret_cast<const char*>(&v), sizeof(T));
   }
+  void f(double& v) { raw(v); }
+  void f(int& v) { raw(v); }
+  void f(long& v) { raw(v); }
+  void f(std::uint64_t& v) { raw(v); }
+  void f(bool& v) { unsigned char c = v ? 1 : 0; raw(c); }
+  void f(unsigned char& v) { raw(v); }
+  void f(Vec3& v) { raw(v.x()); raw(v.y()); raw(v.z()); }
+  void f(std::string& v) {
+    std::uint64_t n = v.size();
+    raw(n);
+    o.write(v.data(), std::streamsize(n));
+  }
   template <class T>
-  void vec(const std::vector<T>& v) {
-    const std::uint64_t n = v.size();
-    pod(n);
-    if (n) o.write(reinterpret_cast<const char*>(v.data()), std::streamsize(n * sizeof(T)));
+  void count(std::vector<T>& v) {
+    std::uint64_t n = v.size();
+    raw(n);
   }
 };
 
 struct Reader {
   const std::string& s;
   std::size_t pos = 0;
+  std::size_t end = 0;
   std::string path;
   void need(std::size_t n) {
-    if (pos + n > s.size()) throw InputError("checkpoint '" + path + "' is truncated");
+    if (n > end - pos) throw InputError("checkpoint '" + path + "' is truncated");
   }
   template <class T>
-  void pod(T& v) {
+  void raw(T& v) {
     need(sizeof(T));
-    std::memcpy(static_cast<void*>(&v), s.data() + pos, sizeof(T));
+    std::memcpy(&v, s.data() + pos, sizeof(T));
     pos += sizeof(T);
   }
-  template <class T>
-  void vec(std::vector<T>& v) {
+  void f(double& v) { raw(v); }
+  void f(int& v) { raw(v); }
+  void f(long& v) { raw(v); }
+  void f(std::uint64_t& v) { raw(v); }
+  void f(bool& v) {
+    unsigned char c;
+    raw(c);
+    if (c > 1) throw InputError("checkpoint '" + path + "' is corrupt (a flag is not 0 or 1)");
+    v = c != 0;
+  }
+  void f(unsigned char& v) { raw(v); }
+  void f(Vec3& v) { raw(v.x()); raw(v.y()); raw(v.z()); }
+  void f(std::string& v) {
     std::uint64_t n;
-    pod(n);
-    if (n > (s.size() - pos) / sizeof(T)) throw InputError("checkpoint '" + path + "' is truncated");
+    raw(n);
+    need(n);
+    v.assign(s.data() + pos, n);
+    pos += n;
+  }
+  template <class T>
+  void count(std::vector<T>& v) {
+    std::uint64_t n;
+    raw(n);
+    if (n > end - pos) throw InputError("checkpoint '" + path + "' is truncated");  // each element >= 1 byte
     v.resize(n);
-    if (n) std::memcpy(static_cast<void*>(v.data()), s.data() + pos, n * sizeof(T));
-    pos += n * sizeof(T);
   }
 };
+
+template <class IO, class T>
+void each(IO& io, std::vector<T>& v) {
+  io.count(v);
+  for (auto& e : v) io.f(e);
+}
+
+template <class IO>
+void contact_params(IO& io, ContactParams& c) {
+  io.f(c.kn); io.f(c.kt); io.f(c.friction); io.f(c.cohesion); io.f(c.beta); io.f(c.gamma_n);
+}
 }  // namespace
 
 struct CheckpointIO {
   template <class IO>
   static void fields(IO& io, System& s) {
-    io.pod(s.config_.dimension);
-    io.pod(s.config_.material);
-    io.pod(s.config_.gravity_m_s2);
-    io.pod(s.config_.dt_s);
-    io.pod(s.config_.skin_m);
-    io.pod(s.config_.scale_radius_m);
-    io.pod(s.config_.threads);
-    io.pod(s.config_.sort_every_builds);
-    io.pod(s.config_.disk_thickness_m);
-    io.pod(s.config_.dimensionless);
-    io.pod(s.config_.allow_large_dt);
-    io.pod(s.scales_);
-    io.pod(s.dimensionless_);
-    io.pod(s.initialized_);
-    io.pod(s.L_); io.pod(s.T_); io.pod(s.V_); io.pod(s.F_); io.pod(s.M_);
-    io.pod(s.law_); io.pod(s.alpha_); io.pod(s.dt_); io.pod(s.g_);
+    auto& c = s.config_;
+    io.f(c.dimension);
+    auto& m = c.material;
+    io.f(m.density_kg_m3); io.f(m.kn_N_m); io.f(m.kt_N_m); io.f(m.friction); io.f(m.cohesion_N);
+    io.f(m.beta_s); io.f(m.gamma_n_per_s); io.f(m.alpha_per_s); io.f(m.local_damping);
+    int model = static_cast<int>(c.contact_model);
+    io.f(model);
+    c.contact_model = static_cast<ContactModel>(model);
+    io.f(c.gravity_m_s2); io.f(c.dt_s); io.f(c.skin_m); io.f(c.scale_radius_m); io.f(c.threads);
+    io.f(c.sort_every_builds); io.f(c.disk_thickness_m); io.f(c.dimensionless); io.f(c.allow_large_dt);
+    io.f(s.scales_.length_m); io.f(s.scales_.mass_kg); io.f(s.scales_.stiffness_N_m);
+    io.f(s.dimensionless_);
+    io.f(s.initialized_);
+    io.f(s.L_); io.f(s.T_); io.f(s.V_); io.f(s.F_); io.f(s.M_);
+    contact_params(io, s.law_);
+    io.f(s.alpha_); io.f(s.dt_); io.f(s.g_);
     auto& p = s.p_;
-    io.vec(p.id); io.vec(p.tag); io.vec(p.x); io.vec(p.v); io.vec(p.w); io.vec(p.f); io.vec(p.t);
-    io.vec(p.r); io.vec(p.m); io.vec(p.inv_m); io.vec(p.inv_I);
+    each(io, p.id); each(io, p.tag); each(io, p.x); each(io, p.v); each(io, p.w); each(io, p.f); each(io, p.t);
+    each(io, p.r); each(io, p.m); each(io, p.inv_m); each(io, p.inv_I);
     auto& nl = s.nlist_;
-    io.pod(nl.skin); io.vec(nl.offsets); io.vec(nl.partners); io.vec(nl.shear); io.vec(nl.touching); io.vec(nl.ref_x);
-    io.pod(nl.builds);
-    io.vec(s.walls_);
-    std::uint64_t nw = s.wall_shear_.size();
-    io.pod(nw);
-    s.wall_shear_.resize(nw);
-    for (auto& ws : s.wall_shear_) io.vec(ws);
-    std::vector<char> wf(s.wall_friction_set_.begin(), s.wall_friction_set_.end());
-    io.vec(wf);
+    io.f(nl.skin);
+    each(io, nl.offsets); each(io, nl.partners); each(io, nl.shear); each(io, nl.touching); each(io, nl.bond_of);
+    each(io, nl.ref_x);
+    io.f(nl.builds);
+    io.count(s.walls_);
+    for (auto& w : s.walls_) {
+      io.f(w.point); io.f(w.normal); io.f(w.velocity);
+      int mode = static_cast<int>(w.mode);
+      io.f(mode);
+      w.mode = static_cast<WallMode>(mode);
+      contact_params(io, w.contact);
+      io.f(w.servo_target_stress); io.f(w.servo_gain); io.f(w.servo_max_speed); io.f(w.servo_alpha);
+      io.f(w.area);
+      for (int& a : w.area_walls) io.f(a);
+      io.f(w.area_factor);
+      io.f(w.force);
+      io.f(w.contacts);
+    }
+    io.count(s.wall_shear_);
+    for (auto& ws : s.wall_shear_) each(io, ws);
+    std::vector<unsigned char> wf(s.wall_friction_set_.begin(), s.wall_friction_set_.end());
+    each(io, wf);
     s.wall_friction_set_.assign(wf.begin(), wf.end());
-    io.vec(s.wall_ref_point_);
-    io.vec(s.row_contacts_);  // decides the thread split, hence the summation order
-    s.wall_cand_.clear();  // derived: rebuilt on the next step (a superset gives identical forces)
-    io.pod(s.step_);
-    io.pod(s.time_);
-    io.pod(s.stats_);
+    each(io, s.wall_ref_point_);
+    each(io, s.row_contacts_);  // decides the thread split, hence the summation order
+    s.wall_cand_.clear();       // derived: rebuilt on the next step (a superset gives identical forces)
+    auto& b = s.bonds_;
+    each(io, b.tag_a); each(io, b.tag_b);
+    io.count(b.constants);
+    for (auto& k : b.constants) {
+      io.f(k.normal_strength_force); io.f(k.shear_strength_force); io.f(k.overlap_ref);
+    }
+    each(io, b.shear); each(io, b.state); each(io, b.break_step);
+    io.f(s.bonds_unbreakable_);
+    io.f(s.step_);
+    io.f(s.time_);
+    auto& st = s.stats_;
+    io.f(st.mean_unbalanced_N); io.f(st.mean_contact_N); io.f(st.max_unbalanced_N); io.f(st.max_contact_N);
+    io.f(st.contacts); io.f(st.wall_contacts); io.f(st.max_overlap_m); io.f(st.floating);
+    io.f(s.stats_interval_);
+    io.f(s.stats_valid_);
+    io.f(s.producer_);
   }
 };
 
 void System::save_checkpoint(const std::string& path) const {
   Writer w;
   w.o.write(kMagic, 8);
-  w.pod(kFormat);
+  std::uint32_t fmt = kFormat;
+  w.raw(fmt);
   CheckpointIO::fields(w, const_cast<System&>(*this));
-  write_file_atomic(path, w.o.str());
+  std::string data = w.o.str();
+  const std::uint64_t sum = fnv1a(data.data(), data.size());
+  data.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  write_file_atomic(path, data);
 }
 
-System System::load_checkpoint(const std::string& path) {
+void System::validate_after_load(const std::string& path) const {
+  auto bad = [&](const std::string& what) { throw InputError("checkpoint '" + path + "' is corrupt: " + what); };
+  const std::size_t n = p_.size();
+  if (config_.dimension != 2 && config_.dimension != 3) bad("dimension");
+  if (p_.id.size() != n || p_.tag.size() != n || p_.v.size() != n || p_.w.size() != n || p_.f.size() != n ||
+      p_.t.size() != n || p_.r.size() != n || p_.m.size() != n || p_.inv_m.size() != n || p_.inv_I.size() != n)
+    bad("particle arrays of different lengths");
+  std::vector<char> seen(n, 0);
+  for (int t : p_.tag) {
+    if (t < 0 || std::size_t(t) >= n || seen[std::size_t(t)]) bad("particle tags are not a permutation");
+    seen[std::size_t(t)] = 1;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!p_.x[i].allFinite() || !p_.v[i].allFinite() || !(p_.r[i] > 0) || !(p_.m[i] > 0)) bad("particle state");
+  const auto& nl = nlist_;
+  if (!nl.offsets.empty()) {
+    if (nl.offsets.size() != n + 1 || nl.offsets[0] != 0) bad("neighbour list offsets");
+    for (std::size_t i = 0; i < n; ++i)
+      if (nl.offsets[i + 1] < nl.offsets[i]) bad("neighbour list offsets");
+    const std::size_t np = std::size_t(nl.offsets[n]);
+    if (nl.partners.size() != np || nl.shear.size() != np || nl.touching.size() != np) bad("neighbour list sizes");
+    if (!nl.bond_of.empty() && nl.bond_of.size() != np) bad("neighbour list bond map");
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
+        const int j = nl.partners[std::size_t(k)];
+        if (j <= int(i) || std::size_t(j) >= n) bad("neighbour index out of range");
+        const unsigned char tk = nl.touching[std::size_t(k)];
+        if (tk > 2) bad("neighbour contact flag");
+        if (tk == 2) {
+          if (nl.bond_of.empty()) bad("bonded pair without a bond map");
+          const int b = nl.bond_of[std::size_t(k)];
+          if (b < 0 || std::size_t(b) >= bonds_.size()) bad("bond index out of range");
+        }
+      }
+  }
+  if (!nl.ref_x.empty() && nl.ref_x.size() != n) bad("neighbour reference positions");
+  if (wall_shear_.size() != walls_.size()) bad("wall histories");
+  for (const auto& ws : wall_shear_)
+    if (ws.size() != n) bad("wall histories");
+  for (const auto& w : walls_) {
+    if (int(w.mode) < 0 || int(w.mode) > 2) bad("wall mode");
+    for (int a : w.area_walls)
+      if (a < -1 || a >= int(walls_.size())) bad("wall area reference");
+  }
+  if (!row_contacts_.empty() && row_contacts_.size() != n) bad("thread cost model");
+  const std::size_t nb = bonds_.size();
+  if (bonds_.tag_b.size() != nb || bonds_.constants.size() != nb || bonds_.shear.size() != nb ||
+      bonds_.state.size() != nb || bonds_.break_step.size() != nb)
+    bad("bond arrays of different lengths");
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (bonds_.tag_a[b] < 0 || bonds_.tag_b[b] <= bonds_.tag_a[b] || std::size_t(bonds_.tag_b[b]) >= n)
+      bad("bond grain tags");
+    if (bonds_.state[b] > 2) bad("bond state");
+  }
+  if (static_cast<int>(config_.contact_model) != 0) bad("contact model");
+}
+
+System System::load_checkpoint(const std::string& path, const std::string& expected_producer) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError("cannot open checkpoint '" + path + "'");
   std::ostringstream ss;
   ss << f.rdbuf();
   const std::string data = ss.str();
-  if (data.size() < 12 || std::memcmp(data.data(), kMagic, 8) != 0)
+  if (data.size() < 8 || std::memcmp(data.data(), kMagic, 7) != 0)
     throw InputError("'" + path + "' is not a sedrock checkpoint");
-  Reader r{data, 8, path};
+  if (data[7] != kMagic[7])
+    throw InputError("checkpoint '" + path + "': format " + std::string(1, data[7]) + " is not supported (this build reads format " +
+                     std::to_string(kFormat) + ")");
+  if (data.size() < 8 + 4 + 8) throw InputError("checkpoint '" + path + "' is truncated");
+  std::uint64_t sum;
+  std::memcpy(&sum, data.data() + data.size() - 8, 8);
+  if (fnv1a(data.data(), data.size() - 8) != sum)
+    throw InputError("checkpoint '" + path + "' is corrupt or truncated (checksum mismatch)");
+  Reader r{data, 8, data.size() - 8, path};
   std::uint32_t fmt;
-  r.pod(fmt);
-  if (fmt != kFormat) throw InputError("checkpoint '" + path + "': unsupported format version");
+  r.raw(fmt);
+  if (fmt != kFormat)
+    throw InputError("checkpoint '" + path + "': format " + std::to_string(fmt) + " is not supported (this build reads format " +
+                     std::to_string(kFormat) + ")");
   System s{SystemConfig{}};
   CheckpointIO::fields(r, s);
-  if (r.pos != data.size()) throw InputError("checkpoint '" + path + "': trailing bytes");
+  if (r.pos != r.end) throw InputError("checkpoint '" + path + "': trailing bytes");
+  s.validate_after_load(path);
+  if (!expected_producer.empty() && s.producer_ != expected_producer)
+    throw InputError("checkpoint '" + path + "' was written by '" + (s.producer_.empty() ? "(unknown)" : s.producer_) +
+                     "', not by '" + expected_producer + "'");
   return s;
 }
 

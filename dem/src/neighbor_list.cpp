@@ -24,7 +24,8 @@ struct HistoryEntry {
 }  // namespace
 
 void NeighborList::build(Particles& p, int dimension, bool reorder,
-                         const std::function<void(const std::vector<int>&)>& on_permute) {
+                         const std::function<void(const std::vector<int>&)>& on_permute,
+                         const BondList* bonds) {
   const int n = int(p.size());
   // 1. Gather the live histories by the lower tag of each pair.
   std::vector<int> hist_start(std::size_t(n) + 1, 0);
@@ -32,7 +33,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
   if (offsets.size() == std::size_t(n) + 1 && touching.size() == shear.size()) {
     for (int i = 0; i < n; ++i)
       for (int k = offsets[i]; k < offsets[i + 1]; ++k)
-        if (touching[std::size_t(k)] && shear[std::size_t(k)].squaredNorm() > 0) {
+        if (touching[std::size_t(k)] == 1 && shear[std::size_t(k)].squaredNorm() > 0) {
           const int ta = p.tag[std::size_t(i)], tb = p.tag[std::size_t(partners[std::size_t(k)])];
           ++hist_start[std::size_t(std::min(ta, tb)) + 1];
         }
@@ -42,7 +43,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
     for (int i = 0; i < n; ++i)
       for (int k = offsets[i]; k < offsets[i + 1]; ++k) {
         const Vec3& s = shear[std::size_t(k)];
-        if (touching[std::size_t(k)] && s.squaredNorm() > 0) {
+        if (touching[std::size_t(k)] == 1 && s.squaredNorm() > 0) {
           const int ta = p.tag[std::size_t(i)], tb = p.tag[std::size_t(partners[std::size_t(k)])];
           const int lo = std::min(ta, tb), hi = std::max(ta, tb);
           hist[std::size_t(fill[std::size_t(lo)]++)] = HistoryEntry{hi, ta < tb ? s : Vec3(-s)};
@@ -103,7 +104,30 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
     bin();
   }
 
-  // 4. Pairs j > i within ri + rj + skin, and their carried-over histories.
+  // 4. Intact bonds by the lower particle index of their pair (after any reordering).
+  const bool with_bonds = bonds && bonds->size() > 0;
+  std::vector<int> bond_start, bond_items, stamp, index_of_tag;
+  if (with_bonds) {
+    index_of_tag.assign(std::size_t(n), -1);
+    for (int i = 0; i < n; ++i) index_of_tag[std::size_t(p.tag[std::size_t(i)])] = i;
+    bond_start.assign(std::size_t(n) + 1, 0);
+    auto low_index = [&](std::size_t b) {
+      return std::min(index_of_tag[std::size_t(bonds->tag_a[b])], index_of_tag[std::size_t(bonds->tag_b[b])]);
+    };
+    for (std::size_t b = 0; b < bonds->size(); ++b)
+      if (bonds->intact(b)) ++bond_start[std::size_t(low_index(b)) + 1];
+    for (int i = 0; i < n; ++i) bond_start[std::size_t(i) + 1] += bond_start[std::size_t(i)];
+    bond_items.resize(std::size_t(bond_start[std::size_t(n)]));
+    std::vector<int> fill(bond_start.begin(), bond_start.end() - 1);
+    for (std::size_t b = 0; b < bonds->size(); ++b)
+      if (bonds->intact(b)) bond_items[std::size_t(fill[std::size_t(low_index(b))]++)] = int(b);
+    stamp.assign(std::size_t(n), -1);
+    bond_of.clear();
+  } else {
+    bond_of.clear();
+  }
+
+  // 5. Pairs j > i within ri + rj + skin, and their carried-over histories.
   offsets.assign(std::size_t(n) + 1, 0);
   partners.clear();
   shear.clear();
@@ -117,6 +141,17 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
     const int ci = cell_of_[std::size_t(i)];
     const int cx = ci % nc[0], cy = (ci / nc[0]) % nc[1], cz = ci / (nc[0] * nc[1]);
     const int ti = p.tag[std::size_t(i)];
+    if (with_bonds)
+      for (int e = bond_start[std::size_t(i)]; e < bond_start[std::size_t(i) + 1]; ++e) {
+        const std::size_t b = std::size_t(bond_items[std::size_t(e)]);
+        const int ta = bonds->tag_a[b], tb = bonds->tag_b[b];
+        const int j = index_of_tag[std::size_t(ta == ti ? tb : ta)];  // the partner, j > i
+        stamp[std::size_t(j)] = i;
+        partners.push_back(j);
+        touching.push_back(2);
+        shear.push_back(Vec3::Zero());
+        bond_of.push_back(int(b));
+      }
     for (int dz = -zr; dz <= zr; ++dz) {
       const int z = cz + dz;
       if (z < 0 || z >= nc[2]) continue;
@@ -130,6 +165,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
           for (int k = cell_start_[std::size_t(c)]; k < cell_start_[std::size_t(c) + 1]; ++k) {
             const int j = cell_items_[std::size_t(k)];
             if (j <= i) continue;
+            if (with_bonds && stamp[std::size_t(j)] == i) continue;  // listed above as a bond
             const double cut = ri + p.r[std::size_t(j)] + skin;
             if ((p.x[std::size_t(j)] - xi).squaredNorm() >= cut * cut) continue;
             partners.push_back(j);
@@ -145,6 +181,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
             }
             touching.push_back(s.squaredNorm() > 0 ? 1 : 0);
             shear.push_back(s);
+            if (with_bonds) bond_of.push_back(-1);
           }
         }
       }

@@ -23,6 +23,12 @@ void require_finite_nonneg(double v, const char* field) {
   if (!std::isfinite(v) || v < 0)
     throw InputError(std::string("'") + field + "' must be finite and >= 0, got " + std::to_string(v));
 }
+// Local damping (PFC): each component of F reduced by c |F_a| sign(v_a).
+inline Vec3 locally_damped(const Vec3& f, const Vec3& v, double c) {
+  Vec3 out;
+  for (int a = 0; a < 3; ++a) out[a] = f[a] - c * std::abs(f[a]) * (v[a] > 0 ? 1.0 : v[a] < 0 ? -1.0 : 0.0);
+  return out;
+}
 }  // namespace
 
 System::System(const SystemConfig& c) : config_(c), dimensionless_(c.dimensionless) {
@@ -36,11 +42,16 @@ System::System(const SystemConfig& c) : config_(c), dimensionless_(c.dimensionle
   require_finite_nonneg(m.beta_s, "beta_s");
   require_finite_nonneg(m.gamma_n_per_s, "gamma_n_per_s");
   require_finite_nonneg(m.alpha_per_s, "alpha_per_s");
+  if (!std::isfinite(m.local_damping) || m.local_damping < 0 || m.local_damping >= 1)
+    throw InputError("'local_damping' must lie in [0, 1), got " + std::to_string(m.local_damping));
   require_finite_positive(c.dt_s, "dt_s");
   require_finite_nonneg(c.skin_m, "skin_m");
   require_finite_nonneg(c.scale_radius_m, "scale_radius_m");
   require_finite_positive(c.disk_thickness_m, "disk_thickness_m");
   if (!c.gravity_m_s2.allFinite()) throw InputError("'gravity_m_s2' must be finite");
+  if (c.dimension == 2 && c.gravity_m_s2.z() != 0)
+    throw InputError("'gravity_m_s2': a 2D run lies in the x-y plane, gravity must have z = 0 (got " +
+                     std::to_string(c.gravity_m_s2.z()) + ")");
   if (c.threads < 1) throw InputError("'threads' must be >= 1");
 }
 
@@ -89,8 +100,10 @@ int System::add_wall(const Vec3& point_m, const Vec3& normal) {
   return int(walls_.size()) - 1;
 }
 
-void System::add_box_walls(const Box& b, bool with_top) {
+void System::add_box_walls(const Box& b, bool with_top, bool follow_specimen) {
   const int nd = config_.dimension;
+  if (follow_specimen && !with_top) throw InputError("add_box_walls: a specimen-following box needs all its walls");
+  const int first = wall_count();
   for (int a = 0; a < nd; ++a) {
     const bool top = (a == nd - 1);
     Vec3 n = Vec3::Zero();
@@ -109,6 +122,21 @@ void System::add_box_walls(const Box& b, bool with_top) {
       set_wall_area(wh, area);
     }
   }
+  if (follow_specimen)
+    for (int a = 0; a < nd; ++a) {
+      std::array<int, 4> span{-1, -1, -1, -1};
+      int q = 0;
+      for (int o = 0; o < nd; ++o)
+        if (o != a) {
+          span[std::size_t(q++)] = first + 2 * o;
+          span[std::size_t(q++)] = first + 2 * o + 1;
+        }
+      for (int side = 0; side < 2; ++side) {
+        Wall& w = walls_[std::size_t(first + 2 * a + side)];
+        w.area_walls = span;
+        w.area_factor = nd == 2 ? config_.disk_thickness_m / L_ : 1.0;
+      }
+    }
 }
 
 void System::set_wall_velocity(int i, const Vec3& v) {
@@ -123,6 +151,15 @@ void System::set_wall_servo(int i, double target, double gain, double vmax) {
   w.servo_target_stress = target / stress_unit;
   w.servo_gain = gain * stress_unit / V_;
   w.servo_max_speed = vmax / V_;
+}
+
+void System::set_wall_servo_pfc(int i, double target, double alpha_s, double vmax) {
+  if (!std::isfinite(alpha_s) || !(alpha_s > 0) || alpha_s > 0.8)
+    throw InputError("'servo_alpha' must lie in (0, 0.8], got " + std::to_string(alpha_s));
+  require_finite_positive(vmax, "servo max speed");
+  if (!std::isfinite(target)) throw InputError("servo target stress must be finite");
+  set_wall_servo(i, target, 0.0, vmax);
+  walls_[std::size_t(i)].servo_alpha = alpha_s;
 }
 
 void System::set_wall_area(int i, double area_m2) {
@@ -204,6 +241,7 @@ void System::initialize() {
       w.servo_gain *= stress_unit / V_;
       w.servo_max_speed /= V_;
       w.area /= L_ * L_;
+      if (w.area_walls[0] >= 0 && config_.dimension == 2) w.area_factor /= L_;
     }
     if (config_.skin_m == 0) nlist_.skin = 0.3 * rmax / L_;
     else nlist_.skin = config_.skin_m / L_;
@@ -222,7 +260,7 @@ void System::initialize() {
   if (first_time) {
     // First force evaluation. Later calls only re-check the time step: evaluating the forces
     // again would advance the tangential histories twice in one step.
-    nlist_.build(p_, config_.dimension, false);
+    nlist_.build(p_, config_.dimension, false, {}, &bonds_);
     build_wall_candidates(true);
     compute_forces(false);
   }
@@ -232,6 +270,88 @@ int System::index_of_id(std::int64_t id) const {
   for (std::size_t i = 0; i < p_.size(); ++i)
     if (p_.id[i] == id) return int(i);
   return -1;
+}
+
+double System::bond_area_m2(int b) const {
+  const int ta = bonds_.tag_a.at(std::size_t(b)), tb = bonds_.tag_b.at(std::size_t(b));
+  double rmin = 1e300;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.tag[i] == ta || p_.tag[i] == tb) rmin = std::min(rmin, p_.r[i] * L_);
+  return config_.dimension == 2 ? 2 * rmin * config_.disk_thickness_m : M_PI * rmin * rmin;
+}
+
+std::int64_t System::bond_grain_id(int b, int which) const {
+  const int t = which == 0 ? bonds_.tag_a.at(std::size_t(b)) : bonds_.tag_b.at(std::size_t(b));
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.tag[i] == t) return p_.id[i];
+  return -1;
+}
+
+int System::add_bond(int i, int j, double sc_pa, double ss_pa) {
+  if (!initialized_) initialize();
+  const int n = int(p_.size());
+  if (i < 0 || j < 0 || i >= n || j >= n || i == j)
+    throw InputError("add_bond: grain indices " + std::to_string(i) + ", " + std::to_string(j) + " are not a pair");
+  require_finite_positive(sc_pa, "normal_strength_pa");
+  require_finite_positive(ss_pa, "shear_strength_pa");
+  int ta = p_.tag[std::size_t(i)], tb = p_.tag[std::size_t(j)];
+  if (ta > tb) std::swap(ta, tb);
+  for (std::size_t b = 0; b < bonds_.size(); ++b)
+    if (bonds_.tag_a[b] == ta && bonds_.tag_b[b] == tb)
+      throw InputError("add_bond: grains " + std::to_string(p_.id[std::size_t(i)]) + " and " +
+                       std::to_string(p_.id[std::size_t(j)]) + " are bonded already");
+  const double ri = p_.r[std::size_t(i)], rj = p_.r[std::size_t(j)];
+  const double overlap = ri + rj - (p_.x[std::size_t(j)] - p_.x[std::size_t(i)]).norm();
+  const double rmin = std::min(ri, rj);  // solver units
+  const double area = config_.dimension == 2 ? 2 * rmin * (config_.disk_thickness_m / L_) : M_PI * rmin * rmin;
+  const double stress_unit = F_ / (L_ * L_);
+  BondConstants k;
+  k.normal_strength_force = sc_pa / stress_unit * area;
+  k.shear_strength_force = ss_pa / stress_unit * area;
+  k.overlap_ref = std::min(overlap, 0.0);
+  bonds_.tag_a.push_back(ta);
+  bonds_.tag_b.push_back(tb);
+  bonds_.constants.push_back(k);
+  bonds_.shear.push_back(Vec3::Zero());
+  bonds_.state.push_back(static_cast<unsigned char>(BondState::Intact));
+  bonds_.break_step.push_back(-1);
+  nlist_.ref_x.clear();  // rebuild: the new bond must be mapped to its pair
+  return int(bonds_.size()) - 1;
+}
+
+std::vector<std::pair<int, int>> System::pairs_within_gap(double gap_m) {
+  if (!initialized_) initialize();
+  require_finite_nonneg(gap_m, "bonding gap");
+  const double gap = gap_m / L_;
+  std::vector<std::pair<int, int>> out;
+  const int n = int(p_.size());
+  if (gap < nlist_.skin) {
+    // A fresh list (no reordering: the indices returned stay valid) holds every pair within
+    // r_i + r_j + skin.
+    nlist_.build(p_, config_.dimension, false, {}, &bonds_);
+    build_wall_candidates(true);
+    for (int i = 0; i < n; ++i)
+      for (int k = nlist_.offsets[std::size_t(i)]; k < nlist_.offsets[std::size_t(i) + 1]; ++k) {
+        const int j = nlist_.partners[std::size_t(k)];
+        const double cut = p_.r[std::size_t(i)] + p_.r[std::size_t(j)] + gap;
+        if ((p_.x[std::size_t(j)] - p_.x[std::size_t(i)]).squaredNorm() < cut * cut)
+          out.emplace_back(std::min(i, j), std::max(i, j));
+      }
+  } else {
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) {
+        const double cut = p_.r[std::size_t(i)] + p_.r[std::size_t(j)] + gap;
+        if ((p_.x[std::size_t(j)] - p_.x[std::size_t(i)]).squaredNorm() < cut * cut) out.emplace_back(i, j);
+      }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<BondBreakEvent> System::take_bond_breaks() {
+  std::vector<BondBreakEvent> out;
+  out.swap(breaks_);
+  return out;
 }
 
 bool System::walls_moved_too_far() const {
@@ -279,14 +399,21 @@ void System::rebuild_if_needed(bool grains_moved) {
       for (std::size_t k = 0; k < perm.size(); ++k) b[k] = row_contacts_[std::size_t(perm[k])];
       row_contacts_.swap(b);
     }
-  });
+  }, &bonds_);
   build_wall_candidates(true);
 }
 
 void System::compute_forces(bool second_kick) {
+  with_contact_model(config_.contact_model, [&](auto model) { compute_forces_with<decltype(model)>(second_kick); });
+}
+
+
+template <class Model>
+void System::compute_forces_with(bool second_kick) {
   const int n = int(p_.size());
   const int nt = std::min(config_.threads, std::max(1, n / 64));
   deferred_.resize(std::size_t(nt));
+  break_partial_.resize(std::size_t(nt));
   const double dt = dt_;
   const ContactParams law = law_;
   const bool two_d = config_.dimension == 2;
@@ -337,6 +464,8 @@ void System::compute_forces(bool second_kick) {
     }
     auto& defer = deferred_[std::size_t(tid)];
     defer.clear();
+    auto& broke = break_partial_[std::size_t(tid)];
+    broke.clear();
     Acc a;
 #pragma omp barrier
     const Vec3 g = g_;
@@ -352,6 +481,8 @@ void System::compute_forces(bool second_kick) {
     Vec3* sh = nlist_.shear.data();
     unsigned char* touch = nlist_.touching.data();
     const double* IMm = p_.inv_m.data();
+    const int* bond_of = nlist_.bond_of.data();
+    const int* TG = p_.tag.data();
     for (int i = lo; i < hi; ++i) {
       const Vec3 xi = X[i];
       const double ri = R[i];
@@ -362,6 +493,51 @@ void System::compute_forces(bool second_kick) {
         const Vec3 d = X[j] - xi;
         const double rs = ri + R[j];
         const double d2 = d.squaredNorm();
+        if (touch[k] == 2) {
+          // An intact bond: evaluated whatever the distance (it may be in tension).
+          const int b = bond_of[k];
+          const double dist = std::sqrt(d2);
+          const Vec3 nrm = d * (1.0 / dist);
+          const double overlap = rs - dist;
+          // Lever arms to the contact point midway through the overlap (or gap): a rigid
+          // rotation of the pair then gives no relative velocity.
+          const double ai = ri - 0.5 * overlap, aj = R[j] - 0.5 * overlap;
+          const Vec3 vrel = Vv[j] - Vv[i] - (ai * W[i] + aj * W[j]).cross(nrm);
+          const double meff = law.gamma_n != 0 ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
+          const double sgn = TG[i] < TG[j] ? 1.0 : -1.0;  // the bond's frame runs from the lower tag
+          Vec3 sb = sgn * bonds_.shear[std::size_t(b)];
+          const BondForce bf = contact_bond(nrm, overlap, vrel, sb, meff, dt, law,
+                                            bonds_.constants[std::size_t(b)], bonds_unbreakable_);
+          bonds_.shear[std::size_t(b)] = sgn * sb;
+          if (bf.broke != BondBreak::None) {
+            bonds_.state[std::size_t(b)] = static_cast<unsigned char>(
+                bf.broke == BondBreak::Tension ? BondState::BrokenTension : BondState::BrokenShear);
+            bonds_.break_step[std::size_t(b)] = step_ + 1;
+            // The pair goes on as an ordinary contact, from the capped shear after a shear break.
+            const bool touching_now = bf.broke == BondBreak::Shear && overlap > 0;
+            touch[k] = touching_now ? 1 : 0;
+            sh[k] = touching_now ? sb : Vec3::Zero();
+            broke.push_back(BondBreakEvent{b, step_ + 1, xi + ai * nrm, sgn * nrm, bf.broke});
+          }
+          const Vec3& F = bf.force_on_b;
+          fi -= F;
+          ti += ai * (-nrm.cross(F));
+          if (j >= lo && j < hi) {
+            Fo[j] += F;
+            To[j] += aj * (-nrm.cross(F));
+          } else {
+            defer.push_back(Deferred{j, F, aj * (-nrm.cross(F))});
+          }
+          ++contacts_i;
+          if (want) {
+            const double fm = F.norm();
+            a.sum_c += fm;
+            a.max_c = std::max(a.max_c, fm);
+            a.max_ov = std::max(a.max_ov, overlap);
+            ++a.nc;
+          }
+          continue;
+        }
         if (d2 >= rs * rs) {
           // Apart: forget the history. Test before writing: most listed pairs never touch,
           // and a store per pair per step would dirty the whole history array.
@@ -378,7 +554,7 @@ void System::compute_forces(bool second_kick) {
         const double overlap = rs - dist;
         const Vec3 vrel = Vv[j] - Vv[i] - (ri * W[i] + R[j] * W[j]).cross(nrm);
         const double meff = law.gamma_n != 0 ? 1.0 / (IMm[i] + IMm[j]) : 0.0;  // only the dashpot needs it
-        const ContactForce cf = linear_contact(nrm, overlap, vrel, sh[k], meff, dt, law);
+        const ContactForce cf = Model::eval(nrm, overlap, ri * R[j] / rs, vrel, sh[k], meff, dt, law);
         const Vec3& F = cf.force_on_b;
         const Vec3 tq = -nrm.cross(F);  // torque on i: (ri n) x (-F); on j: (-rj n) x F
         fi -= F;
@@ -422,7 +598,7 @@ void System::compute_forces(bool second_kick) {
         const Vec3 nrm = -wl.normal;  // from the grain (A) to the wall (B)
         const double overlap = ri - sdist;
         const Vec3 vrel = wl.velocity - Vv[i] - (ri * W[i]).cross(nrm);
-        const ContactForce cf = linear_contact(nrm, overlap, vrel, wsh[i], Mm[i], dt, wl.contact);
+        const ContactForce cf = Model::eval(nrm, overlap, ri, vrel, wsh[i], Mm[i], dt, wl.contact);
         const Vec3& F = cf.force_on_b;
         Fo[i] -= F;
         To[i] += ri * (-nrm.cross(F));
@@ -458,12 +634,26 @@ void System::compute_forces(bool second_kick) {
       Vec3* W2 = p_.w.data();
       const double* II2 = p_.inv_I.data();
       const double half = 0.5 * dt, inv_post = 1.0 / (1.0 + alpha_ * half);
-      for (int i = lo; i < hi; ++i) {
-        V2[i] = (V2[i] + (half * IMm[i]) * Fo[i]) * inv_post;
-        W2[i] = (W2[i] + (half * II2[i]) * To[i]) * inv_post;
-      }
+      const double cl = config_.material.local_damping;
+      if (cl > 0)
+        for (int i = lo; i < hi; ++i) {
+          V2[i] = (V2[i] + (half * IMm[i]) * locally_damped(Fo[i], V2[i], cl)) * inv_post;
+          W2[i] = (W2[i] + (half * II2[i]) * locally_damped(To[i], W2[i], cl)) * inv_post;
+        }
+      else
+        for (int i = lo; i < hi; ++i) {
+          V2[i] = (V2[i] + (half * IMm[i]) * Fo[i]) * inv_post;
+          W2[i] = (W2[i] + (half * II2[i]) * To[i]) * inv_post;
+        }
     }
   }
+
+  // Bond breaks of this step, in thread order (deterministic), converted to SI.
+  for (const auto& part : break_partial_)
+    for (BondBreakEvent e : part) {
+      e.point_m *= L_;
+      breaks_.push_back(e);
+    }
 
   // Wall results: per-thread partial sums combined in thread order (deterministic).
   const std::size_t nw = walls_.size();
@@ -518,10 +708,29 @@ void System::compute_forces(bool second_kick) {
   stats_valid_ = true;
 }
 
-void System::update_walls_before_drift() {
+void System::update_wall_areas() {
   for (auto& w : walls_) {
-    if (w.mode == WallMode::Servo)
-      w.velocity = servo_speed(w.stress(), w.servo_target_stress, w.servo_gain, w.servo_max_speed) * w.normal;
+    if (w.area_walls[0] < 0) continue;
+    double area = w.area_factor;
+    for (int q = 0; q < 4; q += 2) {
+      const int a = w.area_walls[std::size_t(q)], b = w.area_walls[std::size_t(q) + 1];
+      if (a < 0) continue;
+      const Wall& wa = walls_[std::size_t(a)];
+      area *= std::abs((walls_[std::size_t(b)].point - wa.point).dot(wa.normal));
+    }
+    w.area = area;
+  }
+}
+
+void System::update_walls_before_drift() {
+  update_wall_areas();
+  for (auto& w : walls_) {
+    if (w.mode == WallMode::Servo) {
+      double gain = w.servo_gain;
+      if (w.servo_alpha > 0)  // PFC: G = α A / (kn N_c Δt)
+        gain = w.servo_alpha * w.area / (w.contact.kn * std::max(w.contacts, 1) * dt_);
+      w.velocity = servo_speed(w.stress(), w.servo_target_stress, gain, w.servo_max_speed) * w.normal;
+    }
     if (w.mode != WallMode::Fixed) w.point += w.velocity * dt_;
   }
 }
@@ -546,10 +755,16 @@ void System::step() {
   const bool have_ref = nlist_.ref_x.size() == p_.size();
   const Vec3* __restrict REF = have_ref ? nlist_.ref_x.data() : nullptr;
   double worst = have_ref ? 0.0 : 1e300;
+  const double cl = config_.material.local_damping;
 #pragma omp parallel for num_threads(nt) schedule(static) reduction(max : worst)
   for (int i = 0; i < n; ++i) {
-    V[i] = V[i] * damp_pre + (half * IM[i]) * F[i];
-    W[i] = W[i] * damp_pre + (half * II[i]) * T[i];
+    if (cl > 0) {
+      V[i] = V[i] * damp_pre + (half * IM[i]) * locally_damped(F[i], V[i], cl);
+      W[i] = W[i] * damp_pre + (half * II[i]) * locally_damped(T[i], W[i], cl);
+    } else {
+      V[i] = V[i] * damp_pre + (half * IM[i]) * F[i];
+      W[i] = W[i] * damp_pre + (half * II[i]) * T[i];
+    }
     if (two_d) {
       V[i].z() = 0;
       W[i].x() = W[i].y() = 0;
@@ -562,6 +777,7 @@ void System::step() {
   compute_forces(/*second_kick=*/true);
   ++step_;
   time_ += dt;
+  update_wall_areas();
 }
 
 void System::run(long steps) {

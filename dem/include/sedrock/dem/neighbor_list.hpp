@@ -1,10 +1,13 @@
 // Verlet neighbour list with skin, built from a cell grid, in CSR form (one row per particle,
 // partners j > i). Each listed pair carries its tangential-spring history; histories survive
 // rebuilds and particle reordering because they are carried by the particles' stable tags.
+// Every intact bond of a BondList is listed (at the front of its row, whatever the distance) and
+// marked `touching = 2` with its bond index in `bond_of`: a bond in tension is never dropped.
 #pragma once
 #include <functional>
 #include <vector>
 
+#include "sedrock/dem/bonds.hpp"
 #include "sedrock/dem/particles.hpp"
 
 namespace sedrock::dem {
@@ -17,15 +20,19 @@ class NeighborList {
   std::vector<Vec3> shear;         ///< tangential history per pair, in the i -> j frame
   /// 1 while the pair touches: `shear` is valid only then (a new contact starts from zero). A byte
   /// per pair keeps the loop over apart pairs from streaming through the history array.
+  /// 2: an intact bond (index in `bond_of`; its history lives in the BondList).
   std::vector<unsigned char> touching;
+  std::vector<int> bond_of;        ///< per pair: bond index if bonded, else -1 (empty without bonds)
   std::vector<Vec3> ref_x;         ///< positions at the last build (System rebuilds when a grain moved > skin/2)
   long builds = 0;
 
   /// @brief Rebuild from scratch, carrying over non-zero histories (by tag). With `reorder`, the
   /// particles are first sorted by cell for memory locality; `on_permute(perm)` is then called so
   /// that the owner can permute its own per-particle arrays (new index k = old index perm[k]).
+  /// With `bonds`, every intact bond is listed and mapped (see above).
   void build(Particles& p, int dimension, bool reorder,
-             const std::function<void(const std::vector<int>&)>& on_permute = {});
+             const std::function<void(const std::vector<int>&)>& on_permute = {},
+             const BondList* bonds = nullptr);
   std::size_t pair_count() const { return partners.size(); }
 
  private:

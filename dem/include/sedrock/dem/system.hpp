@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "sedrock/dem/bonds.hpp"
 #include "sedrock/dem/contact_law.hpp"
+#include "sedrock/dem/contact_models.hpp"
 #include "sedrock/dem/neighbor_list.hpp"
 #include "sedrock/dem/pack.hpp"
 #include "sedrock/dem/particles.hpp"
@@ -24,13 +26,17 @@ struct MaterialSI {
   double beta_s = 0;             ///< stiffness-proportional damping β (s)
   double gamma_n_per_s = 0;      ///< normal dashpot γn (1/s): F = -m_eff γn v_n
   double alpha_per_s = 0;        ///< velocity-proportional (fluid) damping α (1/s), Eq. 3
+  /// PFC's local damping coefficient c in [0, 1): each component of the resultant force and
+  /// moment on a grain is reduced by c·|F|·sign(v) (no dashpots, no drag on absolute velocity).
+  double local_damping = 0;
 };
 
 /// Everything that defines a run, SI.
 struct SystemConfig {
   int dimension = 3;                      ///< 3 spheres, 2 disks (in the x-y plane)
   MaterialSI material;
-  Vec3 gravity_m_s2 = Vec3(0, 0, -9.81);  ///< body acceleration
+  ContactModel contact_model = ContactModel::Linear;  ///< law of unbonded contacts (contact_models.hpp)
+  Vec3 gravity_m_s2 = Vec3(0, 0, -9.81);  ///< body acceleration (2D: must have z = 0)
   double dt_s = 1e-6;                     ///< time step
   double skin_m = 0;                      ///< Verlet skin (0: 0.3 Rmax)
   double scale_radius_m = 0;              ///< R* of Eq. 12 (0: the largest grain at initialize())
@@ -47,7 +53,7 @@ struct StepStats {
   double mean_contact_N = 0;     ///< mean over contacts of |contact force|
   double max_unbalanced_N = 0;
   double max_contact_N = 0;
-  long contacts = 0;             ///< grain-grain contacts
+  long contacts = 0;             ///< grain-grain contacts (intact bonds included)
   long wall_contacts = 0;
   double max_overlap_m = 0;
   long floating = 0;             ///< grains touching nothing (contact force exactly zero)
@@ -66,8 +72,10 @@ class System {
   void add_pack(const Pack& pack);
   /// @brief Add a plane through `point_m` with unit `normal` into the domain. Returns its index.
   int add_wall(const Vec3& point_m, const Vec3& normal);
-  /// The six (3D) or four (2D) walls of a box; order: x-, x+, y-, y+, z-, z+.
-  void add_box_walls(const Box& box, bool with_top = true);
+  /// The six (3D) or four (2D) walls of a box; order: x-, x+, y-, y+, z-, z+. With
+  /// `follow_specimen` (needs `with_top`), each wall's loaded area is the current distance between
+  /// the opposite walls of the other axes (× thickness in 2D), updated every step.
+  void add_box_walls(const Box& box, bool with_top = true, bool follow_specimen = false);
   /// Finalize: scales from the largest grain, time-step check, first force evaluation.
   /// Called automatically by the first step(); may be called again after adding grains.
   void initialize();
@@ -78,11 +86,36 @@ class System {
   int wall_count() const { return int(walls_.size()); }
   void set_wall_velocity(int i, const Vec3& v_m_s);
   void set_wall_servo(int i, double target_stress_pa, double gain_m_per_s_pa, double max_speed_m_s);
+  /// @brief Stress servo with PFC's gain, recomputed every step from the wall's contacts:
+  /// v = G (σ_target − σ) into the domain, G = α_s A / (kn N_c Δt), |v| ≤ max_speed. α_s in (0, 0.8].
+  void set_wall_servo_pfc(int i, double target_stress_pa, double alpha_s, double max_speed_m_s);
   void set_wall_area(int i, double area_m2);
   void set_wall_friction(int i, double friction);
   Vec3 wall_point_m(int i) const;
+  Vec3 wall_velocity_m_s(int i) const { return walls_.at(std::size_t(i)).velocity * V_; }
+  double wall_area_m2(int i) const { return walls_.at(std::size_t(i)).area * L_ * L_; }
   double wall_stress_pa(int i) const;
   double wall_normal_force_N(int i) const;
+
+  // ---- bonds (paper Sec. IV) ----
+  /// @brief Bond grains `i` and `j` (indices) with strengths in Pa; the force limits are Sc·A and
+  /// Ss·A with A = 2 min(Ri, Rj) t (2D) or π min(Ri, Rj)² (3D). A pair apart starts at zero force
+  /// (its gap is stored), a pair in contact keeps its force. Initializes the system if needed.
+  /// Returns the bond index. Throws InputError for a repeated pair or bad strengths.
+  int add_bond(int i, int j, double normal_strength_pa, double shear_strength_pa);
+  /// Grain index pairs (i < j) closer than `gap_m` surface to surface (overlapping included).
+  std::vector<std::pair<int, int>> pairs_within_gap(double gap_m);
+  std::size_t bond_count() const { return bonds_.size(); }
+  long intact_bond_count() const { return bonds_.count(BondState::Intact); }
+  long broken_bond_count(BondState s) const { return bonds_.count(s); }
+  const BondList& bonds() const { return bonds_; }
+  /// Bond area (m²) and the grain ids of bond `b`.
+  double bond_area_m2(int b) const;
+  std::int64_t bond_grain_id(int b, int which) const;
+  /// Bonds never break (the elastic check, `--no-break`).
+  void set_bonds_unbreakable(bool v) { bonds_unbreakable_ = v; }
+  /// Breaks since the last call, in the order they happened (SI), then cleared.
+  std::vector<BondBreakEvent> take_bond_breaks();
 
   // ---- running ----
   void step();
@@ -126,10 +159,16 @@ class System {
   long neighbor_builds() const { return nlist_.builds; }
 
   // ---- checkpoint ----
-  /// @brief Write the complete state (bitwise restart) atomically to `path`.
+  /// Which app and stage this state belongs to ("sedrock-biaxial/loading"); saved in checkpoints.
+  void set_producer(const std::string& p) { producer_ = p; }
+  const std::string& producer() const { return producer_; }
+  /// @brief Write the complete state (bitwise restart) atomically to `path`: versioned, field by
+  /// field, with a checksum.
   void save_checkpoint(const std::string& path) const;
-  /// @brief Restore a state written by save_checkpoint (config included). Throws InputError.
-  static System load_checkpoint(const std::string& path);
+  /// @brief Restore a state written by save_checkpoint (config, walls, bonds included). With a
+  /// non-empty `expected_producer`, a checkpoint of another app or stage is refused. Throws
+  /// InputError on a foreign, truncated, corrupt or unsupported file.
+  static System load_checkpoint(const std::string& path, const std::string& expected_producer = "");
 
  private:
   friend struct CheckpointIO;
@@ -141,6 +180,10 @@ class System {
   void rebuild_if_needed(bool grains_moved);
   bool walls_moved_too_far() const;
   void build_wall_candidates(bool reset_reference);
+  template <class Model>
+  void compute_forces_with(bool second_kick);
+  void update_wall_areas();
+  void validate_after_load(const std::string& path) const;
 
   SystemConfig config_;
   Scales scales_;
@@ -174,6 +217,11 @@ class System {
     double sum_abs = 0, max_abs = 0;
   };
   std::vector<WallPartial> wall_partial_;  // [thread][wall]
+  BondList bonds_;
+  bool bonds_unbreakable_ = false;
+  std::vector<std::vector<BondBreakEvent>> break_partial_;  // [thread]: breaks of this step (solver units)
+  std::vector<BondBreakEvent> breaks_;                      // since the last take_bond_breaks() (SI)
+  std::string producer_;                                     // app/stage that wrote a checkpoint
 };
 
 }  // namespace sedrock::dem

@@ -1,5 +1,6 @@
 // Planar walls: geometry and motion only; their contacts reuse linear_contact (contact_law.hpp).
 #pragma once
+#include <array>
 #include <vector>
 
 #include "sedrock/dem/contact_law.hpp"
@@ -25,7 +26,13 @@ struct Wall {
   double servo_target_stress = 0;  ///< target compressive stress on the wall
   double servo_gain = 0;           ///< velocity per unit stress error
   double servo_max_speed = 0;      ///< cap on |v|
+  /// PFC servo: if > 0, the gain is α_s A/(kn N_c Δt), recomputed every step (servo_gain unused).
+  double servo_alpha = 0;
   double area = 1;                 ///< loaded area for the wall stress (2D: length × thickness)
+  /// If area_walls[0] >= 0, `area` follows the specimen: area_factor × Π over the pairs
+  /// (area_walls[0], [1]) and ([2], [3]) (a pair of -1 is skipped) of the distance between them.
+  std::array<int, 4> area_walls{-1, -1, -1, -1};
+  double area_factor = 1;          ///< 2D: the disk thickness; 3D: 1
   // Results of the last force evaluation.
   Vec3 force = Vec3::Zero();      ///< total force the grains exert on the wall
   int contacts = 0;
