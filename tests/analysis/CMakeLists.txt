@@ -1,1 +1,2 @@
 sedrock_add_test(NAME test_analysis_unit LABEL unit SOURCES test_least_squares.cpp LIBS sedrock::analysis)
+sedrock_add_test(NAME test_analysis_fits LABEL unit SOURCES test_fits.cpp LIBS sedrock::analysis)

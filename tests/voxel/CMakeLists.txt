@@ -24,3 +24,6 @@ endif()
 find_package(OpenVDB REQUIRED)
 sedrock_add_test(NAME voxel_vdb_transform_test LABEL unit SOURCES test_vdb_transform.cpp
                  LIBS sedrock::voxel OpenVDB::openvdb)
+sedrock_add_test(NAME voxel_crack_box_count_test LABEL unit SOURCES test_crack_box_count.cpp LIBS sedrock::voxel)
+sedrock_add_test(NAME voxel_crack_fractals_test LABEL verification SOURCES test_crack_fractals.cpp
+                 LIBS sedrock::voxel sedrock::analysis)
