@@ -1,3 +1,15 @@
 # Tests of apps/common (plotting) and of the crack-analysis app (sedrock-cracks).
 find_package(PNG REQUIRED)
 sedrock_add_test(NAME test_apps_plot LABEL unit SOURCES test_plot.cpp LIBS sedrock_appcommon PNG::PNG)
+add_executable(make_synthetic_cracks make_synthetic_cracks.cpp)
+target_link_libraries(make_synthetic_cracks PRIVATE sedrock::dem)
+find_package(nlohmann_json REQUIRED)
+add_executable(test_cracks_app test_cracks_app.cpp)
+target_link_libraries(test_cracks_app PRIVATE sedrock::dem nlohmann_json::nlohmann_json PNG::PNG GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_cracks_app PRIVATE
+  SEDROCK_CRACKS_EXE="$<TARGET_FILE:sedrock-cracks>"
+  SEDROCK_SYNTH_EXE="$<TARGET_FILE:make_synthetic_cracks>"
+  SEDROCK_APPS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+add_dependencies(test_cracks_app sedrock-cracks make_synthetic_cracks)
+gtest_discover_tests(test_cracks_app TEST_FILTER "CracksApp.*" PROPERTIES LABELS verification TIMEOUT 300)
+gtest_discover_tests(test_cracks_app TEST_FILTER "CracksAppErrors.*" TEST_SUFFIX "" PROPERTIES LABELS unit TIMEOUT 300)
