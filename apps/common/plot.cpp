@@ -242,7 +242,7 @@ std::vector<double> nice_ticks(double lo, double hi, AxisScale scale, int target
     if (!(lo > 0)) return {};
     const double l0 = std::log10(lo), l1 = std::log10(hi);
     const int d0 = static_cast<int>(std::ceil(l0 - 1e-9)), d1 = static_cast<int>(std::floor(l1 + 1e-9));
-    if (d1 - d0 + 1 >= 2) {
+    if (d1 - d0 + 1 >= 3) {  // three decades or more: decades only
       const int every = std::max(1, (d1 - d0 + target) / target);
       for (int d = d0; d <= d1; d += every) t.push_back(std::pow(10.0, d));
       return t;

@@ -203,7 +203,8 @@ TEST(CrackFractals, IsolatedShortCracksHaveDimensionZero) {
 TEST(CrackFractals, InvariantUnderTranslationAndQuarterTurn) {
   // 400 random cracks of 0.46 mm in a 40 × 60 mm patch of a fixed 70 × 70 mm specimen, sizes
   // 5 mm .. 0.625 mm. Moving the set by (13.3, -2.9) mm, or turning it by 90° (and moving it),
-  // puts its cracks in other boxes of the same grid; the minimum over 4 × 4 offsets keeps D within 0.05 (the tolerance).
+  // puts its cracks in other boxes of the same grid; the minimum over 4 × 4 offsets keeps D
+  // within 0.05 (the tolerance).
   const double w = 0.040, h = 0.060, o = 0.005;
   auto s = random_cracks(400, w, h, 0.46e-3, 5);
   for (auto& g : s) {
