@@ -57,7 +57,7 @@ int body(int argc, char** argv) {
   CLI::App cli{"sedrock-cracks: fractal dimension and damage of a micro-crack record (Sec. IV, Eq. 17-20)"};
   std::string cracks_path, ss_path, out = "out/cracks", strains_cli, count_cli = "segments", stat_cli = "min";
   long bonds_cli = 0;
-  double box_min = -1, box_max = -1, box_factor = 2;
+  double box_min = 0, box_max = 0, box_factor = 2;
   int offsets = 4;
   bool all = false, keep_saturated = false;
   cli.add_option("--cracks", cracks_path, "crack record (cracks.csv)")->required();
@@ -86,8 +86,8 @@ int body(int argc, char** argv) {
   if (stat_cli == "min") bo.statistic = voxel::OffsetStatistic::Minimum;
   else if (stat_cli == "mean") bo.statistic = voxel::OffsetStatistic::Mean;
   else throw dem::InputError("'--offset-stat' must be min or mean, not '" + stat_cli + "'");
-  if (box_min != -1) bo.box_min_m = box_min;
-  if (box_max != -1) bo.box_max_m = box_max;
+  if (cli.count("--box-min")) bo.box_min_m = box_min;
+  if (cli.count("--box-max")) bo.box_max_m = box_max;
   bo.factor = box_factor;
   bo.offsets = offsets;
   bo.keep_saturated = keep_saturated;

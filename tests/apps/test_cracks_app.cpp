@@ -295,6 +295,7 @@ TEST(CracksAppErrors, BadInputNamesTheFieldAndTheLine) {
       {"--cracks " + d + "/good.csv --box-min 2e-3 --box-max 3e-3", "holds 1 size(s); at least three are needed"},
       {"--cracks " + d + "/good.csv --box-min 1e-2 --box-max 1e-3", "'--box-min' = 0.01 m is larger than '--box-max'"},
       {"--cracks " + d + "/good.csv --box-factor 1", "'--box-factor' must be a number > 1"},
+      {"--cracks " + d + "/good.csv --box-min -1", "'--box-min' must be positive"},
       {good + " --strains 0.5", "'--strains': 0.5 lies beyond the record"},
       {good + " --strains 0.001,abc", "'--strains': 'abc' is not a finite number"},
       {good + " --strains -0.001", "'--strains': -0.001 is negative"},
