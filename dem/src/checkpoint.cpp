@@ -144,7 +144,7 @@ struct CheckpointIO {
       io.f(mode);
       w.mode = static_cast<WallMode>(mode);
       contact_params(io, w.contact);
-      io.f(w.servo_target_stress); io.f(w.servo_gain); io.f(w.servo_max_speed); io.f(w.servo_alpha);
+      io.f(w.servo_target_stress); io.f(w.servo_gain); io.f(w.servo_max_speed); io.f(w.servo_alpha); io.f(w.servo_integral_gain); io.f(w.servo_error_sum);
       io.f(w.area);
       for (int& a : w.area_walls) io.f(a);
       io.f(w.area_factor);
@@ -175,6 +175,8 @@ struct CheckpointIO {
     io.f(s.stats_interval_);
     io.f(s.stats_valid_);
     io.f(s.producer_);
+    io.f(s.protocol_state_);
+    io.f(s.growth_since_build_);
   }
 };
 

@@ -153,6 +153,12 @@ void System::set_wall_servo(int i, double target, double gain, double vmax) {
   w.servo_max_speed = vmax / V_;
 }
 
+void System::set_wall_servo_integral(int i, double ki) {
+  if (!std::isfinite(ki) || ki < 0 || ki > 0.5) throw InputError("'servo_integral_gain' must lie in [0, 0.5]");
+  walls_.at(std::size_t(i)).servo_integral_gain = ki;
+  walls_[std::size_t(i)].servo_error_sum = 0;
+}
+
 void System::set_wall_servo_pfc(int i, double target, double alpha_s, double vmax) {
   if (!std::isfinite(alpha_s) || !(alpha_s > 0) || alpha_s > 0.8)
     throw InputError("'servo_alpha' must lie in (0, 0.8], got " + std::to_string(alpha_s));
@@ -270,6 +276,69 @@ int System::index_of_id(std::int64_t id) const {
   for (std::size_t i = 0; i < p_.size(); ++i)
     if (p_.id[i] == id) return int(i);
   return -1;
+}
+
+void System::scale_radii(double factor, int only) {
+  require_finite_positive(factor, "radius factor");
+  const std::size_t n = p_.size();
+  if (only >= int(n)) throw InputError("scale_radii: no grain " + std::to_string(only));
+  const double f3 = config_.dimension == 3 ? factor * factor * factor : factor * factor;
+  double grown = 0;
+  for (std::size_t i = (only < 0 ? 0 : std::size_t(only)); i < (only < 0 ? n : std::size_t(only) + 1); ++i) {
+    grown = std::max(grown, (factor - 1) * p_.r[i]);
+    p_.r[i] *= factor;
+    p_.m[i] *= f3;
+    p_.inv_m[i] /= f3;
+    p_.inv_I[i] /= f3 * factor * factor;
+  }
+  growth_since_build_ += std::max(grown, 0.0);
+  if (!(growth_since_build_ > 0)) growth_since_build_ = 1e-300;  // shrinking: keep the growth-aware check on
+}
+
+void System::set_grain_friction(double mu) {
+  require_finite_nonneg(mu, "friction");
+  config_.material.friction = mu;
+  law_.friction = mu;
+  wall_friction_set_.resize(walls_.size(), false);
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    if (!wall_friction_set_[w]) walls_[w].contact.friction = mu;
+}
+
+void System::set_damping(double local_damping, double alpha_per_s) {
+  if (!std::isfinite(local_damping) || local_damping < 0 || local_damping >= 1)
+    throw InputError("'local_damping' must lie in [0, 1), got " + std::to_string(local_damping));
+  require_finite_nonneg(alpha_per_s, "alpha_per_s");
+  config_.material.local_damping = local_damping;
+  config_.material.alpha_per_s = alpha_per_s;
+  alpha_ = alpha_per_s * (dimensionless_ ? scales_.time_s() : 1.0);
+}
+
+void System::set_time_step(double dt_s) {
+  require_finite_positive(dt_s, "dt_s");
+  const double crit = critical_dt_s();
+  if (dt_s > crit && !config_.allow_large_dt)
+    throw SimulationError("'dt_s' = " + std::to_string(dt_s) + " s exceeds the stability limit sqrt(m_min/Kn) = " +
+                          std::to_string(crit) + " s");
+  config_.dt_s = dt_s;
+  dt_ = initialized_ ? dt_s / T_ : dt_;
+}
+
+std::vector<int> System::contact_counts(bool include_walls) const {
+  std::vector<int> c(p_.size(), 0);
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    for (int k = nlist_.offsets[i]; k < nlist_.offsets[i + 1]; ++k) {
+      const std::size_t j = std::size_t(nlist_.partners[std::size_t(k)]);
+      const double rs = p_.r[i] + p_.r[j];
+      if (nlist_.touching[std::size_t(k)] == 2 || (p_.x[j] - p_.x[i]).squaredNorm() < rs * rs) {
+        ++c[i];
+        ++c[j];
+      }
+    }
+  if (include_walls)
+    for (const auto& w : walls_)
+      for (std::size_t i = 0; i < p_.size(); ++i)
+        if ((p_.x[i] - w.point).dot(w.normal) < p_.r[i]) ++c[i];
+  return c;
 }
 
 double System::bond_area_m2(int b) const {
@@ -401,6 +470,7 @@ void System::rebuild_if_needed(bool grains_moved) {
     }
   }, &bonds_);
   build_wall_candidates(true);
+  growth_since_build_ = 0;
 }
 
 void System::compute_forces(bool second_kick) {
@@ -727,9 +797,15 @@ void System::update_walls_before_drift() {
   for (auto& w : walls_) {
     if (w.mode == WallMode::Servo) {
       double gain = w.servo_gain;
-      if (w.servo_alpha > 0)  // PFC: G = α A / (kn N_c Δt)
+      double error = w.servo_target_stress - w.stress();
+      if (w.servo_alpha > 0) {  // PFC: G = α A / (kn N_c Δt)
         gain = w.servo_alpha * w.area / (w.contact.kn * std::max(w.contacts, 1) * dt_);
-      w.velocity = servo_speed(w.stress(), w.servo_target_stress, gain, w.servo_max_speed) * w.normal;
+        if (w.servo_integral_gain > 0) {
+          w.servo_error_sum += error;
+          error += w.servo_integral_gain * w.servo_error_sum;
+        }
+      }
+      w.velocity = servo_speed(w.servo_target_stress - error, w.servo_target_stress, gain, w.servo_max_speed) * w.normal;
     }
     if (w.mode != WallMode::Fixed) w.point += w.velocity * dt_;
   }
@@ -773,7 +849,9 @@ void System::step() {
     if (REF) worst = std::max(worst, (X[i] - REF[i]).squaredNorm());
   }
   update_walls_before_drift();
-  rebuild_if_needed(worst > 0.25 * nlist_.skin * nlist_.skin);
+  const bool moved = growth_since_build_ > 0 ? std::sqrt(worst) + growth_since_build_ > 0.5 * nlist_.skin
+                                             : worst > 0.25 * nlist_.skin * nlist_.skin;
+  rebuild_if_needed(moved);
   compute_forces(/*second_kick=*/true);
   ++step_;
   time_ += dt;

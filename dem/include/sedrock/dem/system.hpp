@@ -89,6 +89,8 @@ class System {
   /// @brief Stress servo with PFC's gain, recomputed every step from the wall's contacts:
   /// v = G (σ_target − σ) into the domain, G = α_s A / (kn N_c Δt), |v| ≤ max_speed. α_s in (0, 0.8].
   void set_wall_servo_pfc(int i, double target_stress_pa, double alpha_s, double max_speed_m_s);
+  /// Integral action of a PFC servo (0 off): v = G (e + ki Σe) over the steps since set.
+  void set_wall_servo_integral(int i, double ki);
   void set_wall_area(int i, double area_m2);
   void set_wall_friction(int i, double friction);
   Vec3 wall_point_m(int i) const;
@@ -96,6 +98,23 @@ class System {
   double wall_area_m2(int i) const { return walls_.at(std::size_t(i)).area * L_ * L_; }
   double wall_stress_pa(int i) const;
   double wall_normal_force_N(int i) const;
+
+  // ---- changing the grains during a run (specimen genesis) ----
+  /// @brief Multiply the radius of grain `i` (or of every grain, i < 0) by `factor` > 0; mass and
+  /// moment of inertia follow (same density). The Verlet list is rebuilt once the growth since the
+  /// last build eats up half the skin.
+  void scale_radii(double factor, int i = -1);
+  /// Grain-grain friction μ from now on (walls keep theirs if set explicitly).
+  void set_grain_friction(double mu);
+  /// PFC local damping coefficient in [0, 1) and fluid drag α (1/s) from now on.
+  void set_damping(double local_damping, double alpha_per_s);
+  /// A new time step (s), checked against the stability limit like the first.
+  void set_time_step(double dt_s);
+  /// Contacts of each grain (index order): grain-grain pairs touching or bonded, plus walls if asked.
+  std::vector<int> contact_counts(bool include_walls) const;
+  /// Free-form state of the protocol that drives this system, saved in checkpoints with it.
+  void set_protocol_state(const std::string& s) { protocol_state_ = s; }
+  const std::string& protocol_state() const { return protocol_state_; }
 
   // ---- bonds (paper Sec. IV) ----
   /// @brief Bond grains `i` and `j` (indices) with strengths in Pa; the force limits are Sc·A and
@@ -222,6 +241,8 @@ class System {
   std::vector<std::vector<BondBreakEvent>> break_partial_;  // [thread]: breaks of this step (solver units)
   std::vector<BondBreakEvent> breaks_;                      // since the last take_bond_breaks() (SI)
   std::string producer_;                                     // app/stage that wrote a checkpoint
+  std::string protocol_state_;                               // the driving protocol's own state
+  double growth_since_build_ = 0;                            // largest radius growth since the list build
 };
 
 }  // namespace sedrock::dem

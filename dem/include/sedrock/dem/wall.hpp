@@ -28,6 +28,10 @@ struct Wall {
   double servo_max_speed = 0;      ///< cap on |v|
   /// PFC servo: if > 0, the gain is α_s A/(kn N_c Δt), recomputed every step (servo_gain unused).
   double servo_alpha = 0;
+  /// PFC servo with integral action: v = G (e + servo_integral_gain Σ e), e the stress error of each
+  /// step; removes the lag of a pure proportional servo behind a specimen that dilates steadily.
+  double servo_integral_gain = 0;
+  double servo_error_sum = 0;      ///< Σ e (stress units)
   double area = 1;                 ///< loaded area for the wall stress (2D: length × thickness)
   /// If area_walls[0] >= 0, `area` follows the specimen: area_factor × Π over the pairs
   /// (area_walls[0], [1]) and ([2], [3]) (a pair of -1 is skipped) of the distance between them.

@@ -1,0 +1,40 @@
+// Metrics of a compression test's stress-strain record (paper Sec. IV, Fig. 15): Young's modulus
+// and Poisson's ratio over the pre-peak range 0.25 <= q/q_peak <= 0.5, the peak, the strain at a
+// broken-bond fraction, and the principal axis of a crack cloud (the shear band's inclination).
+#pragma once
+#include <vector>
+
+namespace sedrock::analysis {
+
+struct CompressionMetrics {
+  bool peak_found = false;       ///< a peak index was given (else the largest q reached is used)
+  int peak_index = -1;           ///< sample of the peak (or of the largest q)
+  double peak_deviator_pa = 0;   ///< q at the peak
+  double peak_sigma1_pa = 0;     ///< σ1 at the peak
+  double strain_at_peak = 0;
+  double youngs_modulus_pa = 0;  ///< least-squares slope of q against ε1 over the fit range
+  double youngs_r2 = 0;
+  double poisson_ratio = 0;      ///< −Δε_lateral/Δε1: minus the slope of ε_lat (compression +) against ε1
+  int fit_points = 0;
+};
+
+/// @brief Metrics from samples (ε1, ε_lateral compression-positive, q, σ1; same length). `peak_index`
+/// is the sample of the detected peak or -1. Throws std::invalid_argument on mismatched lengths,
+/// no samples, or fewer than 2 samples in the fit range.
+CompressionMetrics compression_metrics(const std::vector<double>& axial_strain, const std::vector<double>& lateral_strain,
+                                       const std::vector<double>& q_pa, const std::vector<double>& sigma1_pa,
+                                       int peak_index);
+
+/// First axial strain at which broken/total reaches `fraction` (-1 if never).
+double strain_at_broken_fraction(const std::vector<double>& axial_strain, const std::vector<double>& broken,
+                                 double total, double fraction);
+
+/// Broken fraction at axial strain `strain`: the last sample with ε1 <= strain (-1 beyond the record).
+double broken_fraction_at(const std::vector<double>& axial_strain, const std::vector<double>& broken, double total,
+                          double strain);
+
+/// @brief Angle (degrees, 0..90) between the principal (major) axis of a 2D point cloud and the y
+/// axis (the load axis). Needs at least 3 points.
+double principal_axis_angle_deg(const std::vector<double>& x, const std::vector<double>& y);
+
+}  // namespace sedrock::analysis

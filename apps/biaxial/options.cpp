@@ -1,0 +1,217 @@
+// Reading sedrock-biaxial's config and command line.
+#include "options.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <iostream>
+
+#include "sedrock/dem/errors.hpp"
+
+namespace sedrock::app {
+
+namespace {
+void positive(double v, const std::string& field) {
+  if (!std::isfinite(v) || !(v > 0))
+    throw dem::InputError("'" + field + "' must be finite and positive, got " + std::to_string(v));
+}
+void nonneg(double v, const std::string& field) {
+  if (!std::isfinite(v) || v < 0) throw dem::InputError("'" + field + "' must be finite and >= 0, got " + std::to_string(v));
+}
+}  // namespace
+
+bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
+  CLI::App cli{"sedrock-biaxial: bonded-grain compression test at constant lateral stress (paper Sec. IV)"};
+  std::string damping_cli, resume_cli;
+  double scale = -1, rate = -1, p3 = -1, max_strain = -1;
+  long long seed = -1;
+  int threads = -1, dim = -1;
+  cli.add_option("--config", spec.config_path, "TOML config (the paper's case: configs/paper/fig13-17-biaxial.toml)")
+      ->check(CLI::ExistingFile);
+  cli.add_option("--out", spec.out, "output folder")->required();
+  cli.add_option("--seed", seed, "random seed (grains, placement, bond strengths)")->check(CLI::NonNegativeNumber);
+  cli.add_option("--threads", threads, "threads (1..256)")->check(CLI::Range(1, 256));
+  cli.add_option("--scale", scale, "specimen width and height x S, grains x S^d (same grain sizes)")
+      ->check(CLI::Range(0.05, 4.0));
+  cli.add_option("--rate", rate, "axial strain rate (1/s)")->check(CLI::PositiveNumber);
+  cli.add_option("--confining-stress", p3, "confining stress P3 (Pa)")->check(CLI::PositiveNumber);
+  cli.add_option("--max-strain", max_strain, "stop loading at this axial strain (fraction)")->check(CLI::Range(1e-6, 0.5));
+  cli.add_option("--damping", damping_cli, "local (PFC local damping 0.5, default) or viscous (drag alpha = alpha_bar/T*)")
+      ->check(CLI::IsMember({"local", "viscous"}));
+  cli.add_option("--dim", dim, "2: disks, biaxial (default); 3: spheres, triaxial")->check(CLI::IsMember({2, 3}));
+  cli.add_flag("--no-break", spec.no_break, "bonds never break (the elastic check)");
+  cli.add_option("--specimen", spec.specimen_path, "run on this pack (pack.csv, its '# box' gives the walls)")
+      ->check(CLI::ExistingFile);
+  cli.add_flag("--resume", spec.resume, "continue the run in --out from its checkpoint.bin");
+  cli.add_flag("--force", spec.force, "run although the quasi-static check fails");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    exit_code = cli.exit(e);
+    return false;
+  }
+  if (spec.out.empty()) throw dem::InputError("'--out' must not be empty");
+  Config c = spec.config_path.empty() ? Config{} : Config::load(spec.config_path);
+  spec.dimension = dim > 0 ? dim : int(c.integer("dimension", 2));
+  if (spec.dimension != 2 && spec.dimension != 3) throw dem::InputError("'dimension' must be 2 or 3");
+  const int nd = spec.dimension;
+  spec.seed = std::uint64_t(seed >= 0 ? seed : c.integer("seed", 1));
+  if (seed < 0 && c.integer("seed", 1) < 0) throw dem::InputError("'seed' must be >= 0");
+  spec.scale = scale > 0 ? scale : c.number("specimen.scale", 1.0);
+  positive(spec.scale, "specimen.scale");
+
+  // [specimen] — the paper's 40 mm × 60 mm box of 12,130 disks (3D: a 4 × 4 × 6 mm box by default).
+  auto& sp = spec.specimen;
+  sp.dimension = nd;
+  const double w = c.number("specimen.width_m", nd == 2 ? 0.040 : 0.004);
+  const double d = c.number("specimen.depth_m", 0.004);
+  const double h = c.number("specimen.height_m", nd == 2 ? 0.060 : 0.006);
+  positive(w, "specimen.width_m");
+  positive(h, "specimen.height_m");
+  if (nd == 3) positive(d, "specimen.depth_m");
+  sp.size_m = nd == 2 ? std::array<double, 3>{w * spec.scale, h * spec.scale, 0.0}
+                      : std::array<double, 3>{w * spec.scale, d * spec.scale, h * spec.scale};
+  const long n0 = c.integer("specimen.n_grains", nd == 2 ? 12130 : 0);
+  sp.r_min_m = c.number("specimen.r_min_m", 0.20e-3);
+  sp.r_max_m = c.number("specimen.r_max_m", 0.26e-3);
+  positive(sp.r_min_m, "specimen.r_min_m");
+  positive(sp.r_max_m, "specimen.r_max_m");
+  if (sp.r_min_m > sp.r_max_m) throw dem::InputError("'specimen.r_min_m' > 'specimen.r_max_m'");
+  if (n0 < 0) throw dem::InputError("'specimen.n_grains' must be >= 0 (0: from the solid fraction)");
+  if (n0 > 0) {
+    sp.n_grains = std::lround(double(n0) * std::pow(spec.scale, nd));
+  } else {
+    // 3D default: grains for a solid fraction of 0.62 at the drawn sizes.
+    const double rm3 = (std::pow(sp.r_max_m, 4) - std::pow(sp.r_min_m, 4)) / (4 * (sp.r_max_m - sp.r_min_m + 1e-300));
+    const double vol = sp.size_m[0] * sp.size_m[1] * (nd == 3 ? sp.size_m[2] : 1.0);
+    sp.n_grains = std::lround(0.62 * vol / (4.0 / 3.0 * M_PI * rm3));
+  }
+  sp.seating_stress_pa = c.number("specimen.seating_stress_pa", -1);
+  sp.placement_solid_fraction = c.number("specimen.placement_solid_fraction", nd == 2 ? 0.40 : 0.30);
+  sp.min_contacts = int(c.integer("specimen.min_contacts", 3));
+  sp.floater_rounds = int(c.integer("specimen.floater_rounds", 5));
+  sp.floater_growth = c.number("specimen.floater_growth", 0.05);
+  sp.max_steps = c.integer("specimen.max_steps", 3'000'000);
+  spec.bonding_gap_m = c.number("specimen.bonding_gap_m", 1e-6);
+  nonneg(spec.bonding_gap_m, "specimen.bonding_gap_m");
+  spec.max_specimen_overlap = c.number("specimen.max_overlap_fraction", 0.05);
+  if (sp.min_contacts < 0 || sp.floater_rounds < 0) throw dem::InputError("'specimen.min_contacts' and 'floater_rounds' must be >= 0");
+  positive(sp.floater_growth, "specimen.floater_growth");
+  if (sp.max_steps < 1) throw dem::InputError("'specimen.max_steps' must be >= 1");
+
+  // [material] — grain ("ball") stiffnesses; a contact is the two in series.
+  auto& m = spec.system.material;
+  m.density_kg_m3 = c.number("material.density_kg_m3", 2646.0);
+  spec.grain_kn_N_m = c.number("material.grain_kn_N_m", 8.0e10);
+  spec.grain_kt_N_m = c.number("material.grain_kt_N_m", 5.3e10);
+  m.friction = c.number("material.friction", 0.60);
+  positive(m.density_kg_m3, "material.density_kg_m3");
+  positive(spec.grain_kn_N_m, "material.grain_kn_N_m");
+  positive(spec.grain_kt_N_m, "material.grain_kt_N_m");
+  nonneg(m.friction, "material.friction");
+  if (nd == 2) {
+    m.kn_N_m = spec.grain_kn_N_m / 2;
+    m.kt_N_m = spec.grain_kt_N_m / 2;
+  } else {
+    // The 2D stiffness is per metre of thickness: the same contact modulus E_c = kn_contact / t
+    // gives a sphere contact kn = π R̄ E_c / 2 (a bond of area π R̄² over the length 2 R̄).
+    const double rbar = 0.5 * (sp.r_min_m + sp.r_max_m);
+    const double ec = spec.grain_kn_N_m / 2 / 1.0;
+    m.kn_N_m = M_PI * rbar * ec / 2;
+    m.kt_N_m = m.kn_N_m * spec.grain_kt_N_m / spec.grain_kn_N_m;
+  }
+  const std::string damping = !damping_cli.empty() ? damping_cli : c.string("material.damping", "local");
+  if (damping != "local" && damping != "viscous") throw dem::InputError("'material.damping' must be local or viscous");
+  spec.damping = damping == "local" ? DampingMode::Local : DampingMode::Viscous;
+  spec.local_damping = c.number("material.local_damping", 0.5);
+  spec.alpha_bar = c.number("material.alpha_bar", 0.5);
+  if (!(spec.local_damping >= 0 && spec.local_damping < 1)) throw dem::InputError("'material.local_damping' must lie in [0, 1)");
+  nonneg(spec.alpha_bar, "material.alpha_bar");
+
+  // [bonds] — the paper's Gaussian strengths.
+  auto& st = spec.strengths;
+  st.normal_mean_pa = c.number("bonds.normal_strength_mean_pa", 110e6);
+  st.normal_sd_pa = c.number("bonds.normal_strength_sd_pa", 35e6);
+  st.shear_mean_pa = c.number("bonds.shear_strength_mean_pa", 130e6);
+  st.shear_sd_pa = c.number("bonds.shear_strength_sd_pa", 20e6);
+  positive(st.normal_mean_pa, "bonds.normal_strength_mean_pa");
+  nonneg(st.normal_sd_pa, "bonds.normal_strength_sd_pa");
+  positive(st.shear_mean_pa, "bonds.shear_strength_mean_pa");
+  nonneg(st.shear_sd_pa, "bonds.shear_strength_sd_pa");
+
+  // [test]
+  auto& t = spec.test;
+  t.confining_stress_pa = p3 > 0 ? p3 : c.number("test.confining_stress_pa", 28e6);
+  positive(t.confining_stress_pa, "test.confining_stress_pa");
+  t.strain_rate_per_s = rate > 0 ? rate : c.number("test.strain_rate_per_s", 1.0);
+  positive(t.strain_rate_per_s, "test.strain_rate_per_s");
+  const double ms = c.number("test.max_strain", 0.0);
+  t.max_strain = max_strain > 0 ? max_strain : ms;
+  spec.max_strain_given = t.max_strain > 0;
+  if (!std::isfinite(t.max_strain) || t.max_strain < 0 || t.max_strain >= 0.5)
+    throw dem::InputError("'test.max_strain' must lie in [0, 0.5) (0: automatic)");
+  t.servo_alpha = c.number("test.servo_alpha", 0.5);
+  t.servo_max_speed_m_s = c.number("test.servo_max_speed_m_s", 0.5);
+  t.sample_every = c.integer("test.sample_every", 50);
+  t.servo_integral_gain = c.number("test.servo_integral_gain", 0.05);
+  t.confine_tolerance = c.number("test.confine_tolerance", 0.002);
+  if (sp.seating_stress_pa < 0) sp.seating_stress_pa = 0.01 * t.confining_stress_pa;
+  positive(sp.seating_stress_pa, "specimen.seating_stress_pa");
+
+  // [solver]
+  auto& sc = spec.system;
+  sc.dimension = nd;
+  sc.gravity_m_s2 = dem::Vec3::Zero();
+  const double mmin = nd == 2 ? m.density_kg_m3 * M_PI * sp.r_min_m * sp.r_min_m * sc.disk_thickness_m
+                              : m.density_kg_m3 * 4.0 / 3.0 * M_PI * std::pow(sp.r_min_m, 3);
+  sc.dt_s = c.number("solver.dt_s", 0.2 * std::sqrt(mmin / m.kn_N_m));  // 0.2 sqrt(m_min/kn) as the peers' bench
+  positive(sc.dt_s, "solver.dt_s");
+  sc.skin_m = c.number("solver.skin_m", 0.2 * sp.r_max_m);
+  nonneg(sc.skin_m, "solver.skin_m");
+  sc.threads = threads > 0 ? threads : int(c.integer("solver.threads", 1));
+  if (sc.threads < 1 || sc.threads > 256) throw dem::InputError("'solver.threads' must lie in 1..256");
+  sc.allow_large_dt = spec.force;
+  if (spec.bonding_gap_m >= sc.skin_m && sc.skin_m > 0)
+    throw dem::InputError("'specimen.bonding_gap_m' must be smaller than 'solver.skin_m'");
+
+  spec.checkpoint_every = c.integer("output.checkpoint_every", 200000);
+  spec.progress_every = c.integer("output.progress_every", 20000);
+  if (spec.checkpoint_every < 0 || spec.progress_every < 0)
+    throw dem::InputError("'output.checkpoint_every' and 'output.progress_every' must be >= 0");
+  sp.seed = spec.seed;
+  c.reject_unknown();
+  return true;
+}
+
+Json run_spec_json(const RunSpec& s) {
+  const auto& sp = s.specimen;
+  return Json{{"file", s.config_path},
+              {"dimension", s.dimension},
+              {"scale", s.scale},
+              {"specimen", {{"size_m", sp.size_m}, {"n_grains", sp.n_grains}, {"r_min_m", sp.r_min_m},
+                            {"r_max_m", sp.r_max_m}, {"seating_stress_pa", sp.seating_stress_pa},
+                            {"bonding_gap_m", s.bonding_gap_m}, {"from_file", s.specimen_path}}},
+              {"material", {{"density_kg_m3", s.system.material.density_kg_m3}, {"grain_kn_N_m", s.grain_kn_N_m},
+                            {"grain_kt_N_m", s.grain_kt_N_m}, {"contact_kn_N_m", s.system.material.kn_N_m},
+                            {"contact_kt_N_m", s.system.material.kt_N_m}, {"friction", s.system.material.friction},
+                            {"local_damping", s.damping == DampingMode::Local ? s.local_damping : 0.0},
+                            {"alpha_bar", s.damping == DampingMode::Viscous ? s.alpha_bar : 0.0}}},
+              {"bonds", {{"normal_strength_mean_pa", s.strengths.normal_mean_pa},
+                         {"normal_strength_sd_pa", s.strengths.normal_sd_pa},
+                         {"shear_strength_mean_pa", s.strengths.shear_mean_pa},
+                         {"shear_strength_sd_pa", s.strengths.shear_sd_pa}, {"unbreakable", s.no_break}}},
+              {"test", {{"confining_stress_pa", s.test.confining_stress_pa}, {"strain_rate_per_s", s.test.strain_rate_per_s},
+                        {"max_strain", s.test.max_strain}, {"servo_alpha", s.test.servo_alpha},
+                        {"servo_max_speed_m_s", s.test.servo_max_speed_m_s},
+                        {"servo_integral_gain", s.test.servo_integral_gain}, {"sample_every", s.test.sample_every}}},
+              {"solver", {{"dt_s", s.system.dt_s}, {"skin_m", s.system.skin_m}, {"threads", s.system.threads}}}};
+}
+
+double wave_transit_time_s(const RunSpec& s, double height_m, double porosity) {
+  const double kn = s.system.material.kn_N_m;
+  const double rbar = 0.5 * (s.specimen.r_min_m + s.specimen.r_max_m);
+  const double e = s.dimension == 2 ? kn / s.system.disk_thickness_m : kn / (2 * rbar);
+  const double rho_b = s.system.material.density_kg_m3 * (1 - porosity);
+  return height_m / std::sqrt(e / rho_b);
+}
+
+}  // namespace sedrock::app

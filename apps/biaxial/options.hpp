@@ -1,0 +1,50 @@
+// sedrock-biaxial's inputs: the TOML config (every key in docs/config-reference.md) and the command
+// line, merged and validated before any work, into one RunSpec (SI units).
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "config.hpp"
+#include "sedrock/dem/bonds.hpp"
+#include "sedrock/dem/compression_test.hpp"
+#include "sedrock/dem/specimen.hpp"
+#include "sedrock/dem/system.hpp"
+#include "summary.hpp"
+
+namespace sedrock::app {
+
+enum class DampingMode { Local, Viscous };
+
+struct RunSpec {
+  std::string config_path, out, specimen_path;
+  bool resume = false, force = false, no_break = false;
+  int dimension = 2;
+  double scale = 1.0;                 ///< --scale: width and height (and depth) × S, grains × S^d
+  std::uint64_t seed = 1;
+  dem::SpecimenPlan specimen;
+  dem::CompressionPlan test;
+  dem::BondStrengths strengths;
+  dem::SystemConfig system;           ///< contact stiffnesses (grain stiffnesses in series), dt, threads
+  double grain_kn_N_m = 8.0e10, grain_kt_N_m = 5.3e10;  ///< PFC "ball" stiffnesses (2D: per metre of thickness)
+  DampingMode damping = DampingMode::Local;
+  double local_damping = 0.5;         ///< ᾱ read as PFC local damping
+  double alpha_bar = 0.5;             ///< viscous mode: α = ᾱ / T*
+  double bonding_gap_m = 1e-6;
+  double max_specimen_overlap = 0.05; ///< --specimen: largest overlap / smaller radius accepted
+  long checkpoint_every = 200000;
+  long progress_every = 20000;
+  bool max_strain_given = false;
+};
+
+/// @brief Parse the command line and the config; throws InputError naming the field. Returns
+/// false if CLI11 handled --help (exit code in `exit_code`).
+bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code);
+
+/// The spec as JSON for summary.json ("config").
+Json run_spec_json(const RunSpec& spec);
+
+/// Wave transit time H0/c (s) with c = sqrt(E/ρ_b) from the contact stiffness (E ≈ kn/t in 2D,
+/// kn/(2 R̄) in 3D) and the bulk density of the specimen; and the loading time to a peak at ε = 0.6%.
+double wave_transit_time_s(const RunSpec& spec, double height_m, double porosity);
+
+}  // namespace sedrock::app

@@ -1,0 +1,67 @@
+// Bonded specimens for the compression test (paper Sec. IV, Fig. 13), made the way PFC makes them:
+// grains placed at reduced size in a box of walls, radii grown without friction until the box is
+// filled at a low isotropic "seating" stress, floaters (grains with too few contacts) grown until
+// they touch, then a contact bond at every pair closer than a bonding tolerance.
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "sedrock/dem/bonds.hpp"
+#include "sedrock/dem/pack.hpp"
+#include "sedrock/dem/run_hooks.hpp"
+#include "sedrock/dem/system.hpp"
+
+namespace sedrock::dem {
+
+struct SpecimenPlan {
+  int dimension = 2;
+  /// Box size (m): width and height in 2D (the last given axis is the loading axis); x, y, z in 3D.
+  std::array<double, 3> size_m{0.040, 0.060, 0.0};
+  long n_grains = 12130;
+  double r_min_m = 0.20e-3, r_max_m = 0.26e-3;  ///< radii drawn uniformly in [r_min, r_max]
+  double seating_stress_pa = 0.28e6;           ///< isotropic stress at which growth stops (~1% of P3)
+  double seating_tolerance = 0.1;              ///< |mean wall σ − σ0| / σ0 at which the seating is reached
+  double placement_solid_fraction = 0.40;      ///< random placement at this solid fraction (0.3 in 3D)
+  double growth_per_step = 1e-5;               ///< radius growth per step before the first load
+  double genesis_local_damping = 0.7;          ///< damping while the grains grow (then the test's)
+  int min_contacts = 3;                        ///< a grain with fewer (walls included) is a floater
+  int floater_rounds = 5;                      ///< rounds of floater growth
+  double floater_growth = 0.05;                ///< largest growth of a floater's radius (fraction)
+  long relax_steps = 2000;                     ///< steps after each floater round
+  long max_steps = 3'000'000;
+  std::uint64_t seed = 1;
+};
+
+struct SpecimenReport {
+  long steps = 0;
+  double radius_factor = 0;       ///< final/drawn radii of the grains that were not floaters
+  double seating_stress_pa = 0;   ///< mean wall stress at the end
+  long floaters_initial = 0;      ///< floaters when the seating stress was first reached
+  long floaters_final = 0;
+  int floater_rounds = 0;
+  double porosity = 0;            ///< 1 − Σ grain area (volume) / box area (volume), overlaps ignored
+};
+
+/// @brief Validate `plan` (every field named in its error), draw the radii, place the grains and grow
+/// them (frictionless, walls frictionless) to the seating stress; deal with the floaters. Returns the
+/// system with its box walls (specimen-following areas), grains at rest, gravity off, friction
+/// still 0 (the test sets μ). `config` gives the material, time step and threads.
+System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, SpecimenReport& report,
+                     const RunHooks& hooks = {});
+
+/// @brief A system from a given pack (`--specimen`): its box gives the walls. Grains outside the box
+/// or overlapping by more than `max_overlap_fraction` of the smaller radius are an InputError.
+System specimen_from_pack(const Pack& pack, const SystemConfig& config, double max_overlap_fraction);
+
+struct BondReport {
+  long bonds = 0;
+  long bonded_in_contact = 0;     ///< pairs that touched when bonded
+  long bonded_across_gap = 0;     ///< pairs bonded across a gap (start at zero force)
+  long strength_redraws = 0;      ///< Gaussian draws <= 0 redrawn
+  double bonds_per_grain = 0;
+};
+
+/// @brief Bond every pair closer than `gap_m` surface to surface, strengths drawn with `seed`.
+BondReport install_bonds(System& sys, double gap_m, const BondStrengths& strengths, std::uint64_t seed);
+
+}  // namespace sedrock::dem
