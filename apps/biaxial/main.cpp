@@ -176,7 +176,11 @@ int body(int argc, char** argv) {
       cx.push_back(c.event.point_m.x());
       cy.push_back(c.event.point_m[nd - 1]);
     }
-  const Json axis = cx.size() >= 3 ? Json(analysis::principal_axis_angle_deg(cx, cy)) : Json(nullptr);
+  // The band's inclination from the pairs of post-peak cracks 2-10 mean grain diameters apart.
+  const double dmean = spec.specimen.r_min_m + spec.specimen.r_max_m;
+  const double band = cx.size() >= 3 ? analysis::band_angle_deg(cx, cy, 2 * dmean, 10 * dmean) : -1;
+  const Json axis = band >= 0 ? Json(band) : Json(nullptr);
+  const Json cloud_axis = cx.size() >= 3 ? Json(analysis::principal_axis_angle_deg(cx, cy)) : Json(nullptr);
   long after_95 = 0;
   for (const auto& c : test.cracks()) after_95 += c.axial_strain >= 0.95 * eps_peak;
   const dem::Pack start = dem::read_pack_csv(spec.out + "/specimen.csv");
@@ -240,6 +244,7 @@ int body(int argc, char** argv) {
       {"broken_fraction_at_1.16_peak", analysis::broken_fraction_at(e1, br, nb, 1.16 * eps_peak)},
       {"breaks_at_or_after_0.95_peak_fraction", test.cracks().empty() ? 0.0 : double(after_95) / double(test.cracks().size())},
       {"postpeak_crack_axis_from_load_deg", axis},
+      {"postpeak_crack_cloud_principal_axis_deg", cloud_axis},
       {"final_axial_strain", S.back().axial_strain},
       {"strain_rate_per_s", spec.test.strain_rate_per_s},
       {"inertial_number", inertial},

@@ -51,12 +51,13 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   }
   if (spec.out.empty()) throw dem::InputError("'--out' must not be empty");
   Config c = spec.config_path.empty() ? Config{} : Config::load(spec.config_path);
-  spec.dimension = dim > 0 ? dim : int(c.integer("dimension", 2));
+  { const int cfg_dim = int(c.integer("dimension", 2)); spec.dimension = dim > 0 ? dim : cfg_dim; }
   if (spec.dimension != 2 && spec.dimension != 3) throw dem::InputError("'dimension' must be 2 or 3");
   const int nd = spec.dimension;
-  spec.seed = std::uint64_t(seed >= 0 ? seed : c.integer("seed", 1));
-  if (seed < 0 && c.integer("seed", 1) < 0) throw dem::InputError("'seed' must be >= 0");
-  spec.scale = scale > 0 ? scale : c.number("specimen.scale", 1.0);
+  const long cfg_seed = c.integer("seed", 1);
+  if (seed < 0 && cfg_seed < 0) throw dem::InputError("'seed' must be >= 0");
+  spec.seed = std::uint64_t(seed >= 0 ? seed : cfg_seed);
+  { const double cfg = c.number("specimen.scale", 1.0); spec.scale = scale > 0 ? scale : cfg; }
   positive(spec.scale, "specimen.scale");
 
   // [specimen] — the paper's 40 mm × 60 mm box of 12,130 disks (3D: a 4 × 4 × 6 mm box by default).
@@ -119,7 +120,8 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
     m.kn_N_m = M_PI * rbar * ec / 2;
     m.kt_N_m = m.kn_N_m * spec.grain_kt_N_m / spec.grain_kn_N_m;
   }
-  const std::string damping = !damping_cli.empty() ? damping_cli : c.string("material.damping", "local");
+  const std::string cfg_damping = c.string("material.damping", "local");
+  const std::string damping = !damping_cli.empty() ? damping_cli : cfg_damping;
   if (damping != "local" && damping != "viscous") throw dem::InputError("'material.damping' must be local or viscous");
   spec.damping = damping == "local" ? DampingMode::Local : DampingMode::Viscous;
   spec.local_damping = c.number("material.local_damping", 0.5);
@@ -140,9 +142,9 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
 
   // [test]
   auto& t = spec.test;
-  t.confining_stress_pa = p3 > 0 ? p3 : c.number("test.confining_stress_pa", 28e6);
+  { const double cfg = c.number("test.confining_stress_pa", 28e6); t.confining_stress_pa = p3 > 0 ? p3 : cfg; }
   positive(t.confining_stress_pa, "test.confining_stress_pa");
-  t.strain_rate_per_s = rate > 0 ? rate : c.number("test.strain_rate_per_s", 1.0);
+  { const double cfg = c.number("test.strain_rate_per_s", 1.0); t.strain_rate_per_s = rate > 0 ? rate : cfg; }
   positive(t.strain_rate_per_s, "test.strain_rate_per_s");
   const double ms = c.number("test.max_strain", 0.0);
   t.max_strain = max_strain > 0 ? max_strain : ms;
@@ -152,7 +154,7 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   t.servo_alpha = c.number("test.servo_alpha", 0.5);
   t.servo_max_speed_m_s = c.number("test.servo_max_speed_m_s", 0.5);
   t.sample_every = c.integer("test.sample_every", 50);
-  t.servo_integral_gain = c.number("test.servo_integral_gain", 0.05);
+  t.servo_integral_gain = c.number("test.servo_integral_gain", 0.1);
   t.confine_tolerance = c.number("test.confine_tolerance", 0.002);
   if (sp.seating_stress_pa < 0) sp.seating_stress_pa = 0.01 * t.confining_stress_pa;
   positive(sp.seating_stress_pa, "specimen.seating_stress_pa");
@@ -167,7 +169,7 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   positive(sc.dt_s, "solver.dt_s");
   sc.skin_m = c.number("solver.skin_m", 0.2 * sp.r_max_m);
   nonneg(sc.skin_m, "solver.skin_m");
-  sc.threads = threads > 0 ? threads : int(c.integer("solver.threads", 1));
+  { const int cfg = int(c.integer("solver.threads", 1)); sc.threads = threads > 0 ? threads : cfg; }
   if (sc.threads < 1 || sc.threads > 256) throw dem::InputError("'solver.threads' must lie in 1..256");
   sc.allow_large_dt = spec.force;
   if (spec.bonding_gap_m >= sc.skin_m && sc.skin_m > 0)

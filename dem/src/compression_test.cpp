@@ -172,7 +172,10 @@ void CompressionTest::load(const RunHooks& hooks) {
         q_max_ = m.q_pa;
         q_max_index_ = int(samples_.size()) - 1;
       }
-      if (peak_index_ < 0 && q_max_ > 0 && m.q_pa < (1 - plan_.peak_drop) * q_max_) peak_index_ = q_max_index_;
+      // The peak: q 5% below its running maximum, once the deviator is a real load (a tenth of P3:
+      // the first samples of q are a few kPa of contact chatter).
+      if (peak_index_ < 0 && q_max_ > 0.1 * plan_.confining_stress_pa && m.q_pa < (1 - plan_.peak_drop) * q_max_)
+        peak_index_ = q_max_index_;
       if (m.axial_strain >= end_strain()) phase_ = TestPhase::Done;
     }
     if (hooks.progress && hooks.progress_every > 0 && s % hooks.progress_every == 0) {

@@ -21,3 +21,14 @@ endforeach()
 gtest_discover_tests(test_golden_sediment PROPERTIES LABELS golden TIMEOUT 900 FIXTURES_SETUP golden_poly_pack)
 gtest_discover_tests(test_golden_compaction PROPERTIES LABELS golden TIMEOUT 900 FIXTURES_REQUIRED golden_poly_pack)
 gtest_discover_tests(test_golden_app_errors PROPERTIES LABELS unit TIMEOUT 300)
+
+# The compression test (sedrock-biaxial) and its crack analysis (sedrock-cracks), CI scale.
+add_executable(test_golden_biaxial test_golden_biaxial.cpp golden_util.cpp)
+target_link_libraries(test_golden_biaxial PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_golden_biaxial PRIVATE
+  SEDROCK_BIAXIAL_EXE="$<TARGET_FILE:sedrock-biaxial>"
+  SEDROCK_CRACKS_EXE="$<TARGET_FILE:sedrock-cracks>"
+  SEDROCK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
+  SEDROCK_GOLDEN_DIR="${SEDROCK_GOLDEN_DIR}")
+add_dependencies(test_golden_biaxial sedrock-biaxial sedrock-cracks)
+gtest_discover_tests(test_golden_biaxial PROPERTIES LABELS golden TIMEOUT 900)

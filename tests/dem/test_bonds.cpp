@@ -1,0 +1,269 @@
+// Verification of contact bonds (paper Sec. IV): the evaluator against its closed forms (break at
+// Sc·A in tension, at Ss·A in shear, then Coulomb sliding at μ Fn), bonds in the System (a pair
+// pulled apart breaks at the stretch Sc·A/kn and is recorded), the seeded strength draws, and a
+// restart in the middle of a compression test equal to the uninterrupted run.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "sedrock/dem/bond_law.hpp"
+#include "sedrock/dem/bonds.hpp"
+#include "sedrock/dem/compression_test.hpp"
+#include "sedrock/dem/errors.hpp"
+#include "sedrock/dem/specimen.hpp"
+#include "sedrock/dem/system.hpp"
+
+using namespace sedrock::dem;
+
+namespace {
+ContactParams paper_contact() {
+  ContactParams p;
+  p.kn = 4.0e10;  // N/m: the paper's grain kn = 8e10 twice in series
+  p.kt = 2.65e10;
+  p.friction = 0.6;
+  return p;
+}
+}  // namespace
+
+TEST(BondLaw, TensionBreaksAtNormalStrengthTimesArea) {
+  const ContactParams p = paper_contact();
+  const double area = 2 * 0.2e-3 * 1.0;  // 2 min(R) t
+  BondConstants b;
+  b.normal_strength_force = 110e6 * area;
+  b.shear_strength_force = 130e6 * area;
+  const Vec3 n = Vec3::UnitX();
+  Vec3 shear = Vec3::Zero();
+  // Pull apart in steps of 1e-10 m: the bond holds until kn·δ reaches Sc·A, then breaks in tension.
+  const double dt = 1e-8, v = -1e-10 / dt;
+  double overlap = 0, last_tension = 0;
+  BondForce f;
+  for (int k = 0; k < 100000; ++k) {
+    overlap += v * dt;
+    f = contact_bond(n, overlap, Vec3(v, 0, 0), shear, 0, dt, p, b, false);
+    if (f.broke != BondBreak::None) break;
+    last_tension = -f.normal;
+  }
+  ASSERT_EQ(f.broke, BondBreak::Tension);
+  EXPECT_TRUE(f.force_on_b.isZero());  // forces zeroed after a tensile break
+  // Within one increment (kn · 1e-10 m = 4 N of 44,000 N).
+  EXPECT_NEAR(last_tension, b.normal_strength_force, p.kn * 1e-10);
+  EXPECT_NEAR(-p.kn * overlap, b.normal_strength_force, p.kn * 1e-10);
+}
+
+TEST(BondLaw, ShearBreaksAtShearStrengthThenSlidesAtMuFn) {
+  const ContactParams p = paper_contact();
+  const double area = 2 * 0.2e-3;
+  BondConstants b;
+  b.normal_strength_force = 110e6 * area;
+  b.shear_strength_force = 130e6 * area;
+  const Vec3 n = Vec3::UnitX();
+  const double overlap = 2e-7;  // compressive Fn = 8000 N, μ Fn = 4800 N < Ss·A = 52,000 N
+  const double dt = 1e-8, vt = 1e-10 / dt;  // 1e-10 m of shear per step
+  Vec3 shear = Vec3::Zero();
+  double max_ft = 0;
+  BondForce f;
+  int k = 0;
+  for (; k < 100000; ++k) {
+    f = contact_bond(n, overlap, Vec3(0, vt, 0), shear, 0, dt, p, b, false);
+    if (f.broke != BondBreak::None) break;
+    EXPECT_NEAR(f.normal, p.kn * overlap, 1e-9 * p.kn * overlap);  // no slip, normal unchanged while bonded
+    max_ft = std::max(max_ft, std::abs(f.force_on_b.y()));
+  }
+  ASSERT_EQ(f.broke, BondBreak::Shear);
+  EXPECT_NEAR(max_ft, b.shear_strength_force, p.kt * 1e-10);
+  // After the break: an ordinary contact sliding at μ Fn, from the capped history.
+  const double mu_fn = p.friction * p.kn * overlap;
+  EXPECT_NEAR(std::abs(f.force_on_b.y()), mu_fn, 1e-9 * mu_fn);
+  for (int j = 0; j < 100; ++j) {
+    const ContactForce c = linear_contact(n, overlap, Vec3(0, vt, 0), shear, 0, dt, p);
+    EXPECT_TRUE(c.slipping);
+    EXPECT_NEAR(std::abs(c.force_on_b.y()), mu_fn, 1e-9 * mu_fn);
+  }
+}
+
+TEST(BondLaw, UnbreakableBondCarriesAnyTension) {
+  const ContactParams p = paper_contact();
+  BondConstants b;
+  b.normal_strength_force = 1;
+  b.shear_strength_force = 1;
+  Vec3 shear = Vec3::Zero();
+  const BondForce f = contact_bond(Vec3::UnitX(), -1e-6, Vec3::Zero(), shear, 0, 1e-8, p, b, true);
+  EXPECT_EQ(f.broke, BondBreak::None);
+  EXPECT_NEAR(f.normal, -p.kn * 1e-6, 1e-6);
+}
+
+TEST(BondedPair, PulledApartBreaksAtTheStretchOfItsStrengthAndIsRecorded) {
+  SystemConfig c;
+  c.dimension = 2;
+  c.gravity_m_s2 = Vec3::Zero();
+  c.material.density_kg_m3 = 2646;
+  c.material.kn_N_m = 4.0e10;
+  c.material.kt_N_m = 2.65e10;
+  c.dt_s = 1e-9;
+  System s(c);
+  const double r = 0.2e-3;
+  s.add_grain(Vec3(0, 0, 0), r, 10);
+  s.add_grain(Vec3(2 * r, 0, 0), r, 11);  // touching exactly: bonded at zero force
+  const double sc = 1e6, ss = 2e6;  // weak: the break stretch Sc·A/kn = 1e-8 m is resolved by 4e-10 m steps
+  s.add_bond(0, 1, sc, ss);
+  // Moving apart fast enough that the bond cannot stop them: 0.5 m_eff v² = 1.3e-5 J > (Sc A)²/(2 kn) = 2e-6 J.
+  s.set_velocity(0, Vec3(-0.2, 0, 0));
+  s.set_velocity(1, Vec3(0.2, 0, 0));
+  const double stretch_at_break = sc * 2 * r / c.material.kn_N_m;
+  double stretch = 0;
+  for (int k = 0; k < 100000 && s.intact_bond_count() == 1; ++k) {
+    stretch = (s.position_m(1) - s.position_m(0)).norm() - 2 * r;
+    s.step();
+  }
+  ASSERT_EQ(s.broken_bond_count(BondState::BrokenTension), 1);
+  // The break is detected at the first step past the stretch: the stretch before that step lies
+  // within one step's relative displacement (<= 0.4 m/s × 1e-9 s) below it.
+  EXPECT_LE(stretch, stretch_at_break);
+  EXPECT_GE(stretch, stretch_at_break - 0.4 * c.dt_s * 1.0001);
+  const auto ev = s.take_bond_breaks();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].mode, BondBreak::Tension);
+  EXPECT_NEAR(std::abs(ev[0].normal.x()), 1.0, 1e-12);
+  EXPECT_NEAR(ev[0].point_m.x(), 0.5 * (s.position_m(0).x() + s.position_m(1).x()), 1e-6);
+  EXPECT_NEAR(s.bond_area_m2(0), 2 * r * 1.0, 1e-15);
+  EXPECT_EQ(s.bond_grain_id(0, 0), 10);
+  EXPECT_EQ(s.bond_grain_id(0, 1), 11);
+  EXPECT_THROW(s.add_bond(0, 1, sc, ss), InputError);  // the pair is bonded already
+}
+
+TEST(BondStrengths, DrawsHaveTheStatedMeanAndDeviationAndRepeat) {
+  BondStrengths st;  // the paper's 110 ± 35 MPa and 130 ± 20 MPa
+  long redraws = 0;
+  const auto a = draw_bond_strengths(st, 42, 100000, &redraws);
+  const auto b = draw_bond_strengths(st, 42, 100000);
+  double m1 = 0, m2 = 0, q1 = 0, q2 = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k], b[k]);
+    m1 += a[k].first;
+    m2 += a[k].second;
+  }
+  m1 /= double(a.size());
+  m2 /= double(a.size());
+  for (const auto& p : a) {
+    q1 += (p.first - m1) * (p.first - m1);
+    q2 += (p.second - m2) * (p.second - m2);
+  }
+  const double sd1 = std::sqrt(q1 / double(a.size() - 1)), sd2 = std::sqrt(q2 / double(a.size() - 1));
+  // 1%: the sampling error of the mean is SD/sqrt(1e5) = 0.3% of SD; a draw <= 0 (1 in 1,200 for Sc)
+  // is redrawn, which moves the normal mean by about 0.01%.
+  EXPECT_NEAR(m1, 110e6, 0.01 * 110e6);
+  EXPECT_NEAR(m2, 130e6, 0.01 * 130e6);
+  EXPECT_NEAR(sd1, 35e6, 0.01 * 35e6);
+  EXPECT_NEAR(sd2, 20e6, 0.01 * 20e6);
+  EXPECT_GT(redraws, 0);
+  EXPECT_LT(redraws, 200);
+  BondStrengths bad = st;
+  bad.normal_sd_pa = -1;
+  EXPECT_THROW(draw_bond_strengths(bad, 1, 10), InputError);
+}
+
+namespace {
+System small_bonded_specimen(int threads) {
+  SpecimenPlan sp;
+  sp.size_m = {0.006, 0.009, 0};
+  sp.n_grains = 273;
+  sp.seed = 5;
+  sp.seating_stress_pa = 0.28e6;
+  SystemConfig c;
+  c.dimension = 2;
+  c.gravity_m_s2 = Vec3::Zero();
+  c.material.density_kg_m3 = 2646;
+  c.material.kn_N_m = 4e10;
+  c.material.kt_N_m = 2.65e10;
+  c.dt_s = 1.8e-8;
+  c.skin_m = 0.05e-3;
+  c.threads = threads;
+  SpecimenReport rep;
+  System s = make_specimen(sp, c, rep);
+  install_bonds(s, 1e-6, BondStrengths{}, 9);
+  s.set_grain_friction(0.6);
+  s.set_damping(0.5, 0);
+  return s;
+}
+}  // namespace
+
+TEST(CompressionTest, RestartInTheMiddleEqualsTheUninterruptedRun) {
+  for (int threads : {1, 2}) {
+    CompressionPlan plan;
+    plan.strain_rate_per_s = 20;  // a short test: only the restart is checked here
+    plan.max_strain = 0.008;
+    System a = small_bonded_specimen(threads);
+    System b = a;
+    CompressionTest ta(a, plan);
+    ta.confine();
+    ta.load();
+    // The same run, checkpointed once during loading (the app's periodic hook), then resumed.
+    const std::string path = testing::TempDir() + "/restart_bonds_" + std::to_string(threads) + ".bin";
+    CompressionTest tb(b, plan);
+    tb.confine();
+    const long ckpt_step = b.step_count() + 777;
+    RunHooks hooks;
+    hooks.periodic_every = 1;
+    bool saved = false;
+    hooks.periodic = [&](System& s) {
+      if (!saved && s.step_count() == ckpt_step) {
+        s.save_checkpoint(path);
+        saved = true;
+      }
+    };
+    tb.load(hooks);
+    ASSERT_TRUE(saved);
+    System c = System::load_checkpoint(path);
+    CompressionTest second(c, plan);
+    second.restore_state();
+    second.load();
+    ASSERT_GT(ta.cracks().size(), 0u) << "the test should break bonds";
+    ASSERT_EQ(ta.samples().size(), second.samples().size());
+    for (std::size_t k = 0; k < ta.samples().size(); ++k) {
+      EXPECT_EQ(ta.samples()[k].sigma1_pa, second.samples()[k].sigma1_pa);
+      EXPECT_EQ(ta.samples()[k].broken, second.samples()[k].broken);
+    }
+    ASSERT_EQ(ta.cracks().size(), second.cracks().size());
+    for (std::size_t k = 0; k < ta.cracks().size(); ++k) {
+      EXPECT_EQ(ta.cracks()[k].event.bond, second.cracks()[k].event.bond);
+      EXPECT_EQ(ta.cracks()[k].event.point_m, second.cracks()[k].event.point_m);
+    }
+    EXPECT_EQ(a.bonds().state, c.bonds().state);
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a.position_m(int(i)), c.position_m(int(i)));
+  }
+}
+
+TEST(CompressionTest, ServoHoldsTheConfiningStress) {
+  CompressionPlan plan;
+  plan.strain_rate_per_s = 20;
+  plan.max_strain = 0.003;
+  System s = small_bonded_specimen(1);
+  CompressionTest t(s, plan);
+  EXPECT_TRUE(t.confine());
+  t.load();
+  // 1%: the requirement of the paper's constant-lateral-stress test (samples average 50 steps).
+  EXPECT_LT(t.confining_max_deviation(), 0.01);
+}
+
+TEST(CompressionTest, BadPlansAreRefused) {
+  System s = small_bonded_specimen(1);
+  CompressionPlan p;
+  p.confining_stress_pa = 0;
+  EXPECT_THROW(CompressionTest(s, p), InputError);
+  p = CompressionPlan{};
+  p.strain_rate_per_s = -1;
+  EXPECT_THROW(CompressionTest(s, p), InputError);
+  p = CompressionPlan{};
+  p.servo_alpha = 0.9;
+  EXPECT_THROW(CompressionTest(s, p), InputError);
+}
+
+TEST(System2D, GravityOutOfThePlaneIsAnError) {
+  SystemConfig c;
+  c.dimension = 2;
+  c.gravity_m_s2 = Vec3(0, 0, -9.81);
+  EXPECT_THROW(System{c}, InputError);
+  c.gravity_m_s2 = Vec3(0, -9.81, 0);
+  EXPECT_NO_THROW(System{c});
+}

@@ -1,0 +1,69 @@
+// Golden tier: the paper's Sec. IV compression test at CI scale (--scale 0.3: 1,092 disks in a
+// 12 mm × 18 mm box, the paper's grains, bonds and P3 = 28 MPa), end to end through sedrock-biaxial,
+// then its crack record through sedrock-cracks (boxes from half the 12 mm width down to about
+// the mean crack length, 0.43 mm: the default range, width/8 = 1.5 mm, holds only two sizes here). Tolerances are those of the compression-test issue
+// (docs/compression-test.md gives the reasons); the full scale is a documented command.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "golden_util.hpp"
+
+namespace {
+const std::string kBiaxial = SEDROCK_BIAXIAL_EXE;
+const std::string kCracks = SEDROCK_CRACKS_EXE;
+
+struct BiaxialRun : ::testing::Test {
+  static nlohmann::json summary, cracks;
+  static std::string dir;
+  static void SetUpTestSuite() {
+    dir = golden::run_dir("biaxial_ci");
+    const std::string cmd = kBiaxial + " --config " + SEDROCK_CONFIG_DIR + "/paper/fig13-17-biaxial.toml --scale 0.3 --rate 2" +
+                            " --threads 2 --out " + dir + " 2> " + dir + ".log";
+    ASSERT_EQ(golden::run(cmd), 0) << cmd;
+    summary = golden::read_summary(dir);
+    const std::string cd = dir + "/cracks_analysis";
+    const std::string cc = kCracks + " --cracks " + dir + "/cracks.csv --stress-strain " + dir + "/stress_strain.csv --out " +
+                           cd + " --keep-saturated --box-max 0.006 --box-min 0.0004 2> " + cd + ".log";
+    ASSERT_EQ(golden::run(cc), 0) << cc;
+    cracks = golden::read_summary(cd);
+  }
+};
+nlohmann::json BiaxialRun::summary, BiaxialRun::cracks;
+std::string BiaxialRun::dir;
+}  // namespace
+
+// The paper's 24,084 bonds on 12,130 disks: 1.99 per disk (issue: 1.8-2.2 at CI scale).
+TEST_F(BiaxialRun, BondsPerDisk) {
+  const double b = summary.at("bonds_per_grain").get<double>();
+  EXPECT_GE(b, 1.8);
+  EXPECT_LE(b, 2.2);
+}
+
+// Constant lateral stress: σ3 within 1% of P3 throughout loading (the servo's job).
+TEST_F(BiaxialRun, ConfiningStressHeld) { EXPECT_LT(summary.at("confining_stress_max_deviation").get<double>(), 0.01); }
+
+// A peak, and the damage pattern of Fig. 17/22: few bonds broken at the peak (0.5-5%), most
+// breaks at or after 0.95 ε_peak, the post-peak cracks along a band inclined 25-65° to the load.
+TEST_F(BiaxialRun, PeakAndDamagePattern) {
+  ASSERT_TRUE(summary.at("peak_found").get<bool>());
+  const double f = summary.at("broken_fraction_at_peak").get<double>();
+  EXPECT_GE(f, 0.005);
+  EXPECT_LE(f, 0.05);
+  EXPECT_GE(summary.at("breaks_at_or_after_0.95_peak_fraction").get<double>(), 0.5);
+  ASSERT_FALSE(summary.at("postpeak_crack_axis_from_load_deg").is_null());
+  const double a = summary.at("postpeak_crack_axis_from_load_deg").get<double>();
+  EXPECT_GE(a, 25.0);
+  EXPECT_LE(a, 65.0);
+}
+
+// The crack record through the fractal analysis: D rises with strain (Spearman >= 0.8 over the
+// states holding at least 20 cracks) and DP agrees with the broken_bonds column on every row.
+TEST_F(BiaxialRun, FractalDimensionRisesAndDamageAgrees) {
+  ASSERT_FALSE(cracks.at("spearman_D_strain").is_null()) << "too few states with a D";
+  EXPECT_GE(cracks.at("spearman_D_strain").at("states").get<int>(), 3);
+  EXPECT_GE(cracks.at("spearman_D_strain").at("rho").get<double>(), 0.8);
+  ASSERT_FALSE(cracks.at("broken_bonds_check").is_null());
+  EXPECT_GT(cracks.at("broken_bonds_check").at("rows").get<long>(), 0);
+  EXPECT_EQ(cracks.at("broken_bonds_check").at("mismatches").get<long>(), 0);
+}
