@@ -1,6 +1,9 @@
 // sedrock-bench: DEM throughput on the shared benchmark jobs, the same work as the LAMMPS and
 // LIGGGHTS inputs beside it. Prints one JSON line with particle_steps_per_s.
-//   sedrock-bench --job sed3d --threads N [--steps 20000] [--final FILE]
+//   sedrock-bench --job sed3d|biax2d --threads N [--steps 20000] [--final FILE]
+// sed3d:  14,000 spheres settling in a walled box (../shared/bench/sed3d).
+// biax2d: 12,130 disks (unit thickness) in a 40 x 60 mm box, the top wall moving down at 0.5 m/s,
+//         kn 8e10, kt 5.3e10 N/m (contact), e = 0.5 dashpot, no bonds (../shared/bench/biax2d).
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -13,10 +16,10 @@ using namespace sedrock;
 namespace {
 int body(int argc, char** argv) {
   CLI::App cli{"sedrock DEM benchmark"};
-  std::string job = "sed3d", final_path, init = std::string(SEDROCK_BENCH_DIR) + "/sed3d_init.csv";
+  std::string job = "sed3d", final_path, init;
   int threads = 1;
   long steps = 20000;
-  cli.add_option("--job", job, "benchmark job (sed3d)")->check(CLI::IsMember({"sed3d"}));
+  cli.add_option("--job", job, "benchmark job (sed3d)")->check(CLI::IsMember({"sed3d", "biax2d"}));
   cli.add_option("--threads", threads, "threads")->check(CLI::PositiveNumber);
   cli.add_option("--steps", steps, "steps")->check(CLI::PositiveNumber);
   cli.add_option("--init", init, "initial state CSV");
@@ -28,22 +31,43 @@ int body(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return cli.exit(e);
   }
-  // sed3d: 14,000 spheres settling in a 5 x 5 mm walled box (no lid), peers' spring-dashpot.
+  if (init.empty()) init = std::string(SEDROCK_BENCH_DIR) + (job == "sed3d" ? "/sed3d_init.csv" : "/biax2d_init.csv");
   const dem::Pack pack = dem::read_pack_csv(init);
   dem::SystemConfig c;
-  c.material.density_kg_m3 = 2650;
-  c.material.kn_N_m = 100;
-  c.material.kt_N_m = 66;
-  c.material.gamma_n_per_s = 5.784e4;
-  c.material.friction = 0.6;
-  c.dt_s = 1e-6;
+  dem::Box box;
   c.skin_m = skin_m;  // default as the peers' "neighbor 5.0e-5 bin"
   c.threads = threads;
+  if (job == "sed3d") {
+    // 14,000 spheres settling in a 5 x 5 mm walled box (no lid), peers' spring-dashpot.
+    c.material.density_kg_m3 = 2650;
+    c.material.kn_N_m = 100;
+    c.material.kt_N_m = 66;
+    c.material.gamma_n_per_s = 5.784e4;
+    c.material.friction = 0.6;
+    c.dt_s = 1e-6;
+    box.hi = {5e-3, 5e-3, 12e-3};
+  } else {
+    // biax2d, as biax2d_lammps.in: contact kn 8e10, kt 5.3e10 N/m, γn 8.22e6 1/s, μ 0.6, no gravity.
+    c.dimension = 2;
+    c.gravity_m_s2 = dem::Vec3::Zero();
+    c.material.density_kg_m3 = 2646;
+    c.material.kn_N_m = 8.0e10;
+    c.material.kt_N_m = 5.3e10;
+    c.material.gamma_n_per_s = 8.22e6;
+    c.material.friction = 0.6;
+    c.dt_s = 1.2893917e-08;  // 0.2 sqrt(m_min/kn)
+    box.hi = {0.040, 0.060, 0};
+  }
+  dem::Pack p2 = pack;
+  if (job == "biax2d") p2.dimension = 2;
   dem::System sys(c);
-  sys.add_pack(pack);
-  dem::Box box;
-  box.hi = {5e-3, 5e-3, 12e-3};
-  sys.add_box_walls(box, /*with_top=*/false);
+  sys.add_pack(p2);
+  if (job == "sed3d") {
+    sys.add_box_walls(box, /*with_top=*/false);
+  } else {
+    sys.add_box_walls(box, /*with_top=*/true);
+    sys.set_wall_velocity(3, dem::Vec3(0, -0.5, 0));  // the top wall (y+) at 0.5 m/s
+  }
   sys.initialize();
   sys.set_stats_interval(1000);  // as the peers' thermo output: statistics now and then
   app::Stopwatch sw;

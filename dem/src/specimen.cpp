@@ -135,7 +135,7 @@ System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, Speci
     progress(sigma);
   }
   sys.set_time_step(config.dt_s * std::min(1.0, std::pow(factor, 0.5 * nd)));
-  for (int w = 0; w < sys.wall_count(); ++w) sys.set_wall_servo_pfc(w, target, 0.5, 0.02);
+  for (int w = 0; w < sys.wall_count(); ++w) sys.set_wall_servo_pfc(w, target, 0.5, 0.2);
   while (s < plan.max_steps) {
     // The mean wall stress within the tolerance for 2000 steps: a frictionless pack creeps under
     // the servoed walls, and single walls fluctuate by several per cent with their few contacts.

@@ -13,6 +13,7 @@ namespace {
 const std::string kBiaxial = SEDROCK_BIAXIAL_EXE;
 const std::string kCracks = SEDROCK_CRACKS_EXE;
 
+// One test: each ctest entry is its own process, and the run (about a minute) should happen once.
 struct BiaxialRun : ::testing::Test {
   static nlohmann::json summary, cracks;
   static std::string dir;
@@ -33,19 +34,15 @@ nlohmann::json BiaxialRun::summary, BiaxialRun::cracks;
 std::string BiaxialRun::dir;
 }  // namespace
 
-// The paper's 24,084 bonds on 12,130 disks: 1.99 per disk (issue: 1.8-2.2 at CI scale).
-TEST_F(BiaxialRun, BondsPerDisk) {
+TEST_F(BiaxialRun, CiScaleTestReproducesThePapersPattern) {
+  // The paper's 24,084 bonds on 12,130 disks: 1.99 per disk (issue: 1.8-2.2 at CI scale).
   const double b = summary.at("bonds_per_grain").get<double>();
   EXPECT_GE(b, 1.8);
   EXPECT_LE(b, 2.2);
-}
-
-// Constant lateral stress: σ3 within 1% of P3 throughout loading (the servo's job).
-TEST_F(BiaxialRun, ConfiningStressHeld) { EXPECT_LT(summary.at("confining_stress_max_deviation").get<double>(), 0.01); }
-
-// A peak, and the damage pattern of Fig. 17/22: few bonds broken at the peak (0.5-5%), most
-// breaks at or after 0.95 ε_peak, the post-peak cracks along a band inclined 25-65° to the load.
-TEST_F(BiaxialRun, PeakAndDamagePattern) {
+  // Constant lateral stress: σ3 within 1% of P3 throughout loading (the servo's job).
+  EXPECT_LT(summary.at("confining_stress_max_deviation").get<double>(), 0.01);
+  // A peak, and the damage pattern of Fig. 17/22: few bonds broken at the peak (0.5-5%), most
+  // breaks at or after 0.95 ε_peak, the post-peak cracks along a band inclined 25-65° to the load.
   ASSERT_TRUE(summary.at("peak_found").get<bool>());
   const double f = summary.at("broken_fraction_at_peak").get<double>();
   EXPECT_GE(f, 0.005);
@@ -55,11 +52,8 @@ TEST_F(BiaxialRun, PeakAndDamagePattern) {
   const double a = summary.at("postpeak_crack_axis_from_load_deg").get<double>();
   EXPECT_GE(a, 25.0);
   EXPECT_LE(a, 65.0);
-}
-
-// The crack record through the fractal analysis: D rises with strain (Spearman >= 0.8 over the
-// states holding at least 20 cracks) and DP agrees with the broken_bonds column on every row.
-TEST_F(BiaxialRun, FractalDimensionRisesAndDamageAgrees) {
+  // The crack record through the fractal analysis: D rises with strain (Spearman >= 0.8 over the
+  // states holding at least 20 cracks) and DP agrees with the broken_bonds column on every row.
   ASSERT_FALSE(cracks.at("spearman_D_strain").is_null()) << "too few states with a D";
   EXPECT_GE(cracks.at("spearman_D_strain").at("states").get<int>(), 3);
   EXPECT_GE(cracks.at("spearman_D_strain").at("rho").get<double>(), 0.8);
