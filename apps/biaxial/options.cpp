@@ -92,6 +92,8 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   sp.floater_rounds = int(c.integer("specimen.floater_rounds", 5));
   sp.floater_growth = c.number("specimen.floater_growth", 0.05);
   sp.max_steps = c.integer("specimen.max_steps", 3'000'000);
+  sp.seating_max_steps = c.integer("specimen.seating_max_steps", 150'000);
+  if (sp.seating_max_steps < 1) throw dem::InputError("'specimen.seating_max_steps' must be >= 1");
   spec.bonding_gap_m = c.number("specimen.bonding_gap_m", 1e-6);
   nonneg(spec.bonding_gap_m, "specimen.bonding_gap_m");
   spec.max_specimen_overlap = c.number("specimen.max_overlap_fraction", 0.05);

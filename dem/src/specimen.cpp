@@ -136,12 +136,21 @@ System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, Speci
   }
   sys.set_time_step(config.dt_s * std::min(1.0, std::pow(factor, 0.5 * nd)));
   for (int w = 0; w < sys.wall_count(); ++w) sys.set_wall_servo_pfc(w, target, 0.5, 0.2);
+  // A large frictionless pack just below jamming flows under the walls: the proportional servo then
+  // trails the target by a rate-dependent stress (about 0.7 of it at full scale, the walls creeping
+  // in at a few cm/s). After `seating_max_steps` the seating ends where it is; the report says so.
+  const long seat_start = s;
+  report.seating_reached = false;
   while (s < plan.max_steps) {
+    if (s - seat_start >= plan.seating_max_steps) break;
     // The mean wall stress within the tolerance for 2000 steps: a frictionless pack creeps under
     // the servoed walls, and single walls fluctuate by several per cent with their few contacts.
     const double err = std::abs(mean_wall_stress(sys) - target) / target;
     stable = err < plan.seating_tolerance ? stable + 1 : 0;
-    if (stable > 2000) break;
+    if (stable > 2000) {
+      report.seating_reached = true;
+      break;
+    }
     sys.step();
     ++s;
     progress(mean_wall_stress(sys));

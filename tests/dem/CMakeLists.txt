@@ -3,6 +3,6 @@ sedrock_add_test(NAME test_dem_unit LABEL unit
   LIBS sedrock::dem)
 sedrock_add_test(NAME test_dem_verification LABEL verification
   SOURCES test_collisions.cpp test_rest_and_fall.cpp test_scaling_restart.cpp test_walls.cpp test_protocols.cpp
-          test_bonds.cpp test_lattice.cpp
+          test_bonds.cpp test_lattice.cpp test_two_d.cpp
   LIBS sedrock::dem)
 sedrock_add_test(NAME test_dem_crack_io LABEL unit SOURCES test_crack_io.cpp LIBS sedrock::dem)

@@ -61,3 +61,18 @@ TEST_F(BiaxialRun, CiScaleTestReproducesThePapersPattern) {
   EXPECT_GT(cracks.at("broken_bonds_check").at("rows").get<long>(), 0);
   EXPECT_EQ(cracks.at("broken_bonds_check").at("mismatches").get<long>(), 0);
 }
+
+// The same protocol on spheres (--dim 3): a bonded sphere specimen in a box of six walls, four
+// lateral walls servoed to P3, triaxial loading. At CI scale (4 × 4 × 6 mm, about 1,150 spheres) it
+// must show a peak, break bonds, and hold σ3.
+TEST(TriaxialRun, CiScaleSphereSpecimenShowsAPeak) {
+  const std::string dir = golden::run_dir("triaxial_ci");
+  const std::string cmd = kBiaxial + " --dim 3 --rate 2 --threads 2 --out " + dir + " 2> " + dir + ".log";
+  ASSERT_EQ(golden::run(cmd), 0) << cmd;
+  const auto s = golden::read_summary(dir);
+  EXPECT_EQ(s.at("dimension").get<int>(), 3);
+  EXPECT_TRUE(s.at("peak_found").get<bool>());
+  EXPECT_GT(s.at("broken_bonds_at_peak").get<long>(), 0);
+  EXPECT_GT(s.at("youngs_modulus_pa").get<double>(), 0);
+  EXPECT_LT(s.at("confining_stress_max_deviation").get<double>(), 0.01);
+}

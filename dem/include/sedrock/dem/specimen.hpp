@@ -29,6 +29,7 @@ struct SpecimenPlan {
   double floater_growth = 0.05;                ///< largest growth of a floater's radius (fraction)
   long relax_steps = 2000;                     ///< steps after each floater round
   long max_steps = 3'000'000;
+  long seating_max_steps = 150'000;           ///< steps of servoed seating before it ends where it is
   std::uint64_t seed = 1;
 };
 
@@ -36,6 +37,7 @@ struct SpecimenReport {
   long steps = 0;
   double radius_factor = 0;       ///< final/drawn radii of the grains that were not floaters
   double seating_stress_pa = 0;   ///< mean wall stress at the end
+  bool seating_reached = false;   ///< the mean wall stress came within the tolerance of the target
   long floaters_initial = 0;      ///< floaters when the seating stress was first reached
   long floaters_final = 0;
   int floater_rounds = 0;
