@@ -32,3 +32,9 @@ target_compile_definitions(test_golden_biaxial PRIVATE
   SEDROCK_GOLDEN_DIR="${SEDROCK_GOLDEN_DIR}")
 add_dependencies(test_golden_biaxial sedrock-biaxial sedrock-cracks)
 gtest_discover_tests(test_golden_biaxial PROPERTIES LABELS golden TIMEOUT 900)
+add_executable(test_biaxial_errors test_biaxial_errors.cpp golden_util.cpp)
+target_link_libraries(test_biaxial_errors PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_biaxial_errors PRIVATE SEDROCK_BIAXIAL_EXE="$<TARGET_FILE:sedrock-biaxial>"
+  SEDROCK_GOLDEN_DIR="${SEDROCK_GOLDEN_DIR}")
+add_dependencies(test_biaxial_errors sedrock-biaxial)
+gtest_discover_tests(test_biaxial_errors PROPERTIES LABELS unit TIMEOUT 300)

@@ -1,0 +1,55 @@
+// Unit tier: sedrock-biaxial refuses bad input before any work, with a message naming the field and
+// a nonzero exit, and leaves what is already in --out untouched.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "golden_util.hpp"
+
+namespace {
+const std::string kBiaxial = SEDROCK_BIAXIAL_EXE;
+
+std::string write(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string p = dir + "/" + name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+std::string slurp(const std::string& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+TEST(BiaxialErrors, BadInputNamesTheFieldAndKeepsTheOutputFolder) {
+  const std::string d = golden::run_dir("errors_biaxial");
+  const std::string out = d + "/out";
+  std::filesystem::create_directories(out);
+  write(out, "summary.json", "precious\n");
+  // A specimen pack with a grain out of its box, and one with two grains overlapping by half a radius.
+  const std::string outside = write(d, "outside.csv", "# box 0 0.01 0 0.01 0 0\nid,x,y,r\n0,0.005,0.005,0.0002\n1,0.0099,0.005,0.0002\n");
+  const std::string overlap = write(d, "overlap.csv", "# box 0 0.01 0 0.01 0 0\nid,x,y,r\n0,0.005,0.005,0.0002\n1,0.0053,0.005,0.0002\n");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--config " + write(d, "c0.toml", "[bonds]\nnormal_strength_sd_pa = -1.0\n"), "'bonds.normal_strength_sd_pa'"},
+      {"--config " + write(d, "c1.toml", "[bonds]\nshear_strength_mean_pa = -5.0\n"), "'bonds.shear_strength_mean_pa'"},
+      {"--config " + write(d, "c2.toml", "[test]\nconfining_stress_pa = 0.0\n"), "'test.confining_stress_pa'"},
+      {"--config " + write(d, "c3.toml", "[test]\nstrain_rat = 1.0\n"), "unknown config key 'test.strain_rat'"},
+      {"--config " + write(d, "c4.toml", "[specimen]\nr_min_m = 0.3e-3\n"), "'specimen.r_min_m' > 'specimen.r_max_m'"},
+      {"--config " + write(d, "c5.toml", "[material]\nfriction = nan\n"), "'material.friction'"},
+      {"--scale 0.05", "too small for its grains"},
+      {"--specimen " + outside, "lies outside the box"},
+      {"--specimen " + overlap, "overlap by"},
+      {"--confining-stress -1", "--confining-stress"},
+  };
+  for (const auto& [args, expect] : cases) {
+    const std::string log = d + "/stderr.txt";
+    const int rc = golden::run(kBiaxial + " " + args + " --out " + out + " 2> " + log);
+    EXPECT_NE(rc, 0) << args;
+    const std::string err = slurp(log);
+    EXPECT_NE(err.find(expect), std::string::npos) << "expected '" << expect << "' in: " << err;
+  }
+  EXPECT_EQ(slurp(out + "/summary.json"), "precious\n");
+}
