@@ -13,7 +13,33 @@ struct Ctx {
   const std::function<std::vector<double>(const std::vector<double>&)>* f;
   int evaluations = 0;
   std::size_t n = 0;
+  double step = 0.05;
 };
+int eval(const gsl_vector* x, void* p, gsl_vector* out);
+// Forward differences with the caller's step: the functions calibrations solve are whole simulations,
+// whose fine-scale noise would swamp GSL's default step of sqrt(machine epsilon).
+int jacobian(const gsl_vector* x, void* p, gsl_matrix* J) {
+  auto* c = static_cast<Ctx*>(p);
+  gsl_vector* f0 = gsl_vector_alloc(c->n);
+  gsl_vector* f1 = gsl_vector_alloc(c->n);
+  gsl_vector* xs = gsl_vector_alloc(c->n);
+  int st = eval(x, p, f0);
+  for (std::size_t j = 0; j < c->n && st == GSL_SUCCESS; ++j) {
+    gsl_vector_memcpy(xs, x);
+    gsl_vector_set(xs, j, gsl_vector_get(x, j) + c->step);
+    st = eval(xs, p, f1);
+    for (std::size_t i = 0; i < c->n; ++i)
+      gsl_matrix_set(J, i, j, (gsl_vector_get(f1, i) - gsl_vector_get(f0, i)) / c->step);
+  }
+  gsl_vector_free(f0);
+  gsl_vector_free(f1);
+  gsl_vector_free(xs);
+  return st;
+}
+int both(const gsl_vector* x, void* p, gsl_vector* f, gsl_matrix* J) {
+  const int a = eval(x, p, f);
+  return a != GSL_SUCCESS ? a : jacobian(x, p, J);
+}
 int eval(const gsl_vector* x, void* p, gsl_vector* out) {
   auto* c = static_cast<Ctx*>(p);
   std::vector<double> xv(c->n);
@@ -27,22 +53,23 @@ int eval(const gsl_vector* x, void* p, gsl_vector* out) {
 }  // namespace
 
 RootResult solve_roots(const std::function<std::vector<double>(const std::vector<double>&)>& f,
-                       const std::vector<double>& x0, double tolerance, int max_iterations) {
+                       const std::vector<double>& x0, double tolerance, int max_iterations, double jacobian_step) {
   const std::size_t n = x0.size();
   if (n == 0) throw std::invalid_argument("solve_roots: no unknowns");
   if (!(tolerance > 0) || max_iterations < 1) throw std::invalid_argument("solve_roots: bad tolerance or iterations");
-  Ctx ctx{&f, 0, n};
-  gsl_multiroot_function fn{&eval, n, &ctx};
+  if (!(jacobian_step > 0)) throw std::invalid_argument("solve_roots: the Jacobian step must be positive");
+  Ctx ctx{&f, 0, n, jacobian_step};
+  gsl_multiroot_function_fdf fn{&eval, &jacobian, &both, n, &ctx};
   gsl_vector* x = gsl_vector_alloc(n);
   for (std::size_t i = 0; i < n; ++i) gsl_vector_set(x, i, x0[i]);
-  gsl_multiroot_fsolver* s = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, n);
+  gsl_multiroot_fdfsolver* s = gsl_multiroot_fdfsolver_alloc(gsl_multiroot_fdfsolver_hybridsj, n);
   gsl_error_handler_t* old = gsl_set_error_handler_off();
   RootResult res;
-  int status = gsl_multiroot_fsolver_set(s, &fn, x);
+  int status = gsl_multiroot_fdfsolver_set(s, &fn, x);
   if (status == GSL_SUCCESS) status = gsl_multiroot_test_residual(s->f, tolerance);
   while (status == GSL_CONTINUE && res.iterations < max_iterations) {
     ++res.iterations;
-    if (gsl_multiroot_fsolver_iterate(s) != GSL_SUCCESS) break;
+    if (gsl_multiroot_fdfsolver_iterate(s) != GSL_SUCCESS) break;
     status = gsl_multiroot_test_residual(s->f, tolerance);
   }
   res.converged = status == GSL_SUCCESS;
@@ -54,7 +81,7 @@ RootResult solve_roots(const std::function<std::vector<double>(const std::vector
   }
   res.evaluations = ctx.evaluations;
   gsl_set_error_handler(old);
-  gsl_multiroot_fsolver_free(s);
+  gsl_multiroot_fdfsolver_free(s);
   gsl_vector_free(x);
   return res;
 }

@@ -13,10 +13,12 @@ struct RootResult {
   bool converged = false;
 };
 
-/// @brief Solve f(x) = 0 for x in R^n (n >= 1) from `x0` with GSL's hybrids (Powell's hybrid method
-/// with a finite-difference Jacobian); stops when every |f_i| < `tolerance` or after `max_iterations`.
-/// Every evaluation of `f` is counted. Throws std::invalid_argument on bad sizes.
+/// @brief Solve f(x) = 0 for x in R^n (n >= 1) from `x0` with GSL's hybridsj (Powell's hybrid
+/// method) and a forward-difference Jacobian of step `jacobian_step` (large enough to rise above the
+/// noise of f: a simulation's result is not smooth at 1e-8); stops when every |f_i| < `tolerance` or
+/// after `max_iterations`. Every evaluation of `f` is counted. Throws std::invalid_argument.
 RootResult solve_roots(const std::function<std::vector<double>(const std::vector<double>&)>& f,
-                       const std::vector<double>& x0, double tolerance, int max_iterations);
+                       const std::vector<double>& x0, double tolerance, int max_iterations,
+                       double jacobian_step = 0.05);
 
 }  // namespace sedrock::analysis
