@@ -14,6 +14,7 @@ struct Ctx {
   int evaluations = 0;
   std::size_t n = 0;
   double step = 0.05;
+  std::vector<double> last_x, last_f;  // the solver asks for f at the same point twice: answer from memory
 };
 int eval(const gsl_vector* x, void* p, gsl_vector* out);
 // Forward differences with the caller's step: the functions calibrations solve are whole simulations,
@@ -44,8 +45,15 @@ int eval(const gsl_vector* x, void* p, gsl_vector* out) {
   auto* c = static_cast<Ctx*>(p);
   std::vector<double> xv(c->n);
   for (std::size_t i = 0; i < c->n; ++i) xv[i] = gsl_vector_get(x, i);
-  const std::vector<double> r = (*c->f)(xv);
-  ++c->evaluations;
+  std::vector<double> r;
+  if (xv == c->last_x) {
+    r = c->last_f;
+  } else {
+    r = (*c->f)(xv);
+    ++c->evaluations;
+    c->last_x = xv;
+    c->last_f = r;
+  }
   if (r.size() != c->n) return GSL_EBADLEN;
   for (std::size_t i = 0; i < c->n; ++i) gsl_vector_set(out, i, r[i]);
   return GSL_SUCCESS;
@@ -58,7 +66,7 @@ RootResult solve_roots(const std::function<std::vector<double>(const std::vector
   if (n == 0) throw std::invalid_argument("solve_roots: no unknowns");
   if (!(tolerance > 0) || max_iterations < 1) throw std::invalid_argument("solve_roots: bad tolerance or iterations");
   if (!(jacobian_step > 0)) throw std::invalid_argument("solve_roots: the Jacobian step must be positive");
-  Ctx ctx{&f, 0, n, jacobian_step};
+  Ctx ctx{&f, 0, n, jacobian_step, {}, {}};
   gsl_multiroot_function_fdf fn{&eval, &jacobian, &both, n, &ctx};
   gsl_vector* x = gsl_vector_alloc(n);
   for (std::size_t i = 0; i < n; ++i) gsl_vector_set(x, i, x0[i]);
