@@ -17,6 +17,7 @@
 #include "run.hpp"
 #include "sedrock/analysis/root_solve.hpp"
 #include "sedrock/dem/errors.hpp"
+#include "sedrock/dem/specimen.hpp"
 #include "summary.hpp"
 
 using namespace sedrock;
@@ -63,7 +64,25 @@ int body(int argc, char** argv) {
   app::RunSpec base;
   int code = 0;
   if (!app::read_run_spec(int(av.size()), av.data(), base, code)) return code;
-  if (base.resume || !base.specimen_path.empty()) throw dem::InputError("sedrock-calibrate: --resume and --specimen are not supported");
+  if (base.resume) throw dem::InputError("sedrock-calibrate: --resume is not supported");
+  // One specimen for every evaluation: genesis depends on the stiffness (seating overlaps, the
+  // path of the growth), and a different packing would move the peak by far more than the
+  // calibration's tolerance. The seated, unbonded specimen is made once with the base spec and each
+  // evaluation bonds and tests that same packing (`--specimen`).
+  if (base.specimen_path.empty()) {
+    dem::SpecimenReport rep;
+    dem::System seated = dem::make_specimen(base.specimen, base.system, rep);
+    dem::Box box;
+    for (int a = 0; a < base.dimension; ++a) {
+      box.lo[std::size_t(a)] = seated.wall_point_m(2 * a)[a];
+      box.hi[std::size_t(a)] = seated.wall_point_m(2 * a + 1)[a];
+    }
+    dem::Pack pk = seated.to_pack(box);
+    pk.seed = std::int64_t(base.seed);
+    base.specimen_path = out + "/specimen_seated.csv";
+    dem::write_pack_csv(base.specimen_path, pk, "sedrock-calibrate: the seated specimen every evaluation bonds and tests");
+    std::cerr << "calibrate: specimen of " << pk.grains.size() << " grains written to " << base.specimen_path << "\n";
+  }
   const double kn_ref = kn0 > 0 ? kn0 : base.grain_kn_N_m;
   const double kt_over_kn = base.grain_kt_N_m / base.grain_kn_N_m;
   Json evals = Json::array();
@@ -93,7 +112,7 @@ int body(int argc, char** argv) {
               << " Pa, peak " << peak << " Pa\n";
     return std::vector<double>{std::log(e / target_e), std::log(peak / target_peak)};
   };
-  const analysis::RootResult res = analysis::solve_roots(evaluate, {0.0, 0.0}, std::log1p(tol), max_iter);
+  const analysis::RootResult res = analysis::solve_roots(evaluate, {0.0, 0.0}, std::log1p(tol), max_iter, 0.05);
   const double kn = kn_ref * std::exp(res.x[0]), scale = s0 * std::exp(res.x[1]);
   Json summary{{"app", "sedrock-calibrate"},
                {"target_youngs_modulus_pa", target_e},
@@ -107,6 +126,7 @@ int body(int argc, char** argv) {
                {"residual_log", res.residual},
                {"iterations", res.iterations},
                {"evaluations", evals},
+               {"specimen", base.specimen_path},
                {"seed", base.seed},
                {"scale", base.scale}};
   app::write_summary(out, summary);
