@@ -233,9 +233,12 @@ System specimen_from_pack(const Pack& pack, const SystemConfig& config, double m
   for (const auto& g : pack.grains) {
     const double x[3] = {g.x, g.y, g.z};
     for (int a = 0; a < nd; ++a)
-      if (x[a] - g.r < pack.box.lo[std::size_t(a)] - 1e-12 || x[a] + g.r > pack.box.hi[std::size_t(a)] + 1e-12)
+      // A grain may press into a wall by the same fraction of its radius as into a neighbour.
+      if (x[a] - g.r < pack.box.lo[std::size_t(a)] - max_overlap_fraction * g.r ||
+          x[a] + g.r > pack.box.hi[std::size_t(a)] + max_overlap_fraction * g.r)
         throw InputError("'--specimen': grain " + std::to_string(g.id) + " lies outside the box along axis " +
-                         std::to_string(a));
+                         std::to_string(a) + " (by more than the allowed overlap fraction " +
+                         std::to_string(max_overlap_fraction) + " of its radius)");
   }
   SystemConfig c = config;
   c.dimension = nd;
