@@ -28,9 +28,10 @@ target_link_libraries(test_golden_biaxial PRIVATE nlohmann_json::nlohmann_json G
 target_compile_definitions(test_golden_biaxial PRIVATE
   SEDROCK_BIAXIAL_EXE="$<TARGET_FILE:sedrock-biaxial>"
   SEDROCK_CRACKS_EXE="$<TARGET_FILE:sedrock-cracks>"
+  SEDROCK_CALIBRATE_EXE="$<TARGET_FILE:sedrock-calibrate>"
   SEDROCK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
   SEDROCK_GOLDEN_DIR="${SEDROCK_GOLDEN_DIR}")
-add_dependencies(test_golden_biaxial sedrock-biaxial sedrock-cracks)
+add_dependencies(test_golden_biaxial sedrock-biaxial sedrock-cracks sedrock-calibrate)
 gtest_discover_tests(test_golden_biaxial PROPERTIES LABELS golden TIMEOUT 900)
 add_executable(test_biaxial_errors test_biaxial_errors.cpp golden_util.cpp)
 target_link_libraries(test_biaxial_errors PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)

@@ -5,6 +5,8 @@
 // (docs/compression-test.md gives the reasons); the full scale is a documented command.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <string>
 
 #include "golden_util.hpp"
@@ -12,6 +14,7 @@
 namespace {
 const std::string kBiaxial = SEDROCK_BIAXIAL_EXE;
 const std::string kCracks = SEDROCK_CRACKS_EXE;
+const std::string kCalibrate = SEDROCK_CALIBRATE_EXE;
 
 // One test: each ctest entry is its own process, and the run (about a minute) should happen once.
 struct BiaxialRun : ::testing::Test {
@@ -75,4 +78,31 @@ TEST(TriaxialRun, CiScaleSphereSpecimenShowsAPeak) {
   EXPECT_GT(s.at("broken_bonds_at_peak").get<long>(), 0);
   EXPECT_GT(s.at("youngs_modulus_pa").get<double>(), 0);
   EXPECT_LT(s.at("confining_stress_max_deviation").get<double>(), 0.01);
+}
+
+// sedrock-calibrate recovers, within 3%, the grain kn and the strength scale of a run made with
+// known ones (kn 1.25× and strengths 1.2× the paper's), starting from the paper's values, on one
+// reduced specimen (scale 0.2, 485 disks) bonded and tested anew in every evaluation.
+TEST(Calibrate, RecoversKnownStiffnessAndStrengthScale) {
+  const std::string base = golden::run_dir("calibrate_base"), ref = golden::run_dir("calibrate_ref"),
+                    cal = golden::run_dir("calibrate_run");
+  const std::string common = " --rate 2 --seed 3 --threads 1";
+  ASSERT_EQ(golden::run(kBiaxial + " --scale 0.2" + common + " --out " + base + " 2> " + base + ".log"), 0);
+  const std::string cfg = ref + ".toml";
+  {
+    std::ofstream f(cfg);
+    f << "[material]\ngrain_kn_N_m = 1.0e11\ngrain_kt_N_m = 6.625e10\n[bonds]\nnormal_strength_mean_pa = 132e6\n"
+         "normal_strength_sd_pa = 42e6\nshear_strength_mean_pa = 156e6\nshear_strength_sd_pa = 24e6\n";
+  }
+  const std::string specimen = " --specimen " + base + "/specimen.csv";
+  ASSERT_EQ(golden::run(kBiaxial + specimen + " --config " + cfg + common + " --out " + ref + " 2> " + ref + ".log"), 0);
+  const auto r = golden::read_summary(ref);
+  const std::string cmd = kCalibrate + specimen + common + " --target-e " + std::to_string(r.at("youngs_modulus_pa").get<double>()) +
+                          " --target-peak " + std::to_string(r.at("peak_stress_pa").get<double>()) + " --out " + cal +
+                          " 2> " + cal + ".log";
+  ASSERT_EQ(golden::run(cmd), 0) << cmd;
+  const auto c = golden::read_summary(cal);
+  EXPECT_TRUE(c.at("converged").get<bool>());
+  EXPECT_NEAR(c.at("grain_kn_N_m").get<double>(), 1.0e11, 0.03 * 1.0e11);
+  EXPECT_NEAR(c.at("strength_scale").get<double>(), 1.2, 0.03 * 1.2);
 }
