@@ -30,6 +30,20 @@ namespace {
 
 std::string producer(int nd) { return nd == 2 ? "sedrock-biaxial/2d" : "sedrock-biaxial/3d"; }
 
+// The loading time to a peak near 0.6% over the wave transit time H0/c: refused below 20 (without
+// --force), a warning below 100.
+double quasi_static_ratio(const app::RunSpec& spec, double t_wave) {
+  const double ratio = 0.006 / spec.test.strain_rate_per_s / t_wave;
+  if (ratio < 20 && !spec.force)
+    throw dem::InputError("'--rate' " + std::to_string(spec.test.strain_rate_per_s) +
+                          " 1/s is far too fast: the loading time to a peak near 0.6% is only " + std::to_string(ratio) +
+                          " wave transit times H0/c (need >= 20; --force runs anyway)");
+  if (ratio < 100)
+    std::cerr << "warning: the loading time to a peak is only " << ratio
+              << " wave transit times; inertia may raise the peak (halve --rate to check)\n";
+  return ratio;
+}
+
 void check_writable(const std::string& dir) {
   const std::string probe = dir + "/.sedrock-write-test";
   std::ofstream f(probe);
@@ -44,6 +58,10 @@ namespace sedrock::app {
 
 Json run_compression(const RunSpec& spec) {
   app::Stopwatch clock;
+  if (!spec.resume) {
+    const double h = spec.specimen.size_m[std::size_t(spec.dimension - 1)];
+    quasi_static_ratio(spec, app::wave_transit_time_s(spec, h, spec.dimension == 2 ? 0.16 : 0.40));
+  }
   const int nd = spec.dimension;
   app::make_output_dir(spec.out);
   check_writable(spec.out);
@@ -118,17 +136,10 @@ Json run_compression(const RunSpec& spec) {
   const double porosity = genesis.at("porosity").get<double>();
 
   // ---- quasi-static check: loading time to a peak near 0.6% against the wave transit time ----
+  // (checked before any work on the nominal specimen, then again on the one that was made)
   const dem::Box box_now = app::box_from_walls(sys);
   const double t_wave = app::wave_transit_time_s(spec, box_now.extent(nd - 1), porosity);
-  const double ratio = 0.006 / spec.test.strain_rate_per_s / t_wave;
-  if (ratio < 20 && !spec.force)
-    throw dem::InputError("'--rate' " + std::to_string(spec.test.strain_rate_per_s) +
-                          " 1/s is far too fast: the loading time to a peak near 0.6% is only " + std::to_string(ratio) +
-                          " wave transit times H0/c (need >= 20; --force runs anyway)");
-  if (ratio < 100)
-    std::cerr << "warning: the loading time to a peak is only " << ratio
-              << " wave transit times; inertia may raise the peak (halve --rate to check)\n";
-
+  const double ratio = quasi_static_ratio(spec, t_wave);
   // ---- the test ----
   dem::CompressionTest test(sys, spec.test);
   if (spec.resume) test.restore_state();

@@ -43,6 +43,7 @@ TEST(BiaxialErrors, BadInputNamesTheFieldAndKeepsTheOutputFolder) {
       {"--specimen " + outside, "lies outside the box"},
       {"--specimen " + overlap, "overlap by"},
       {"--confining-stress -1", "--confining-stress"},
+      {"--rate 5000", "far too fast"},
   };
   for (const auto& [args, expect] : cases) {
     const std::string log = d + "/stderr.txt";
