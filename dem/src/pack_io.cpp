@@ -11,49 +11,17 @@
 #include <sstream>
 
 #include "sedrock/dem/atomic_file.hpp"
+#include "csv_text.hpp"
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/dem/pack.hpp"
 
 namespace sedrock::dem {
 namespace {
 
-std::string trim(const std::string& s) {
-  size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-  return s.substr(a, b - a);
-}
-
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::vector<std::string> split_commas(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : line) {
-    if (c == ',') {
-      out.push_back(trim(cur));
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(trim(cur));
-  return out;
-}
-
-/// Parse a whole number string as double; "1.5abc", "" and "nan" are rejected.
-bool parse_number(const std::string& s, double& v) {
-  if (s.empty()) return false;
-  const char* b = s.c_str();
-  char* e = nullptr;
-  errno = 0;
-  v = std::strtod(b, &e);
-  if (e == b || *e != '\0' || errno == ERANGE) return false;
-  return std::isfinite(v);
-}
+using csv_text::lower;
+using csv_text::parse_number;
+using csv_text::split_commas;
+using csv_text::trim;
 
 std::string where(const std::string& source, size_t line) {
   return source + " line " + std::to_string(line) + ": ";
