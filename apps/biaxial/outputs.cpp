@@ -145,11 +145,11 @@ void plot_crack_map(const std::string& path, const dem::CompressionTest& test, c
     const double cx = k.event.point_m.x(), cy = k.event.point_m.y();
     const double dx = -k.event.normal.y() * k.length_m / 2, dy = k.event.normal.x() * k.length_m / 2;
     segs.push_back(MapSegment{cx - dx, cy - dy, cx + dx, cy + dy,
-                              k.event.mode == dem::BondBreak::Tension ? colours::blue : colours::red});
+                              k.event.mode == dem::BondBreak::Tension ? colours::red : colours::blue});
   }
   draw_segment_map(c, 20, 40, 20 + pw, 40 + ph, {box.lo[0], box.hi[0], box.lo[1], box.hi[1]}, segs, 2.0);
   std::ostringstream t;
-  t << title << ": " << n << " cracks (blue tension, red shear)";
+  t << title << ": " << n << " cracks (red tension, blue shear, as sedrock-cracks draws them)";
   c.text(20, 12, t.str(), colours::black, 1);
   c.write(path);
 }

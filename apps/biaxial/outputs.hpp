@@ -24,7 +24,7 @@ void write_snapshot(const std::string& path, const dem::System& sys, const dem::
 
 /// stress_strain.png: σ1, σ3, q (MPa) and the broken-bond percentage against ε1 (%).
 void plot_stress_strain(const std::string& path, const dem::CompressionTest& test, double strain_at_peak);
-/// A crack map (Fig. 17): the cracks with ε1 <= `strain` as segments, tension blue, shear red.
+/// A crack map (Fig. 17): the cracks with ε1 <= `strain` as segments, tension red, shear blue.
 void plot_crack_map(const std::string& path, const dem::CompressionTest& test, const dem::Box& box, double strain,
                     const std::string& title);
 /// The shear band (Fig. 16): each grain coloured by its non-affine displacement over the loading
