@@ -9,4 +9,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake git pkg-config \
   libeigen3-dev libopenvdb-dev libboost-iostreams-dev libcgal-dev libfftw3-dev libgsl-dev libtbb-dev \
   libgtest-dev libgmock-dev libtiff-dev libpng-dev nlohmann-json3-dev libtomlplusplus-dev libcli11-dev \
-  libfmt-dev python3 python3-numpy >/dev/null
+  libfmt-dev python3 python3-numpy \
+  clang libfuzzer-14-dev libomp-14-dev >/dev/null

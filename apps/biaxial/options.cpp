@@ -41,6 +41,9 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   cli.add_flag("--no-break", spec.no_break, "bonds never break (the elastic check)");
   cli.add_option("--specimen", spec.specimen_path, "run on this pack (pack.csv, its '# box' gives the walls)")
       ->check(CLI::ExistingFile);
+  cli.add_option("--genesis", spec.genesis_path,
+                 "test the bonded specimen an earlier run saved (its genesis.bin), e.g. at another rate or P3")
+      ->check(CLI::ExistingFile);
   cli.add_flag("--resume", spec.resume, "continue the run in --out from its checkpoint.bin");
   cli.add_flag("--force", spec.force, "run although the quasi-static check fails");
   try {
@@ -50,6 +53,8 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
     return false;
   }
   if (spec.out.empty()) throw dem::InputError("'--out' must not be empty");
+  if (int(!spec.genesis_path.empty()) + int(!spec.specimen_path.empty()) + int(spec.resume) > 1)
+    throw dem::InputError("'--genesis', '--specimen' and '--resume' exclude each other");
   Config c = spec.config_path.empty() ? Config{} : Config::load(spec.config_path);
   { const int cfg_dim = int(c.integer("dimension", 2)); spec.dimension = dim > 0 ? dim : cfg_dim; }
   if (spec.dimension != 2 && spec.dimension != 3) throw dem::InputError("'dimension' must be 2 or 3");
@@ -89,11 +94,15 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   sp.seating_stress_pa = c.number("specimen.seating_stress_pa", -1);
   sp.placement_solid_fraction = c.number("specimen.placement_solid_fraction", nd == 2 ? 0.40 : 0.30);
   sp.min_contacts = int(c.integer("specimen.min_contacts", 3));
-  sp.floater_rounds = int(c.integer("specimen.floater_rounds", 5));
+  sp.floater_rounds = int(c.integer("specimen.floater_rounds", sp.floater_rounds));
   sp.floater_growth = c.number("specimen.floater_growth", 0.05);
   sp.max_steps = c.integer("specimen.max_steps", 3'000'000);
-  sp.seating_max_steps = c.integer("specimen.seating_max_steps", 150'000);
-  if (sp.seating_max_steps < 1) throw dem::InputError("'specimen.seating_max_steps' must be >= 1");
+  // Jamming by cycles of radius change and relaxation (make_specimen validates, naming each key).
+  sp.genesis_drag_per_s = c.number("specimen.genesis_drag_per_s", sp.genesis_drag_per_s);
+  sp.jam_growth = c.number("specimen.jam_growth", sp.jam_growth);
+  sp.relax_ratio = c.number("specimen.relax_ratio", sp.relax_ratio);
+  sp.relax_max_steps = c.integer("specimen.relax_max_steps", sp.relax_max_steps);
+  sp.jam_max_cycles = int(c.integer("specimen.jam_max_cycles", sp.jam_max_cycles));
   spec.bonding_gap_m = c.number("specimen.bonding_gap_m", 1e-6);
   nonneg(spec.bonding_gap_m, "specimen.bonding_gap_m");
   spec.max_specimen_overlap = c.number("specimen.max_overlap_fraction", 0.05);

@@ -17,6 +17,7 @@ enum class DampingMode { Local, Viscous };
 
 struct RunSpec {
   std::string config_path, out, specimen_path;
+  std::string genesis_path;  ///< --genesis: a bonded specimen saved by an earlier run (genesis.bin)
   bool resume = false, force = false, no_break = false;
   int dimension = 2;
   double scale = 1.0;                 ///< --scale: width and height (and depth) × S, grains × S^d

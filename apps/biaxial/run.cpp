@@ -44,14 +44,6 @@ double quasi_static_ratio(const app::RunSpec& spec, double t_wave) {
   return ratio;
 }
 
-void check_writable(const std::string& dir) {
-  const std::string probe = dir + "/.sedrock-write-test";
-  std::ofstream f(probe);
-  if (!f) throw dem::InputError("'--out': cannot write in '" + dir + "'");
-  f.close();
-  std::filesystem::remove(probe);
-}
-
 }  // namespace
 
 namespace sedrock::app {
@@ -64,7 +56,6 @@ Json run_compression(const RunSpec& spec) {
   }
   const int nd = spec.dimension;
   app::make_output_dir(spec.out);
-  check_writable(spec.out);
   const std::string ckpt = spec.out + "/checkpoint.bin";
   dem::RunHooks hooks;
   hooks.progress_every = spec.progress_every;
@@ -79,6 +70,37 @@ Json run_compression(const RunSpec& spec) {
       genesis = Json::parse(g);
       dem::System s = dem::System::load_checkpoint(ckpt, producer(nd));
       std::cerr << "resuming from " << ckpt << " at step " << s.step_count() << "\n";
+      return s;
+    }
+    // Test settings on a bonded specimen: friction, damping, breakable bonds, threads, producer.
+    auto prepare_for_test = [&](dem::System& s) {
+      s.set_bonds_unbreakable(spec.no_break);
+      s.set_grain_friction(spec.system.material.friction);
+      for (int w = 0; w < s.wall_count(); ++w) s.set_wall_friction(w, 0.0);  // frictionless platens and sides (PFC)
+      if (spec.damping == app::DampingMode::Local) s.set_damping(spec.local_damping, 0.0);
+      else s.set_damping(0.0, spec.alpha_bar / s.scales().time_s());
+      s.set_threads(spec.system.threads);
+      s.set_producer(producer(nd));
+    };
+    if (!spec.genesis_path.empty()) {
+      // The bonded specimen of an earlier run, its genesis.json beside it: the same grains, bonds
+      // and strengths, tested under this run's settings.
+      const std::string gj = (std::filesystem::path(spec.genesis_path).parent_path() / "genesis.json").string();
+      std::ifstream g(gj);
+      if (!g) throw dem::InputError("'--genesis': no genesis.json beside '" + spec.genesis_path + "'");
+      try {
+        genesis = Json::parse(g);
+      } catch (const std::exception& e) {
+        throw dem::InputError("'--genesis': '" + gj + "' is not valid JSON: " + e.what());
+      }
+      dem::System s = dem::System::load_checkpoint(spec.genesis_path, producer(nd) + "-genesis");
+      genesis["from"] = spec.genesis_path;
+      prepare_for_test(s);
+      std::ostringstream o;
+      o << genesis.dump(2) << "\n";
+      dem::write_file_atomic(spec.out + "/genesis.json", o.str());
+      std::cerr << "specimen from " << spec.genesis_path << ": " << s.size() << " grains, " << s.bond_count()
+                << " bonds\n";
       return s;
     }
     dem::SpecimenReport rep;
@@ -105,12 +127,10 @@ Json run_compression(const RunSpec& spec) {
     for (int a = 0; a < nd; ++a) bulk *= box.extent(a);
     dem::BondReport br;
     br = dem::install_bonds(s, spec.bonding_gap_m, spec.strengths, spec.seed + 7919);
-    s.set_bonds_unbreakable(spec.no_break);
-    s.set_grain_friction(spec.system.material.friction);
-    for (int w = 0; w < s.wall_count(); ++w) s.set_wall_friction(w, 0.0);  // frictionless platens and sides (PFC)
-    if (spec.damping == app::DampingMode::Local) s.set_damping(spec.local_damping, 0.0);
-    else s.set_damping(0.0, spec.alpha_bar / s.scales().time_s());
-    s.set_producer(producer(nd));
+    // The bonded specimen before any test setting, for later tests on the same specimen (--genesis).
+    s.set_producer(producer(nd) + "-genesis");
+    s.save_checkpoint(spec.out + "/genesis.bin");
+    prepare_for_test(s);
     genesis = Json{{"n_grains", s.size()},
                    {"n_bonds", br.bonds},
                    {"bonds_per_grain", br.bonds_per_grain},
@@ -122,6 +142,9 @@ Json run_compression(const RunSpec& spec) {
                    {"radius_factor", rep.radius_factor},
                    {"seating_stress_pa", rep.seating_stress_pa},
                    {"seating_reached", rep.seating_reached},
+                   {"jam_cycles", rep.jam_cycles},
+                   {"reseat_cycles", rep.reseat_cycles},
+                   {"floaters_after_growth", rep.floaters_after_growth},
                    {"floaters_initial", rep.floaters_initial},
                    {"floaters_final", rep.floaters_final},
                    {"floater_rounds", rep.floater_rounds},

@@ -147,4 +147,10 @@ std::array<double, 6> parse_region(const std::string& text, const std::string& f
   return r;
 }
 
+void check_threads(long long n, const std::string& field) {
+  if (n < 1 || n > kMaxThreads)
+    throw dem::InputError("'" + field + "' must be a whole number of threads in 1.." + std::to_string(kMaxThreads) +
+                          ", got " + std::to_string(n));
+}
+
 }  // namespace sedrock::app

@@ -40,6 +40,12 @@ class Config {
 /// "x0,x1,y0,y1,z0,z1" (metres) into six numbers; throws InputError naming `field`.
 std::array<double, 6> parse_region(const std::string& text, const std::string& field);
 
+/// Every app takes a thread count in 1..kMaxThreads: N means N threads (more than the machine's
+/// cores is allowed, and slower); zero, negative or larger counts are errors.
+constexpr int kMaxThreads = 256;
+/// Throws InputError naming `field` unless 1 <= n <= kMaxThreads.
+void check_threads(long long n, const std::string& field);
+
 /// Parse a whole number; throws InputError naming `field` ("1.5abc" is rejected).
 double parse_number(const std::string& text, const std::string& field);
 

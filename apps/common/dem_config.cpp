@@ -21,7 +21,9 @@ dem::MaterialSI read_material(Config& c, const dem::MaterialSI& d) {
 void read_solver(Config& c, dem::SystemConfig& sc) {
   sc.dt_s = c.number("solver.dt_s", sc.dt_s);
   sc.skin_m = c.number("solver.skin_m", sc.skin_m);
-  sc.threads = int(c.integer("solver.threads", sc.threads));
+  const long threads = c.integer("solver.threads", sc.threads);
+  check_threads(threads, "solver.threads");
+  sc.threads = int(threads);
   sc.sort_every_builds = int(c.integer("solver.sort_every_builds", sc.sort_every_builds));
   sc.allow_large_dt = c.boolean("solver.allow_large_dt", sc.allow_large_dt);
 }
@@ -70,7 +72,10 @@ dem::SystemConfig read_system_config(Config& c, int threads_override, bool force
   sc.material = read_material(c, depositional_material_defaults());
   sc.dt_s = 1e-6;
   read_solver(c, sc);
-  if (threads_override > 0) sc.threads = threads_override;
+  if (threads_override != 0) {  // 0: not given
+    check_threads(threads_override, "--threads");
+    sc.threads = threads_override;
+  }
   if (force) sc.allow_large_dt = true;
   const auto g = c.numbers("gravity_m_s2", {0, 0, -9.81});
   if (g.size() != 3) throw dem::InputError(c.source() + ": 'gravity_m_s2' needs three numbers");

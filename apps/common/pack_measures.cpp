@@ -4,7 +4,9 @@
 #include <cmath>
 #include <iostream>
 
+#include "sedrock/dem/errors.hpp"
 #include "sedrock/dem/size_distribution.hpp"
+#include "sedrock/voxel/errors.hpp"
 #include "sedrock/voxel/measures.hpp"
 #include "sedrock/voxel/rasterize.hpp"
 
@@ -37,6 +39,17 @@ std::vector<std::array<double, 2>> porosity_profile_z(const dem::Pack& pack, con
     out.push_back({z + 0.5 * bin_m, voxel::porosity(voxel::rasterize_spheres(spheres, lattice).to_volume())});
   }
   return out;
+}
+
+void check_voxel_size(const Region& region, double voxel_m, const std::string& field) {
+  if (!std::isfinite(voxel_m) || !(voxel_m > 0))
+    throw dem::InputError("'" + field + "' must be finite and positive, got " + std::to_string(voxel_m));
+  if (!region_is_valid(region)) return;
+  try {
+    (void)voxel::make_lattice(voxel::box_from_region(region), voxel_m);
+  } catch (const voxel::InputError& e) {
+    throw dem::InputError("'" + field + "': " + e.what());
+  }
 }
 
 bool region_is_valid(const Region& r) { return r[1] > r[0] && r[3] > r[2] && r[5] > r[4]; }

@@ -15,6 +15,10 @@ using Region = std::array<double, 6>;  ///< x0,x1,y0,y1,z0,z1 (m)
 /// @brief Voxel porosity of `region` at voxel size `voxel_m` (fraction in [0, 1]).
 double voxel_porosity(const dem::Pack& pack, const Region& region, double voxel_m);
 
+/// @brief Check, before any work, that `voxel_m` voxelizes `region` (at least one voxel a side, at
+/// most 2^31 in all); throws dem::InputError naming `field`. An empty region is not checked.
+void check_voxel_size(const Region& region, double voxel_m, const std::string& field);
+
 /// True if every axis of the region has positive extent.
 bool region_is_valid(const Region& r);
 

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "sedrock/dem/atomic_file.hpp"
@@ -12,10 +13,19 @@
 namespace sedrock::app {
 
 void make_output_dir(const std::string& dir) {
+  if (dir.empty()) throw dem::InputError("'--out' must not be empty");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     throw dem::InputError("'--out': cannot create output folder '" + dir + "'");
+  // Writable now, not at the first checkpoint or after all the work.
+  const std::string probe = dir + "/.sedrock-write-test";
+  {
+    std::ofstream f(probe);
+    if (!f || !(f << "probe") || !f.flush())
+      throw dem::InputError("'--out': cannot write in '" + dir + "'");
+  }
+  std::filesystem::remove(probe, ec);
 }
 
 void write_summary(const std::string& dir, Json summary) {

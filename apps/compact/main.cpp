@@ -43,15 +43,16 @@ int body(int argc, char** argv) {
   double reduction_cli = -1, rate_cli = -1;
   int threads = 0;
   bool force = false;
-  cli.add_option("--pack", pack_path, "settled pack (pack.csv)")->required();
-  cli.add_option("--config", config_path, "TOML config file (keys: docs/config-reference.md)");
+  cli.add_option("--pack", pack_path, "settled pack (pack.csv)")->required()->check(CLI::ExistingFile);
+  cli.add_option("--config", config_path, "TOML config file (keys: docs/config-reference.md)")->check(CLI::ExistingFile);
   cli.add_option("--out", out, "output folder");
-  cli.add_option("--reduction", reduction_cli, "bulk volume reduction 1 - V/V0, a fraction in (0, 1)");
-  cli.add_option("--rate", rate_cli, "wall strain rate (1/s)");
+  cli.add_option("--reduction", reduction_cli, "bulk volume reduction 1 - V/V0, a fraction in (0, 1)")
+      ->check(CLI::Range(1e-9, 1.0 - 1e-9));
+  cli.add_option("--rate", rate_cli, "wall strain rate (1/s)")->check(CLI::PositiveNumber);
   cli.add_option("--method", method_cli, "wall (dynamic, default) or shift (proportional vertical shift)");
   cli.add_option("--axes", axes_cli, "compaction axes, e.g. z or x,y,z");
-  cli.add_option("--threads", threads, "threads");
-  cli.add_option("--resume", resume, "continue a wall compaction from a checkpoint");
+  cli.add_option("--threads", threads, "threads (1..256)")->check(CLI::Range(1, app::kMaxThreads));
+  cli.add_option("--resume", resume, "continue a wall compaction from a checkpoint")->check(CLI::ExistingFile);
   cli.add_flag("--force", force, "run with a time step above sqrt(m_min/Kn)");
   try {
     cli.parse(argc, argv);
@@ -80,13 +81,31 @@ int body(int argc, char** argv) {
   cfg.reject_unknown();
   if (method != "wall" && method != "shift") throw dem::InputError("'method' must be wall or shift");
   if (!(plan.target_reduction > 0 && plan.target_reduction < 1))
-    throw dem::InputError("'reduction' must be a fraction in (0, 1)");
+    throw dem::InputError("'compact.reduction' must be a fraction in (0, 1)");
+  if (plan.max_steps < 1) throw dem::InputError("'compact.max_steps' must be >= 1");
+  if (plan.relax_steps < 0) throw dem::InputError("'compact.relax_steps' must be >= 0");
+  if (!(plan.strain_rate_per_s > 0) || !std::isfinite(plan.strain_rate_per_s))
+    throw dem::InputError("'compact.strain_rate_per_s' must be finite and positive");
 
   const dem::Pack input = dem::read_pack_csv(pack_path);
   if (input.dimension != 3) throw dem::InputError("'--pack': sedrock-compact needs a 3D pack");
   app::make_output_dir(out);
   const dem::Box box0 = input.box;
   const double h0 = dem::pack_top(input) - box0.lo[2];
+  app::check_voxel_size(app::paper_region(box0), voxel_m, "output.voxel_m");
+  {
+    // A reduction cannot take away more than the pore volume: refuse one that would leave the bulk
+    // porosity (grains over the box footprint times the pack height) below zero.
+    double solid = 0;
+    for (const auto& g : input.grains) solid += 4.0 / 3.0 * M_PI * g.r * g.r * g.r;
+    const double bulk = box0.extent(0) * box0.extent(1) * h0;
+    const double n0 = 1 - solid / bulk;
+    const double n1 = 1 - (1 - n0) / (1 - plan.target_reduction);
+    if (n1 < 0.0)
+      throw dem::InputError("'compact.reduction' " + std::to_string(plan.target_reduction) +
+                            " is unreachable: the pack's bulk porosity is " + std::to_string(n0) +
+                            ", so it would end at a porosity of " + std::to_string(n1));
+  }
   dem::Pack result;
   dem::CompactionResult cres;
   double inertial = 0, unbalanced = 0;
@@ -98,9 +117,13 @@ int body(int argc, char** argv) {
     dem::CompactionGeometry geom;
     dem::System sys = dem::make_compaction_system(input, plan, sc, wall_friction, geom);
     if (!resume.empty()) {
-      sys = dem::System::load_checkpoint(resume);
+      sys = dem::System::load_checkpoint(resume, "sedrock-compact");
+      if (sys.size() != std::size_t(input.grains.size()))
+        throw dem::InputError("'--resume': checkpoint '" + resume + "' holds " + std::to_string(sys.size()) +
+                              " grains, the pack '" + pack_path + "' " + std::to_string(input.grains.size()));
       std::cerr << "resuming from " << resume << " at step " << sys.step_count() << "\n";
     }
+    sys.set_producer("sedrock-compact");
     dem::RunHooks hooks;
     hooks.progress_every = progress_every;
     hooks.progress = [](const dem::Progress& p) {
@@ -109,6 +132,10 @@ int body(int argc, char** argv) {
     hooks.periodic_every = checkpoint_every;
     hooks.periodic = [&](dem::System& s) { s.save_checkpoint(out + "/checkpoint.bin"); };
     cres = dem::compact(sys, plan, geom, hooks);
+    if (!cres.reached_target)
+      std::cerr << "warning: 'compact.max_steps' = " << plan.max_steps << " ended the compaction at a reduction of "
+                << cres.reduction << ", short of the target " << plan.target_reduction
+                << " (summary.json: target_reached false)\n";
     result = sys.to_pack(cres.final_box);
     inertial = cres.max_inertial_number;
     unbalanced = sys.stats().mean_ratio();
@@ -138,6 +165,7 @@ int body(int argc, char** argv) {
       {"input_pack", pack_path},
       {"n_grains", result.grains.size()},
       {"bulk_volume_reduction", cres.reduction},
+      {"target_reached", method == "shift" || cres.reached_target},
       {"h0_m", h0},
       {"pack_height_m", result.box.hi[2] - result.box.lo[2]},
       {"porosity_region", phi_region},

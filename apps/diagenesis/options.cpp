@@ -5,12 +5,17 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "config.hpp"
+
 namespace sedrock::diagenesis {
+
+using app::check_threads;
 
 namespace {
 [[noreturn]] void fail(const std::string& field, const std::string& why) {
@@ -100,7 +105,8 @@ void apply_config(const std::string& path, Options& o) {
       o.out = *node.value<std::string>();
     } else if (key == "threads") {
       const auto v = node.value<std::int64_t>();
-      if (!v || *v < 0) fail("threads", "must be a non-negative integer");
+      if (!v) fail("threads", "must be a whole number");
+      check_threads(*v, "threads");
       o.threads = static_cast<int>(*v);
     } else if (key == "outputs") {
       const auto* tab = node.as_table();
@@ -128,7 +134,8 @@ void apply_config(const std::string& path, Options& o) {
           o.clay.lining_orientation = *s == "normal" ? voxel::FlakeOrientation::normal : voxel::FlakeOrientation::parallel;
         } else if (name == "flakes_per_aggregate") {
           const auto v = cn.value<std::int64_t>();
-          if (!v || *v < 1) fail(field, "must be an integer >= 1");
+          if (!v || *v < 1 || *v > voxel::kMaxFlakesPerAggregate)
+            fail(field, "must be a whole number in 1.." + std::to_string(voxel::kMaxFlakesPerAggregate));
           o.clay.flakes_per_aggregate = static_cast<int>(*v);
         } else {
           const double v = toml_number(cn, field);
@@ -166,7 +173,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
   app.add_flag("--no-cement", no_cement, "skip cementation");
   app.add_option("--seed", seed, "random seed (clay)");
   app.add_option("--out", out, "output folder");
-  app.add_option("--threads", threads, "worker threads (0: all cores)");
+  app.add_option("--threads", threads, "worker threads, 1..256 (not given: all cores)");
   app.add_option("--clay-lining", lining, "pore-lining clay, fraction of bulk volume");
   app.add_option("--clay-filling", filling, "pore-filling clay, fraction of bulk volume");
   app.add_option("--clay-flake-length", flake_len, "flake length (m)");
@@ -185,6 +192,8 @@ std::optional<Options> parse_options(int argc, char** argv) {
     throw std::invalid_argument(std::string("command line: ") + e.what());
   }
   Options o;
+  if (app.count("--config") && (config.empty() || !std::filesystem::is_regular_file(config)))
+    fail("--config", "'" + config + "' is not a file");
   if (!config.empty()) apply_config(config, o);
   if (!pack.empty()) o.pack = pack;
   if (!region.empty()) o.region_m = parse_region(region, "--region");
@@ -202,10 +211,14 @@ std::optional<Options> parse_options(int argc, char** argv) {
     if (s < 0 || s != std::floor(s) || s > 1.8e19) fail("--seed", "must be a non-negative integer");
     o.seed = static_cast<std::uint64_t>(s);
   }
-  if (!out.empty()) o.out = out;
+  if (app.count("--out")) {
+    if (out.empty()) fail("--out", "must not be empty");
+    o.out = out;
+  }
   if (!threads.empty()) {
     const double n = parse_number(threads, "--threads");
-    if (n < 0 || n != std::floor(n) || n > 4096) fail("--threads", "must be a non-negative integer");
+    if (n != std::floor(n)) fail("--threads", "must be a whole number");
+    check_threads(static_cast<long long>(std::max(-1.0, std::min(n, 1e9))), "--threads");
     o.threads = static_cast<int>(n);
   }
   if (!lining.empty()) o.clay.lining_fraction = parse_number(lining, "--clay-lining");
@@ -219,7 +232,8 @@ std::optional<Options> parse_options(int argc, char** argv) {
   }
   if (!per_aggregate.empty()) {
     const double n = parse_number(per_aggregate, "--clay-flakes-per-aggregate");
-    if (n < 1 || n != std::floor(n) || n > 1e6) fail("--clay-flakes-per-aggregate", "must be an integer >= 1");
+    if (n < 1 || n != std::floor(n) || n > voxel::kMaxFlakesPerAggregate)
+      fail("--clay-flakes-per-aggregate", "must be a whole number in 1.." + std::to_string(voxel::kMaxFlakesPerAggregate));
     o.clay.flakes_per_aggregate = static_cast<int>(n);
   }
   if (!aggregate_radius.empty()) o.clay.aggregate_radius_m = parse_number(aggregate_radius, "--clay-aggregate-radius");

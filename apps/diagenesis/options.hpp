@@ -21,7 +21,7 @@ struct Options {
   voxel::ClayParams clay;
   std::uint64_t seed = 1;
   std::string out = "diagenesis-out";
-  int threads = 0;                        ///< 0: all cores
+  int threads = 0;                        ///< 1..256; 0 (not given): all cores
   bool write_tiff = true, write_vdb = true, write_png = true, write_s2 = true;
   std::string config_source;
 };

@@ -7,7 +7,9 @@
 // Defaults are the paper's Fig. 4 case; every config key: docs/config-reference.md.
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
+#include <sstream>
 
 #include "config.hpp"
 #include "dem_config.hpp"
@@ -21,6 +23,29 @@
 using namespace sedrock;
 
 namespace {
+const char* const kProducer = "sedrock-sediment";
+
+/// The sedimentation's box and seed, carried in its checkpoints (exact: hexfloat).
+std::string sediment_state(const dem::Box& b, std::uint64_t seed) {
+  std::ostringstream o;
+  o << "sediment box" << std::hexfloat;
+  for (int a = 0; a < 3; ++a) o << ' ' << b.lo[std::size_t(a)] << ' ' << b.hi[std::size_t(a)];
+  o << " seed " << seed;
+  return o.str();
+}
+bool parse_sediment_state(const std::string& s, dem::Box& b, std::uint64_t& seed) {
+  std::istringstream in(s);
+  std::string w1, w2, w3;
+  if (!(in >> w1 >> w2) || w1 != "sediment" || w2 != "box") return false;
+  for (int a = 0; a < 3; ++a) {
+    std::string lo, hi;
+    if (!(in >> lo >> hi)) return false;
+    b.lo[std::size_t(a)] = std::strtod(lo.c_str(), nullptr);
+    b.hi[std::size_t(a)] = std::strtod(hi.c_str(), nullptr);
+    if (!(b.hi[std::size_t(a)] > b.lo[std::size_t(a)])) return false;
+  }
+  return bool(in >> w3 >> seed) && w3 == "seed";
+}
 
 int body(int argc, char** argv) {
   CLI::App cli{"sedrock-sediment: gravity sedimentation of a grain pack"};
@@ -28,12 +53,13 @@ int body(int argc, char** argv) {
   long seed = -1, grains = -1;
   int threads = 0;
   bool force = false;
-  cli.add_option("--config", config_path, "TOML config file (keys: docs/config-reference.md)");
+  cli.add_option("--config", config_path, "TOML config file (keys: docs/config-reference.md)")->check(CLI::ExistingFile);
   cli.add_option("--out", out, "output folder");
-  cli.add_option("--seed", seed, "random seed (overrides 'seed')");
-  cli.add_option("--grains", grains, "number of grains; the footprint scales, the pack height stays");
-  cli.add_option("--threads", threads, "threads (overrides 'solver.threads')");
-  cli.add_option("--resume", resume, "continue from a checkpoint written by an earlier run");
+  cli.add_option("--seed", seed, "random seed (overrides 'seed')")->check(CLI::NonNegativeNumber);
+  cli.add_option("--grains", grains, "number of grains; the footprint scales, the pack height stays")
+      ->check(CLI::Range(2L, 100'000'000L));
+  cli.add_option("--threads", threads, "threads, 1..256 (overrides 'solver.threads')")->check(CLI::Range(1, app::kMaxThreads));
+  cli.add_option("--resume", resume, "continue from a checkpoint written by an earlier run")->check(CLI::ExistingFile);
   cli.add_flag("--force", force, "run with a time step above sqrt(m_min/Kn)");
   try {
     cli.parse(argc, argv);
@@ -45,10 +71,11 @@ int body(int argc, char** argv) {
 
   // --- configuration (SI); defaults: the paper's Fig. 4 ---
   dem::SedimentSetup setup;
+  const bool cfg_seed_given = cfg.has("seed");
   setup.seed = std::uint64_t(cfg.integer("seed", 1));
   if (seed >= 0) setup.seed = std::uint64_t(seed);
   const long paper_grains = cfg.integer("pack.grains", 14000);
-  setup.n_grains = grains > 0 ? grains : paper_grains;
+  setup.n_grains = grains > 0 ? grains : paper_grains;  // --grains is checked by CLI11 (>= 2)
   const auto box = cfg.numbers("pack.box_m", {0, 5e-3, 0, 5e-3, 0, 6e-3});
   if (box.size() != 6) throw dem::InputError("'pack.box_m' needs six numbers x0,x1,y0,y1,z0,z1 (m)");
   for (int a = 0; a < 3; ++a) {
@@ -86,7 +113,19 @@ int body(int argc, char** argv) {
   const long checkpoint_every = cfg.integer("output.checkpoint_every", 50000);
   const long progress_every = cfg.integer("output.progress_every", 10000);
   cfg.reject_unknown();
-  if (!(voxel_m > 0)) throw dem::InputError("'output.voxel_m' must be positive");
+  app::check_voxel_size(app::paper_region(setup.box), voxel_m, "output.voxel_m");
+  if (so.max_steps < 1) throw dem::InputError("'settle.max_steps' must be >= 1");
+  if (so.min_steps < 0) throw dem::InputError("'settle.min_steps' must be >= 0");
+  if (so.check_every < 1) throw dem::InputError("'settle.check_every' must be >= 1");
+  if (!(so.criterion > 0) || !std::isfinite(so.criterion)) throw dem::InputError("'settle.criterion' must be finite and positive");
+  if (!(so.max_floating_fraction >= 0 && so.max_floating_fraction <= 1))
+    throw dem::InputError("'settle.max_floating_fraction' must lie in [0, 1]");
+  if (checkpoint_every < 0 || progress_every < 0 || snapshot_every < 0)
+    throw dem::InputError("'output.checkpoint_every', 'progress_every' and 'snapshot_every' must be >= 0");
+  if (!(setup.max_placement_solid_fraction > 0 && setup.max_placement_solid_fraction < 0.5))
+    throw dem::InputError("'pack.max_placement_solid_fraction' must lie in (0, 0.5), got " +
+                          std::to_string(setup.max_placement_solid_fraction));
+  if (setup.n_grains < 2) throw dem::InputError("'pack.grains' must be >= 2, got " + std::to_string(setup.n_grains));
 
   app::make_output_dir(out);
   dem::Pack placed;
@@ -95,17 +134,27 @@ int body(int argc, char** argv) {
   drop_hooks.progress = [](const dem::Progress& p) {
     app::print_progress("drop", p.step, "grains released", p.figure, p.target, 0, -1);
   };
-  dem::System sys = !resume.empty()          ? dem::System::load_checkpoint(resume)
+  dem::System sys = !resume.empty()          ? dem::System::load_checkpoint(resume, kProducer)
                     : placement == "random" ? dem::make_sediment_system(setup, sc, placed)
                                             : dem::drop_grains(setup, sc, drop, drop_hooks);
-  if (placement == "drop") placed = sys.to_pack(setup.box);
   if (!resume.empty()) {
+    // The box and seed are the checkpoint's, whatever the config and command line say now.
+    std::uint64_t ck_seed = 0;
+    if (!parse_sediment_state(sys.protocol_state(), setup.box, ck_seed))
+      throw dem::InputError("'--resume': checkpoint '" + resume + "' carries no sedimentation box and seed");
+    if (ck_seed != setup.seed && (seed >= 0 || cfg_seed_given))
+      std::cerr << "note: the checkpoint's seed " << ck_seed << " is used, not " << setup.seed << "\n";
+    setup.seed = ck_seed;
+    app::check_voxel_size(app::paper_region(setup.box), voxel_m, "output.voxel_m");
     std::cerr << "resuming from " << resume << " at step " << sys.step_count() << "\n";
     placed.box = setup.box;
-  } else {
-    dem::write_vtp(out + "/initial.vtp", placed);
+  } else if (placement == "drop") {
+    placed = sys.to_pack(setup.box);
   }
-  sys.initialize();
+  sys.set_producer(kProducer);
+  sys.set_protocol_state(sediment_state(setup.box, setup.seed));
+  sys.initialize();  // checks the time step: nothing is written before it passes
+  if (resume.empty()) dem::write_vtp(out + "/initial.vtp", placed);
   std::cerr << "sedrock-sediment: " << sys.size() << " grains, " << setup.sizes.describe() << "; C = "
             << sys.gravity_number() << ", alpha_bar = " << sys.alpha_bar() << ", dt/sqrt(m_min/Kn) = "
             << sc.dt_s / sys.critical_dt_s() << "\n";

@@ -8,6 +8,7 @@
 // before it. The reader checks the magic, the format, the checksum, the producer if asked, and
 // every index against its array before the state is used. Written atomically.
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -249,12 +250,19 @@ void System::validate_after_load(const std::string& path) const {
   if (static_cast<int>(config_.contact_model) != 0) bad("contact model");
 }
 
+std::uint64_t System::checkpoint_checksum(const char* data, std::size_t n) { return fnv1a(data, n); }
+
 System System::load_checkpoint(const std::string& path, const std::string& expected_producer) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError("checkpoint '" + path + "' is a directory, not a file");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError("cannot open checkpoint '" + path + "'");
   std::ostringstream ss;
   ss << f.rdbuf();
-  const std::string data = ss.str();
+  return parse_checkpoint(ss.str(), path, expected_producer);
+}
+
+System System::parse_checkpoint(const std::string& data, const std::string& path, const std::string& expected_producer) {
   if (data.size() < 8 || std::memcmp(data.data(), kMagic, 7) != 0)
     throw InputError("'" + path + "' is not a sedrock checkpoint");
   if (data[7] != kMagic[7])

@@ -103,6 +103,7 @@ CompactionResult compact(System& sys, const CompactionPlan& plan, const Compacti
       hooks.progress(p);
     }
   }
+  res.reached_target = red >= plan.target_reduction;
   set_speed(0);
   sys.run(plan.relax_steps);
   (void)start;

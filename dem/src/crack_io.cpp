@@ -88,18 +88,11 @@ CrackRecord parse_cracks_csv(const std::string& text, const std::string& source)
     std::string key;
     hs >> key;
     if (key == "box") {
-      double v[6];
-      std::string tok;
-      for (int k = 0; k < 6; ++k)
-        if (!(hs >> tok) || !parse_number(tok, v[k]))
-          throw InputError(where(source, lineno) + "'# box' needs six numbers x0 x1 y0 y1 z0 z1");
-      if (hs >> tok) throw InputError(where(source, lineno) + "'# box' has more than six numbers");
-      for (int a = 0; a < 3; ++a) {
-        rec.box.lo[a] = v[2 * a];
-        rec.box.hi[a] = v[2 * a + 1];
-        if (!(v[2 * a + 1] >= v[2 * a]))
-          throw InputError(where(source, lineno) + "'# box' has upper bound below lower bound");
-      }
+      if (rec.has_box) throw InputError(where(source, lineno) + "a second '# box' line (one box per record)");
+      std::string rest;
+      std::getline(hs, rest);
+      const std::string err = csv_text::parse_box_numbers(rest, rec.box.lo, rec.box.hi);
+      if (!err.empty()) throw InputError(where(source, lineno) + err);
       rec.has_box = true;
     } else if (key == "n_bonds") {
       std::string tok;

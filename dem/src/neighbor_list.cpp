@@ -63,7 +63,8 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
   int nc[3];
   auto grid_dims = [&]() {
     for (int a = 0; a < 3; ++a)
-      nc[a] = (a == 2 && dimension == 2) ? 1 : std::max(1, int(std::floor((hi[a] - lo[a]) / h)) + 1);
+      // In double first: a far-flung grain makes the quotient too large for an int.
+      nc[a] = (a == 2 && dimension == 2) ? 1 : int(std::clamp(std::floor((hi[a] - lo[a]) / h), 0.0, 1e8)) + 1;
   };
   grid_dims();
   // Guard against a few far-flung grains blowing up the grid.
@@ -75,8 +76,8 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
   auto cell_index = [&](const Vec3& x) {
     int c[3];
     for (int a = 0; a < 3; ++a) {
-      c[a] = int((x[a] - lo[a]) / h);
-      c[a] = std::clamp(c[a], 0, nc[a] - 1);
+      const double q = (x[a] - lo[a]) / h;
+      c[a] = q >= 0 ? int(std::min(q, double(nc[a] - 1))) : 0;
     }
     return (c[2] * nc[1] + c[1]) * nc[0] + c[0];
   };

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -19,6 +20,7 @@ namespace sedrock::dem {
 namespace {
 
 using csv_text::lower;
+using csv_text::parse_id;
 using csv_text::parse_number;
 using csv_text::split_commas;
 using csv_text::trim;
@@ -68,18 +70,11 @@ Pack parse_pack_csv(const std::string& text, const std::string& source) {
       std::string key;
       hs >> key;
       if (key == "box") {
-        double v[6];
-        std::string tok;
-        for (int k = 0; k < 6; ++k) {
-          if (!(hs >> tok) || !parse_number(tok, v[k]))
-            throw InputError(where(source, lineno) + "'# box' needs six numbers x0 x1 y0 y1 z0 z1");
-        }
-        for (int a = 0; a < 3; ++a) {
-          pack.box.lo[a] = v[2 * a];
-          pack.box.hi[a] = v[2 * a + 1];
-          if (!(v[2 * a + 1] >= v[2 * a]))
-            throw InputError(where(source, lineno) + "'# box' has upper bound below lower bound");
-        }
+        if (pack.has_box) throw InputError(where(source, lineno) + "a second '# box' line (one box per pack)");
+        std::string rest;
+        std::getline(hs, rest);
+        const std::string err = csv_text::parse_box_numbers(rest, pack.box.lo, pack.box.hi);
+        if (!err.empty()) throw InputError(where(source, lineno) + err);
         pack.has_box = true;
       } else if (key == "seed") {
         std::string tok;
@@ -120,10 +115,10 @@ Pack parse_pack_csv(const std::string& text, const std::string& source) {
     if (iz >= 0) get(iz, "z", g.z);
     get(ir, "r", g.r);
     if (iid >= 0) {
-      double idv;
-      get(iid, "id", idv);
-      if (idv != std::floor(idv) || idv < 0)
-        throw InputError(where(source, lineno) + "column 'id': not a non-negative integer");
+      long long idv = 0;
+      if (!parse_id(cells[size_t(iid)], idv))
+        throw InputError(where(source, lineno) + "column 'id': '" + cells[size_t(iid)] +
+                         "' is not a whole number in 0.." + std::to_string(std::numeric_limits<std::int64_t>::max()));
       g.id = static_cast<std::int64_t>(idv);
     } else {
       g.id = static_cast<std::int64_t>(pack.grains.size());
@@ -160,6 +155,8 @@ void validate_pack(const Pack& pack, const std::string& source) {
 }
 
 Pack read_pack_csv(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError("pack file '" + path + "' is a directory, not a file");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError("cannot open pack file '" + path + "'");
   std::ostringstream ss;

@@ -20,6 +20,9 @@ Pack place_random(const std::vector<double>& radii_in, Box box, Random& rng, con
   const int dim = opt.dimension;
   const int up = dim - 1;  // vertical axis: z in 3D, y in 2D
   if (radii_in.empty()) throw InputError("placement: no grains to place");
+  if (!(opt.max_solid_fraction > 0 && opt.max_solid_fraction < 1))
+    throw InputError("placement: 'max_placement_solid_fraction' must lie in (0, 1), got " +
+                     std::to_string(opt.max_solid_fraction));
   double rmax = 0;
   for (double r : radii_in) {
     if (!std::isfinite(r) || !(r > 0)) throw InputError("placement: radius must be finite and positive");

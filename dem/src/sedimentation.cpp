@@ -27,6 +27,14 @@ SettleResult settle(System& sys, const SettleOptions& opt, const RunHooks& hooks
     // Progress is reported on check steps only (the statistics are computed there).
     const bool report = check && hooks.progress && hooks.progress_every > 0 && (s / opt.check_every) % std::max(1L, hooks.progress_every / opt.check_every) == 0;
     if (!check && !report) continue;
+    if (check) {
+      const long lost = sys.grains_behind_walls();
+      if (lost > 0)
+        throw SimulationError("step " + std::to_string(s) + ": " + std::to_string(lost) +
+                              " grains have passed through a wall (a time step far too large? dt = " +
+                              format_g(sys.dt_s()) + " s, stability limit sqrt(m_min/Kn) = " +
+                              format_g(sys.critical_dt_s()) + " s)");
+    }
     const auto& st = sys.stats();
     const double ratio = opt.measure == EquilibriumMeasure::MeanRatio ? st.mean_ratio() : st.max_ratio();
     res.ratio = ratio;

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "sedrock/dem/errors.hpp"
@@ -21,6 +23,32 @@ double mean_wall_stress(const System& s) {
   double sum = 0;
   for (int w = 0; w < s.wall_count(); ++w) sum += s.wall_stress_pa(w);
   return sum / s.wall_count();
+}
+
+double mean_overlap_m(const System& s) {
+  const auto ov = s.overlaps_m();
+  double sum = 0;
+  for (double o : ov) sum += o;
+  return ov.empty() ? 0 : sum / double(ov.size());
+}
+
+/// Surface-to-surface gaps (m; negative: overlaps) of each grain with `which[i]` set to its
+/// neighbours closer than `range_m` and to the walls, sorted ascending.
+std::vector<std::vector<double>> surface_gaps_m(System& s, const std::vector<char>& which, double range_m) {
+  std::vector<std::vector<double>> gaps(s.size());
+  for (const auto& [i, j] : s.pairs_within_gap(range_m)) {
+    if (!which[std::size_t(i)] && !which[std::size_t(j)]) continue;
+    const double g = (s.position_m(j) - s.position_m(i)).norm() - s.radius_m(i) - s.radius_m(j);
+    if (which[std::size_t(i)]) gaps[std::size_t(i)].push_back(g);
+    if (which[std::size_t(j)]) gaps[std::size_t(j)].push_back(g);
+  }
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!which[i]) continue;
+    for (int w = 0; w < s.wall_count(); ++w)
+      gaps[i].push_back((s.position_m(int(i)) - s.wall_point_m(w)).dot(s.wall(w).normal) - s.radius_m(int(i)));
+    std::sort(gaps[i].begin(), gaps[i].end());
+  }
+  return gaps;
 }
 
 long count_floaters(const System& s, int min_contacts, std::vector<int>* which = nullptr) {
@@ -46,6 +74,12 @@ System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, Speci
   if (plan.n_grains < 2) throw InputError("'n_grains' must be at least 2, got " + std::to_string(plan.n_grains));
   positive(plan.seating_stress_pa, "seating_stress_pa");
   positive(plan.growth_per_step, "growth_per_step");
+  positive(plan.jam_growth, "jam_growth");
+  positive(plan.relax_ratio, "relax_ratio");
+  if (!std::isfinite(plan.genesis_drag_per_s) || plan.genesis_drag_per_s < 0)
+    throw InputError("'genesis_drag_per_s' must be finite and >= 0");
+  if (plan.relax_max_steps < 1) throw InputError("'relax_max_steps' must be >= 1");
+  if (plan.jam_max_cycles < 1) throw InputError("'jam_max_cycles' must be >= 1");
   if (!(plan.placement_solid_fraction > 0 && plan.placement_solid_fraction < (nd == 2 ? 0.5 : 0.35)))
     throw InputError("'placement_solid_fraction' must lie in (0, " + std::string(nd == 2 ? "0.5" : "0.35") +
                      ") (random placement jams above)");
@@ -97,7 +131,6 @@ System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, Speci
   const auto t0 = std::chrono::steady_clock::now();
   const double target = plan.seating_stress_pa;
   double factor = std::min(shrink, 1.0);
-  long stable = 0;
   long s = 0;
   auto progress = [&](double figure) {
     if (hooks.progress && hooks.progress_every > 0 && s % hooks.progress_every == 0) {
@@ -109,98 +142,119 @@ System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, Speci
       hooks.progress(p);
     }
   };
-  // Radii grow fast up to a solid fraction safely below jamming, then at 1e-6 per step until the
-  // network carries load (a smoothed mean wall stress above a third of the target; a single grain
-  // striking a wall gives a few per cent of it) or the solid fraction reaches phi_slow; last the
-  // walls are servoed (PFC gain) to the seating stress: a stiff granular network cannot be brought
-  // to a small stress by growing radii within the time the stress needs to cross the specimen.
-  const double phi_fast = nd == 2 ? 0.80 : 0.58, phi_slow = nd == 2 ? 0.835 : 0.625;
+  // Radii grow fast (`growth_per_step`) up to a solid fraction safely below jamming, with a viscous
+  // drag on every grain so that the kinetic energy the growth feeds in is taken out (local damping
+  // alone does not slow a grain in free flight, and a "hot" pack presses on the walls without being
+  // jammed). Then the pack is jammed quasi-statically, PFC's way, by cycles of a uniform radius
+  // change and a relaxation to equilibrium: below the target the radii grow by `jam_growth`, or by
+  // the overlap the stress asks for once the network carries load; above it they shrink by the
+  // overlap in excess (the stress is proportional to the mean overlap for a jammed network). The
+  // walls stay where they are: the specimen keeps its box.
+  const double phi_fast = nd == 2 ? 0.80 : 0.58;
   double phi = plan.placement_solid_fraction;
-  int stage = 0;
-  double sigma_avg = 0;
-  while (s < plan.max_steps && stage < 2) {
-    const double sigma = mean_wall_stress(sys);
-    sigma_avg += 0.01 * (sigma - sigma_avg);
-    if (stage == 0 && phi >= phi_fast) stage = 1;
-    if (stage == 1 && (sigma_avg > target / 3 || phi >= phi_slow)) stage = 2;
+  sys.set_damping(plan.genesis_local_damping, plan.genesis_drag_per_s);
+  while (s < plan.max_steps && phi < phi_fast) {
     if (s % 100 == 0) sys.set_time_step(config.dt_s * std::min(1.0, std::pow(factor, 0.5 * nd)));
-    const double g = stage == 0 ? plan.growth_per_step : stage == 1 ? std::min(plan.growth_per_step, 1e-6) : 0.0;
-    if (g != 0) {
-      sys.scale_radii(1 + g);
-      factor *= 1 + g;
-      phi *= std::pow(1 + g, nd);
-    }
-    sys.step();
-    ++s;
-    progress(sigma);
-  }
-  sys.set_time_step(config.dt_s * std::min(1.0, std::pow(factor, 0.5 * nd)));
-  for (int w = 0; w < sys.wall_count(); ++w) sys.set_wall_servo_pfc(w, target, 0.5, 0.2);
-  // A large frictionless pack just below jamming flows under the walls: the proportional servo then
-  // trails the target by a rate-dependent stress (about 0.7 of it at full scale, the walls creeping
-  // in at a few cm/s). After `seating_max_steps` the seating ends where it is; the report says so.
-  const long seat_start = s;
-  report.seating_reached = false;
-  while (s < plan.max_steps) {
-    if (s - seat_start >= plan.seating_max_steps) break;
-    // The mean wall stress within the tolerance for 2000 steps: a frictionless pack creeps under
-    // the servoed walls, and single walls fluctuate by several per cent with their few contacts.
-    const double err = std::abs(mean_wall_stress(sys) - target) / target;
-    stable = err < plan.seating_tolerance ? stable + 1 : 0;
-    if (stable > 2000) {
-      report.seating_reached = true;
-      break;
-    }
+    sys.scale_radii(1 + plan.growth_per_step);
+    factor *= 1 + plan.growth_per_step;
+    phi *= std::pow(1 + plan.growth_per_step, nd);
     sys.step();
     ++s;
     progress(mean_wall_stress(sys));
   }
-  if (s >= plan.max_steps)
-    throw SimulationError("specimen genesis did not reach the seating stress " + std::to_string(target) +
-                          " Pa within 'max_steps' = " + std::to_string(plan.max_steps) + " (mean wall stress " +
-                          std::to_string(mean_wall_stress(sys)) + " Pa)");
-
+  sys.set_time_step(config.dt_s * std::min(1.0, std::pow(factor, 0.5 * nd)));
+  const double r_mean = 0.5 * (plan.r_min_m + plan.r_max_m) * factor;
+  // Cycles of relaxation and uniform radius change until the mean wall stress is within the
+  // tolerance of the target (true) or `jam_max_cycles` are spent (false).
+  auto seat = [&](int& cycles) {
+    double growth = plan.jam_growth;
+    bool was_above = false;
+    for (cycles = 0; cycles < plan.jam_max_cycles && s < plan.max_steps; ++cycles) {
+      // Relax: until the unbalanced-force ratio is below `relax_ratio` (checked every 100 steps).
+      sys.set_stats_interval(100);
+      for (long k = 0; k < plan.relax_max_steps && s < plan.max_steps; ++k, ++s) {
+        sys.step();
+        progress(mean_wall_stress(sys));
+        if (k % 100 != 99) continue;
+        if (sys.stats().contacts > 0 && sys.stats().mean_ratio() < plan.relax_ratio) break;
+        // An unjammed pack (no wall stress to speak of) flows on without reaching a small ratio:
+        // nothing to wait for.
+        if (k >= 2000 && mean_wall_stress(sys) < 1e-3 * target) break;
+      }
+      const double sigma = mean_wall_stress(sys);
+      if (std::abs(sigma - target) <= plan.seating_tolerance * target) return true;
+      const double mean_ov = mean_overlap_m(sys);
+      if (std::getenv("SEDROCK_DEBUG_GENESIS"))
+        std::fprintf(stderr, "seat %d step %ld sigma %.4g mean_ov %.4g factor %.9f ratio %.3g growth %.3g\n", cycles, s,
+                     sigma, mean_ov, factor, sys.stats().mean_ratio(), growth);
+      // Unjammed (no stress to speak of): grow by `growth`, a quarter of the last after every
+      // overshoot. Jammed: a uniform radius change dr changes every overlap by 2 dr and the stress
+      // follows the mean overlap, so dr = mean_ov (target/sigma - 1)/2, but never a shrink of more
+      // than a quarter of the mean overlap per cycle (contact forces are spread widely, and a larger
+      // shrink opens most contacts and unjams the pack).
+      double dr;
+      if (sigma < 0.05 * target || mean_ov <= 0) {
+        if (was_above) growth *= 0.25;
+        dr = growth * r_mean;
+      } else {
+        dr = std::clamp(0.5 * mean_ov * (target / sigma - 1), -0.25 * mean_ov, growth * r_mean);
+      }
+      was_above = sigma > target;
+      sys.scale_radii(1 + dr / r_mean);
+      factor *= 1 + dr / r_mean;
+    }
+    return false;
+  };
+  auto check_steps = [&] {
+    if (s >= plan.max_steps)
+      throw SimulationError("specimen genesis did not reach the seating stress " + std::to_string(target) +
+                            " Pa within 'max_steps' = " + std::to_string(plan.max_steps) + " (mean wall stress " +
+                            std::to_string(mean_wall_stress(sys)) + " Pa)");
+  };
+  report.seating_reached = seat(report.jam_cycles);
+  check_steps();
   // 3. Floaters: a grain with fewer than min_contacts contacts (walls included) grows just enough
-  // to touch its min_contacts-th nearest neighbour (surface to surface), if that takes no more
-  // than `floater_growth` of its radius; the walls keep the seating stress meanwhile. Repeated
-  // `floater_rounds` times at most, since a grown floater can lift a neighbour.
+  // to touch its min_contacts-th nearest neighbour (surface to surface) with the pack's mean
+  // overlap, if that takes no more than `floater_growth` of its radius. Growing into a cage it
+  // cannot leave wedges it with overlaps far above the mean (hundreds of times the mean contact
+  // force), so every grain once a floater is then trimmed: shrunk until its min_contacts-th contact
+  // has the mean overlap. Rounds of both, each followed by `relax_steps`, until nothing changes or
+  // `floater_rounds` are done; the walls stay where they are.
   report.floaters_initial = count_floaters(sys, plan.min_contacts);
+  std::vector<char> treated(sys.size(), 0);
   int rounds = 0;
   for (; rounds < plan.floater_rounds; ++rounds) {
     std::vector<int> fl;
-    if (count_floaters(sys, plan.min_contacts, &fl) == 0) break;
-    std::vector<char> is_floater(sys.size(), 0);
-    for (int i : fl) is_floater[std::size_t(i)] = 1;
-    std::vector<std::vector<double>> gaps(sys.size());
-    for (const auto& [i, j] : sys.pairs_within_gap(2 * plan.floater_growth * plan.r_max_m)) {
-      const double g = (sys.position_m(j) - sys.position_m(i)).norm() - sys.radius_m(i) - sys.radius_m(j);
-      if (is_floater[std::size_t(i)]) gaps[std::size_t(i)].push_back(g);
-      if (is_floater[std::size_t(j)]) gaps[std::size_t(j)].push_back(g);
-    }
-    for (int i : fl)
-      for (int w = 0; w < sys.wall_count(); ++w)
-        gaps[std::size_t(i)].push_back((sys.position_m(i) - sys.wall_point_m(w)).dot(sys.wall(w).normal) -
-                                       sys.radius_m(i));
-    // The floater is grown to touch with the mean overlap of the pack, so that it carries about the
-    // mean contact force and keeps its contacts while the pack relaxes.
-    const auto ov = sys.overlaps_m();
-    double mean_ov = 0;
-    for (double o : ov) mean_ov += o;
-    mean_ov = ov.empty() ? 0 : mean_ov / double(ov.size());
-    int grown = 0;
-    for (int i : fl) {
-      auto& g = gaps[std::size_t(i)];
-      std::sort(g.begin(), g.end());
+    count_floaters(sys, plan.min_contacts, &fl);
+    for (int i : fl) treated[std::size_t(i)] = 1;
+    const double mean_ov = mean_overlap_m(sys);
+    const auto gaps = surface_gaps_m(sys, treated, 2 * plan.floater_growth * plan.r_max_m);
+    int changed = 0;
+    for (std::size_t i = 0; i < sys.size(); ++i) {
+      if (!treated[i]) continue;
+      const auto& g = gaps[i];
       if (int(g.size()) < plan.min_contacts) continue;
-      const double need = g[std::size_t(plan.min_contacts - 1)];
-      const double ri = sys.radius_m(i);
-      if (need <= 0 || need > plan.floater_growth * ri) continue;
-      sys.scale_radii((ri + need + mean_ov) / ri, i);
-      ++grown;
+      const double kth = g[std::size_t(plan.min_contacts - 1)];  // > 0: a gap to close; < 0: an overlap
+      const double ri = sys.radius_m(int(i));
+      double dr = 0;
+      if (kth > 0 && kth <= plan.floater_growth * ri)  // grow to touch, in halves of the gap while it is
+        dr = kth > 2 * mean_ov ? 0.5 * kth : kth + mean_ov;  // wide, so that it shifts in its cage meanwhile
+      else if (kth < 0 && -kth > 2 * mean_ov)
+        dr = -(-kth - mean_ov);  // trim the wedge
+      if (dr == 0) continue;
+      sys.scale_radii((ri + dr) / ri, int(i));
+      ++changed;
     }
-    if (grown == 0) break;
+    if (std::getenv("SEDROCK_DEBUG_GENESIS"))
+      std::fprintf(stderr, "floater round %d: %zu floaters, %d changed, sigma %.4g mean_ov %.4g\n", rounds, fl.size(), changed, mean_wall_stress(sys), mean_ov);
+    if (changed == 0) break;
     for (long k = 0; k < plan.relax_steps; ++k, ++s) sys.step();
   }
+  // The floaters raise the stress a little; the uniform cycles bring it back.
+  report.floaters_after_growth = count_floaters(sys, plan.min_contacts);
+  report.seating_reached = seat(report.reseat_cycles);
+  check_steps();
+  sys.set_damping(plan.genesis_local_damping, 0.0);
   report.floaters_final = count_floaters(sys, plan.min_contacts);
   for (int w = 0; w < sys.wall_count(); ++w) sys.set_wall_velocity(w, Vec3::Zero());
   sys.set_time_step(config.dt_s);

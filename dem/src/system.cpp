@@ -313,6 +313,11 @@ void System::set_damping(double local_damping, double alpha_per_s) {
   alpha_ = alpha_per_s * (dimensionless_ ? scales_.time_s() : 1.0);
 }
 
+void System::set_threads(int threads) {
+  if (threads < 1 || threads > 256) throw InputError("'threads' must lie in 1..256, got " + std::to_string(threads));
+  config_.threads = threads;
+}
+
 void System::set_time_step(double dt_s) {
   require_finite_positive(dt_s, "dt_s");
   const double crit = critical_dt_s();
@@ -831,8 +836,9 @@ void System::step() {
   const bool have_ref = nlist_.ref_x.size() == p_.size();
   const Vec3* __restrict REF = have_ref ? nlist_.ref_x.data() : nullptr;
   double worst = have_ref ? 0.0 : 1e300;
+  long nonfinite = 0;  // a NaN displacement would vanish from the max: counted on its own
   const double cl = config_.material.local_damping;
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(max : worst)
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(max : worst) reduction(+ : nonfinite)
   for (int i = 0; i < n; ++i) {
     if (cl > 0) {
       V[i] = V[i] * damp_pre + (half * IM[i]) * locally_damped(F[i], V[i], cl);
@@ -846,8 +852,17 @@ void System::step() {
       W[i].x() = W[i].y() = 0;
     }
     X[i] += dt * V[i];
-    if (REF) worst = std::max(worst, (X[i] - REF[i]).squaredNorm());
+    if (REF) {
+      const double d2 = (X[i] - REF[i]).squaredNorm();
+      if (!(d2 < 1e300)) ++nonfinite;
+      worst = std::max(worst, d2);
+    }
   }
+  if (nonfinite > 0)
+    throw SimulationError("the state is no longer finite at step " + std::to_string(step_) + ": " +
+                          std::to_string(nonfinite) + " grains moved to NaN or infinity (a time step far above the "
+                          "stability limit sqrt(m_min/Kn) = " + format_g(critical_dt_s()) + " s? dt = " +
+                          format_g(config_.dt_s) + " s)");
   update_walls_before_drift();
   const bool moved = growth_since_build_ > 0 ? std::sqrt(worst) + growth_since_build_ > 0.5 * nlist_.skin
                                              : worst > 0.25 * nlist_.skin * nlist_.skin;
@@ -910,6 +925,17 @@ std::vector<double> System::overlaps_m() const {
       if (ov > 0) out.push_back(ov * L_);
     }
   return out;
+}
+
+long System::grains_behind_walls() const {
+  long n = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    for (const auto& w : walls_)
+      if ((p_.x[i] - w.point).dot(w.normal) < -2 * p_.r[i]) {
+        ++n;
+        break;
+      }
+  return n;
 }
 
 double System::coordination_number() const {

@@ -2,9 +2,11 @@
 # checked. The sedimentation suite leaves its pack for the compaction suite (ctest fixture).
 find_package(nlohmann_json REQUIRED)
 set(SEDROCK_GOLDEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/runs)
-foreach(t sediment compaction app_errors)
+foreach(t sediment compaction app_errors probe_findings)
   if(t STREQUAL app_errors)
     set(src test_app_errors.cpp)
+  elseif(t STREQUAL probe_findings)
+    set(src test_probe_findings.cpp)
   else()
     set(src test_golden_${t}.cpp)
   endif()
@@ -21,6 +23,7 @@ endforeach()
 gtest_discover_tests(test_golden_sediment PROPERTIES LABELS golden TIMEOUT 900 FIXTURES_SETUP golden_poly_pack)
 gtest_discover_tests(test_golden_compaction PROPERTIES LABELS golden TIMEOUT 900 FIXTURES_REQUIRED golden_poly_pack)
 gtest_discover_tests(test_golden_app_errors PROPERTIES LABELS unit TIMEOUT 300)
+gtest_discover_tests(test_golden_probe_findings PROPERTIES LABELS unit TIMEOUT 300)
 
 # The compression test (sedrock-biaxial) and its crack analysis (sedrock-cracks), CI scale.
 add_executable(test_golden_biaxial test_golden_biaxial.cpp golden_util.cpp)

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
 namespace golden {
@@ -17,6 +18,12 @@ nlohmann::json read_summary(const std::string& dir) {
   std::ifstream f(dir + "/summary.json");
   if (!f) throw std::runtime_error("no summary.json in " + dir);
   return nlohmann::json::parse(f);
+}
+std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
 }
 std::string run_dir(const std::string& name) {
   const std::string d = std::string(SEDROCK_GOLDEN_DIR) + "/" + name;

@@ -78,5 +78,5 @@ TEST(AppErrors, CompactRejectsBadPackFiles) {
   }
   const Outcome o = run_capture(kCompact + " --pack " + d + "/p0.csv --reduction 1.5 --out " + d + "/out", d);
   EXPECT_NE(o.rc, 0);
-  EXPECT_NE(o.err.find("'reduction'"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("--reduction"), std::string::npos) << o.err;
 }

@@ -16,12 +16,7 @@ std::string write(const std::string& dir, const std::string& name, const std::st
   std::ofstream(p, std::ios::binary) << text;
   return p;
 }
-std::string slurp(const std::string& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using golden::slurp;
 }  // namespace
 
 TEST(BiaxialErrors, BadInputNamesTheFieldAndKeepsTheOutputFolder) {
@@ -44,6 +39,9 @@ TEST(BiaxialErrors, BadInputNamesTheFieldAndKeepsTheOutputFolder) {
       {"--specimen " + overlap, "overlap by"},
       {"--confining-stress -1", "--confining-stress"},
       {"--rate 5000", "far too fast"},
+      {"--genesis " + outside + " --specimen " + outside, "exclude each other"},
+      {"--genesis " + outside, "no genesis.json beside"},
+      {"--config " + write(d, "c6.toml", "[specimen]\njam_growth = 0.0\n"), "'jam_growth'"},
   };
   for (const auto& [args, expect] : cases) {
     const std::string log = d + "/stderr.txt";

@@ -63,6 +63,14 @@ TEST_F(BiaxialRun, CiScaleTestReproducesThePapersPattern) {
   ASSERT_FALSE(cracks.at("broken_bonds_check").is_null());
   EXPECT_GT(cracks.at("broken_bonds_check").at("rows").get<long>(), 0);
   EXPECT_EQ(cracks.at("broken_bonds_check").at("mismatches").get<long>(), 0);
+  // The bonded specimen is saved before the test (genesis.bin); tested again with --genesis under
+  // the same settings (seed, threads) it gives the same record, byte for byte.
+  const std::string again = dir + "_genesis";
+  const std::string cmd = kBiaxial + " --config " + SEDROCK_CONFIG_DIR + "/paper/fig13-17-biaxial.toml --scale 0.3 --rate 2" +
+                          " --threads 2 --genesis " + dir + "/genesis.bin --out " + again + " 2> " + again + ".log";
+  ASSERT_EQ(golden::run(cmd), 0) << cmd;
+  EXPECT_EQ(golden::slurp(again + "/stress_strain.csv"), golden::slurp(dir + "/stress_strain.csv"));
+  EXPECT_EQ(golden::slurp(again + "/cracks.csv"), golden::slurp(dir + "/cracks.csv"));
 }
 
 // The same protocol on spheres (--dim 3): a bonded sphere specimen in a box of six walls, four

@@ -88,7 +88,9 @@ void validate_clay_params(const ClayParams& p) {
   positive(p.flake_width_m, "flake_width_m");
   positive(p.flake_thickness_m, "flake_thickness_m");
   positive(p.aggregate_radius_m, "aggregate_radius_m");
-  if (p.flakes_per_aggregate < 1) throw InputError("clay flakes_per_aggregate must be >= 1");
+  if (p.flakes_per_aggregate < 1 || p.flakes_per_aggregate > kMaxFlakesPerAggregate)
+    throw InputError("clay flakes_per_aggregate must lie in 1.." + std::to_string(kMaxFlakesPerAggregate) + ", got " +
+                     std::to_string(p.flakes_per_aggregate));
   if (!std::isfinite(p.contact_exclusion_m)) throw InputError("clay contact_exclusion_m must be finite");
 }
 

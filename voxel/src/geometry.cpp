@@ -58,15 +58,26 @@ VoxelLattice make_lattice(const Box3& region, double voxel_m) {
       m << "region " << axis_name[a] << " is empty or inverted (" << lo << " .. " << hi << " m)";
       throw InputError(m.str());
     }
-    const long double n = std::llroundl(static_cast<long double>(hi - lo) / voxel_m);
+    // In long double and without a conversion to an integer type first: 1 mm / 1e-300 m does not
+    // fit in any integer, and llround of it is undefined.
+    const long double n = std::roundl(static_cast<long double>(hi - lo) / static_cast<long double>(voxel_m));
+    if (!(n >= 1)) {
+      std::ostringstream m;
+      m << "voxel size " << voxel_m << " m is larger than the region along " << axis_name[a] << " ("
+        << (hi - lo) << " m): not even one voxel";
+      throw InputError(m.str());
+    }
     lat.origin_m[a] = lo;
-    lat.dims[a] = n < 1 ? 1 : static_cast<std::int64_t>(std::min<long double>(n, 1e18L));
-    total *= static_cast<long double>(lat.dims[a]);
+    lat.dims[a] = static_cast<std::int64_t>(std::min<long double>(n, 1e18L));
+    total *= n;
   }
   if (total > static_cast<long double>(kMaxVoxels)) {
+    // Refused before anything is allocated; the label image alone takes 4 bytes a voxel.
     std::ostringstream m;
-    m << "voxel size " << voxel_m << " m gives " << lat.dims[0] << " x " << lat.dims[1] << " x "
-      << lat.dims[2] << " voxels, more than the limit of 2^31; use a larger voxel or a smaller region";
+    m << "voxel size " << voxel_m << " m gives " << static_cast<double>(total)
+      << " voxels, more than the limit of 2^31 (the label image alone would need "
+      << static_cast<double>(total) * 4.0 / (1024.0 * 1024.0 * 1024.0)
+      << " GiB); use a larger voxel or a smaller region";
     throw InputError(m.str());
   }
   return lat;

@@ -34,6 +34,7 @@ System make_compaction_system(const Pack& pack, const CompactionPlan& plan, cons
 struct CompactionResult {
   long steps = 0;
   double reduction = 0;                 ///< achieved 1 - Π H/H0
+  bool reached_target = false;          ///< false: `max_steps` ended the run short of the target
   double wall_stress_pa = 0;            ///< stress on the moving wall (first compacted axis); ∝ Kn
   double max_inertial_number = 0;       ///< I = ε̇ d̄ sqrt(ρ/σ) at the end
   Box final_box;

@@ -25,11 +25,15 @@ struct SpecimenPlan {
   double growth_per_step = 1e-5;               ///< radius growth per step before the first load
   double genesis_local_damping = 0.7;          ///< damping while the grains grow (then the test's)
   int min_contacts = 3;                        ///< a grain with fewer (walls included) is a floater
-  int floater_rounds = 5;                      ///< rounds of floater growth
+  int floater_rounds = 20;                     ///< rounds of floater growth and trimming
   double floater_growth = 0.05;                ///< largest growth of a floater's radius (fraction)
   long relax_steps = 2000;                     ///< steps after each floater round
   long max_steps = 3'000'000;
-  long seating_max_steps = 150'000;           ///< steps of servoed seating before it ends where it is
+  double genesis_drag_per_s = 2e5;             ///< viscous drag α (1/s) while the grains grow and jam
+  double jam_growth = 1e-3;                    ///< largest radius change per jamming cycle (fraction)
+  double relax_ratio = 1e-2;                   ///< a cycle relaxes until the unbalanced-force ratio is below
+  long relax_max_steps = 20'000;               ///< ... or for this many steps
+  int jam_max_cycles = 200;                    ///< cycles of radius change and relaxation
   std::uint64_t seed = 1;
 };
 
@@ -38,8 +42,11 @@ struct SpecimenReport {
   double radius_factor = 0;       ///< final/drawn radii of the grains that were not floaters
   double seating_stress_pa = 0;   ///< mean wall stress at the end
   bool seating_reached = false;   ///< the mean wall stress came within the tolerance of the target
+  int jam_cycles = 0;             ///< cycles of radius change and relaxation to the first seating
+  int reseat_cycles = 0;          ///< ... and to the seating again after the floaters were dealt with
   long floaters_initial = 0;      ///< floaters when the seating stress was first reached
-  long floaters_final = 0;
+  long floaters_after_growth = 0; ///< floaters after their growth and trimming
+  long floaters_final = 0;        ///< ... and after the seating again
   int floater_rounds = 0;
   double porosity = 0;            ///< 1 − Σ grain area (volume) / box area (volume), overlaps ignored
 };

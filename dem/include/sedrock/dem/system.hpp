@@ -108,6 +108,8 @@ class System {
   void set_grain_friction(double mu);
   /// PFC local damping coefficient in [0, 1) and fluid drag α (1/s) from now on.
   void set_damping(double local_damping, double alpha_per_s);
+  /// Threads for the force and integration loops from now on (1..256; results do not depend on it).
+  void set_threads(int threads);
   /// A new time step (s), checked against the stability limit like the first.
   void set_time_step(double dt_s);
   /// Contacts of each grain (index order): grain-grain pairs touching or bonded, plus walls if asked.
@@ -163,6 +165,9 @@ class System {
   double kinetic_energy_J() const;
   /// Elastic energy stored in the normal and tangential springs (J).
   double elastic_energy_J() const;
+  /// Grains whose centre lies behind a wall by more than their diameter: they have passed through
+  /// it (a time step far too large lets a fast grain jump a wall in one step).
+  long grains_behind_walls() const;
   /// Mean coordination number (grain-grain contacts ×2 / grains; walls excluded).
   double coordination_number() const;
   /// Overlap depths of all grain-grain contacts (m).
@@ -188,6 +193,11 @@ class System {
   /// non-empty `expected_producer`, a checkpoint of another app or stage is refused. Throws
   /// InputError on a foreign, truncated, corrupt or unsupported file.
   static System load_checkpoint(const std::string& path, const std::string& expected_producer = "");
+  /// The same from the bytes of a checkpoint file (`source` names it in errors).
+  static System parse_checkpoint(const std::string& data, const std::string& source,
+                                 const std::string& expected_producer = "");
+  /// The 64-bit FNV-1a checksum a checkpoint ends with (of every byte before it).
+  static std::uint64_t checkpoint_checksum(const char* data, std::size_t n);
 
  private:
   friend struct CheckpointIO;

@@ -15,6 +15,10 @@ enum class FlakeOrientation { normal, parallel };
 /// @brief Clay model. A flake is a thin rectangular plate length × width × thickness (m); on a
 /// lattice it is the set of voxel centres within the plate, its half-thickness at least the
 /// standard digital plane's (|n|₁·h/2) so that no flake has holes.
+/// Largest aggregate (book) of flakes: a kaolinite book holds tens to hundreds of plates, and
+/// every flake of an aggregate is tried in the aggregate's small sphere, so a larger one only spins.
+inline constexpr int kMaxFlakesPerAggregate = 1000;
+
 struct ClayParams {
   double lining_fraction = 0;    ///< pore-lining clay, fraction of the bulk volume in [0, 1]
   double filling_fraction = 0;   ///< pore-filling clay, fraction of the bulk volume in [0, 1]
@@ -22,7 +26,7 @@ struct ClayParams {
   double flake_width_m = 10e-6;
   double flake_thickness_m = 2e-6;
   FlakeOrientation lining_orientation = FlakeOrientation::normal;
-  int flakes_per_aggregate = 1;      ///< filling: 1 = single flakes; more = aggregates (books)
+  int flakes_per_aggregate = 1;      ///< filling: 1 = single flakes; more = aggregates (books), at most kMaxFlakesPerAggregate
   double aggregate_radius_m = 15e-6; ///< filling: flake centres drawn within this radius
   double contact_exclusion_m = -1;   ///< no lining where another grain's surface is this close; <0: flake length
   std::uint64_t seed = 1;

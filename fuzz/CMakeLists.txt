@@ -1,0 +1,16 @@
+# libFuzzer harnesses for every reader of outside input (docs/reliability.md). Built only with
+# -DSEDROCK_FUZZ=ON and clang (scripts/fuzz.sh): the DEM library is compiled with coverage and
+# AddressSanitizer + UndefinedBehaviorSanitizer, each harness is linked with -fsanitize=fuzzer.
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+set(SEDROCK_FUZZ_COMMON ${PROJECT_SOURCE_DIR}/apps/common/config.cpp ${PROJECT_SOURCE_DIR}/apps/common/dem_config.cpp)
+foreach(h pack_csv cracks_csv stress_strain_csv checkpoint config_toml args)
+  set(src fuzz_${h}.cpp)
+  if(h STREQUAL "config_toml" OR h STREQUAL "args")
+    list(APPEND src ${SEDROCK_FUZZ_COMMON})
+  endif()
+  add_executable(fuzz_${h} ${src})
+  target_include_directories(fuzz_${h} PRIVATE ${PROJECT_SOURCE_DIR}/apps/common)
+  target_link_libraries(fuzz_${h} PRIVATE sedrock::dem tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()

@@ -1,0 +1,119 @@
+// Kill -9, then resume (verification tier): a real sedrock-sediment process is killed with SIGKILL
+// at several moments after it has written a checkpoint, resumed each time from that checkpoint,
+// and must end with the same pack.csv and final.vtp, byte for byte, as an uninterrupted run, with
+// no temporary file left in its folder. The uninterrupted run and every resumed one use the same
+// config and thread count; results do not depend on where the run was cut.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace fs = std::filesystem;
+extern char** environ;
+
+namespace {
+
+const std::string kSediment = SEDROCK_SEDIMENT_EXE;
+const std::string kRunDir = SEDROCK_APPS_RUN_DIR;
+
+std::string slurp(const std::string& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// Start `args` (no shell), stderr to `log`. Returns the pid.
+pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+int wait_exit(pid_t pid) {
+  int st = 0;
+  waitpid(pid, &st, 0);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : (WIFSIGNALED(st) ? 128 + WTERMSIG(st) : -1);
+}
+
+std::vector<std::string> temporaries(const std::string& dir) {
+  std::vector<std::string> t;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".tmp") t.push_back(e.path().filename().string());
+  return t;
+}
+
+}  // namespace
+
+TEST(KillResume, SigkillAfterACheckpointResumesToTheSameOutputs) {
+  const std::string base = kRunDir + "/kill_resume";
+  fs::remove_all(base);
+  fs::create_directories(base);
+  const std::string cfg = base + "/sediment.toml";
+  // 200 grains, a checkpoint every 1,000 steps: the run takes a few seconds and writes several.
+  std::ofstream(cfg) << "seed = 5\n[pack]\ngrains = 200\nbox_m = [0, 1.2e-3, 0, 1.2e-3, 0, 6e-3]\n"
+                        "[settle]\nmax_steps = 12000\n[output]\ncheckpoint_every = 1000\nprogress_every = 0\n";
+  const std::string ref = base + "/ref";
+  ASSERT_EQ(wait_exit(spawn({kSediment, "--config", cfg, "--threads", "2", "--out", ref}, base + "/ref.log")), 0)
+      << slurp(base + "/ref.log");
+  const std::string ref_pack = slurp(ref + "/pack.csv"), ref_vtp = slurp(ref + "/final.vtp");
+  ASSERT_FALSE(ref_pack.empty());
+
+  const std::string out = base + "/cut";
+  const std::string log = base + "/cut.log";
+  const std::string ckpt = out + "/checkpoint.bin";
+  // Kill at three moments after a checkpoint exists (right away, and later), resuming each time.
+  const int delays_ms[] = {0, 300, 900};
+  int kills = 0;
+  bool first = true;
+  for (int d : delays_ms) {
+    std::vector<std::string> args = {kSediment, "--config", cfg, "--threads", "2", "--out", out};
+    if (!first) {
+      args.push_back("--resume");
+      args.push_back(ckpt);
+    }
+    // Wait for a checkpoint newer than the start of this process, then kill it.
+    const auto t_start = fs::file_time_type::clock::now();
+    const pid_t pid = spawn(args, log);
+    ASSERT_GT(pid, 0);
+    bool have_ckpt = false;
+    for (int k = 0; k < 3000 && !have_ckpt; ++k) {
+      std::error_code ec;
+      have_ckpt = fs::exists(ckpt, ec) && fs::last_write_time(ckpt, ec) >= t_start;
+      int st = 0;
+      if (waitpid(pid, &st, WNOHANG) == pid) {  // finished before it could be killed: nothing to resume
+        FAIL() << "the run ended before a checkpoint to kill after; log: " << slurp(log);
+      }
+      if (!have_ckpt) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(have_ckpt) << slurp(log);
+    std::this_thread::sleep_for(std::chrono::milliseconds(d));
+    if (kill(pid, SIGKILL) == 0) ++kills;
+    wait_exit(pid);
+    first = false;
+  }
+  EXPECT_EQ(kills, 3);
+  ASSERT_EQ(wait_exit(spawn({kSediment, "--config", cfg, "--threads", "2", "--out", out, "--resume", ckpt}, log)), 0)
+      << slurp(log);
+  EXPECT_EQ(slurp(out + "/pack.csv"), ref_pack);
+  EXPECT_EQ(slurp(out + "/final.vtp"), ref_vtp);
+  EXPECT_TRUE(temporaries(out).empty()) << temporaries(out).front();
+}
