@@ -163,7 +163,7 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   if (!std::isfinite(t.max_strain) || t.max_strain < 0 || t.max_strain >= 0.5)
     throw dem::InputError("'test.max_strain' must lie in [0, 0.5) (0: automatic)");
   t.servo_alpha = c.number("test.servo_alpha", 0.5);
-  t.servo_max_speed_m_s = c.number("test.servo_max_speed_m_s", 0.5);
+  t.servo_max_speed_m_s = c.number("test.servo_max_speed_m_s", t.servo_max_speed_m_s);
   t.sample_every = c.integer("test.sample_every", 50);
   t.servo_integral_gain = c.number("test.servo_integral_gain", 0.1);
   t.confine_tolerance = c.number("test.confine_tolerance", 0.002);

@@ -196,7 +196,24 @@ void System::save_checkpoint(const std::string& path) const {
 void System::validate_after_load(const std::string& path) const {
   auto bad = [&](const std::string& what) { throw InputError("checkpoint '" + path + "' is corrupt: " + what); };
   const std::size_t n = p_.size();
-  if (config_.dimension != 2 && config_.dimension != 3) bad("dimension");
+  try {
+    validate_config(config_);
+  } catch (const InputError& e) {
+    bad(std::string("its configuration: ") + e.what());
+  }
+  auto finite_pos = [&](double v, const char* what) {
+    if (!std::isfinite(v) || !(v > 0)) bad(what);
+  };
+  finite_pos(L_, "length scale");
+  finite_pos(T_, "time scale");
+  finite_pos(V_, "velocity scale");
+  finite_pos(F_, "force scale");
+  finite_pos(M_, "mass scale");
+  finite_pos(dt_, "time step");
+  if (!std::isfinite(alpha_) || alpha_ < 0) bad("drag");
+  if (!std::isfinite(time_) || step_ < 0) bad("time or step");
+  if (stats_interval_ < 1) bad("statistics interval");
+  if (!std::isfinite(growth_since_build_) || growth_since_build_ < 0) bad("growth since the last list build");
   if (p_.id.size() != n || p_.tag.size() != n || p_.v.size() != n || p_.w.size() != n || p_.f.size() != n ||
       p_.t.size() != n || p_.r.size() != n || p_.m.size() != n || p_.inv_m.size() != n || p_.inv_I.size() != n)
     bad("particle arrays of different lengths");
@@ -234,8 +251,12 @@ void System::validate_after_load(const std::string& path) const {
     if (ws.size() != n) bad("wall histories");
   for (const auto& w : walls_) {
     if (int(w.mode) < 0 || int(w.mode) > 2) bad("wall mode");
+    if (!w.point.allFinite() || !w.velocity.allFinite() || !(std::abs(w.normal.norm() - 1) < 1e-9)) bad("wall geometry");
     for (int a : w.area_walls)
       if (a < -1 || a >= int(walls_.size())) bad("wall area reference");
+    for (int q = 0; q < 4; q += 2)  // the walls bounding the loaded length come in pairs
+      if ((w.area_walls[std::size_t(q)] < 0) != (w.area_walls[std::size_t(q) + 1] < 0)) bad("wall area reference");
+    if (!std::isfinite(w.area_factor) || !std::isfinite(w.area)) bad("wall area");
   }
   if (!row_contacts_.empty() && row_contacts_.size() != n) bad("thread cost model");
   const std::size_t nb = bonds_.size();

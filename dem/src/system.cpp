@@ -31,7 +31,9 @@ inline Vec3 locally_damped(const Vec3& f, const Vec3& v, double c) {
 }
 }  // namespace
 
-System::System(const SystemConfig& c) : config_(c), dimensionless_(c.dimensionless) {
+System::System(const SystemConfig& c) : config_(c), dimensionless_(c.dimensionless) { validate_config(c); }
+
+void System::validate_config(const SystemConfig& c) {
   if (c.dimension != 2 && c.dimension != 3) throw InputError("'dimension' must be 2 or 3");
   const auto& m = c.material;
   require_finite_positive(m.density_kg_m3, "density_kg_m3");
@@ -52,7 +54,8 @@ System::System(const SystemConfig& c) : config_(c), dimensionless_(c.dimensionle
   if (c.dimension == 2 && c.gravity_m_s2.z() != 0)
     throw InputError("'gravity_m_s2': a 2D run lies in the x-y plane, gravity must have z = 0 (got " +
                      std::to_string(c.gravity_m_s2.z()) + ")");
-  if (c.threads < 1) throw InputError("'threads' must be >= 1");
+  if (c.threads < 1 || c.threads > 256) throw InputError("'threads' must lie in 1..256, got " + std::to_string(c.threads));
+  if (c.sort_every_builds < 0) throw InputError("'sort_every_builds' must be >= 0");
 }
 
 int System::add_grain(const Vec3& x_m, double r_m, std::int64_t id) {

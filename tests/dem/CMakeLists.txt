@@ -6,3 +6,5 @@ sedrock_add_test(NAME test_dem_verification LABEL verification
           test_bonds.cpp test_lattice.cpp test_two_d.cpp
   LIBS sedrock::dem)
 sedrock_add_test(NAME test_dem_crack_io LABEL unit SOURCES test_crack_io.cpp LIBS sedrock::dem)
+sedrock_add_test(NAME test_dem_fuzz_regressions LABEL unit SOURCES test_fuzz_regressions.cpp LIBS sedrock::dem)
+target_compile_definitions(test_dem_fuzz_regressions PRIVATE SEDROCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -28,7 +28,7 @@ struct CompressionPlan {
   double no_peak_strain = 0.03;
   double peak_drop = 0.05;            ///< the peak counts once q is this fraction below its running max
   double servo_alpha = 0.5;           ///< PFC servo gain factor α_s (<= 0.8)
-  double servo_max_speed_m_s = 0.5;   ///< cap on a servo wall's speed
+  double servo_max_speed_m_s = 5.0;   ///< cap on a servo wall's speed (m/s): 0.5 let a post-peak burst push σ3 6% off P3
   double servo_integral_gain = 0.1;   ///< integral action of the lateral servo while loading (0: PFC's pure P)
   double confine_tolerance = 0.002;   ///< confinement holds when every wall is within this of P3 ...
   long confine_hold_steps = 2000;     ///< ... for this many consecutive steps

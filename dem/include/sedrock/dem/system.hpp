@@ -65,6 +65,8 @@ struct StepStats {
 class System {
  public:
   explicit System(const SystemConfig& config);
+  /// Throws InputError naming the first field of `config` out of range.
+  static void validate_config(const SystemConfig& config);
 
   // ---- set-up (SI) ----
   /// @brief Add a grain at `x_m` with radius `r_m` (finite, > 0). Returns its index.
