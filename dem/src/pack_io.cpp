@@ -78,8 +78,11 @@ Pack parse_pack_csv(const std::string& text, const std::string& source) {
         pack.has_box = true;
       } else if (key == "seed") {
         std::string tok;
-        double v;
-        if (hs >> tok && parse_number(tok, v) && v >= 0 && v == std::floor(v)) pack.seed = std::int64_t(v);
+        long long v = 0;
+        if (!(hs >> tok) || !parse_id(tok, v))  // 3e96 once overflowed the conversion (found by fuzz_pack_csv)
+          throw InputError(where(source, lineno) + "'# seed' needs a whole number in 0.." +
+                           std::to_string(std::numeric_limits<std::int64_t>::max()));
+        pack.seed = std::int64_t(v);
       }
       continue;
     }
