@@ -112,7 +112,32 @@ int body(int argc, char** argv) {
               << " Pa, peak " << peak << " Pa\n";
     return std::vector<double>{std::log(e / target_e), std::log(peak / target_peak)};
   };
-  const analysis::RootResult res = analysis::solve_roots(evaluate, {0.0, 0.0}, std::log1p(tol), max_iter, 0.05);
+  // First the proportional update the physics suggests, in log space: E ∝ kn exactly (linear
+  // contacts), and the peak ∝ the strength scale nearly (bonds break at S·A), so x ← x − f. It needs
+  // no Jacobian: at small scale the peak is not smooth in kn (5% more kn moved it by −3% on the
+  // golden specimen), and a finite-difference Jacobian then sends the hybrid solver astray. If it has
+  // not converged after `max_iterations` updates, GSL's hybrid solver goes on from there.
+  analysis::RootResult res;
+  res.x = {0.0, 0.0};
+  const double ftol = std::log1p(tol);
+  for (int it = 0; it < max_iter; ++it) {
+    const std::vector<double> f = evaluate(res.x);
+    res.residual = f;
+    res.evaluations = k;
+    res.iterations = it + 1;
+    if (std::abs(f[0]) < ftol && std::abs(f[1]) < ftol) {
+      res.converged = true;
+      break;
+    }
+    res.x[0] -= f[0];
+    res.x[1] -= f[1];
+  }
+  if (!res.converged) {
+    std::cerr << "calibrate: the proportional update did not converge; GSL's hybrid solver goes on\n";
+    const analysis::RootResult g = analysis::solve_roots(evaluate, res.x, ftol, max_iter, 0.05);
+    res = g;
+    res.evaluations = k;
+  }
   const double kn = kn_ref * std::exp(res.x[0]), scale = s0 * std::exp(res.x[1]);
   Json summary{{"app", "sedrock-calibrate"},
                {"target_youngs_modulus_pa", target_e},

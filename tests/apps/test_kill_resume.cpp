@@ -68,9 +68,9 @@ TEST(KillResume, SigkillAfterACheckpointResumesToTheSameOutputs) {
   fs::remove_all(base);
   fs::create_directories(base);
   const std::string cfg = base + "/sediment.toml";
-  // 200 grains, a checkpoint every 1,000 steps: the run takes a few seconds and writes several.
+  // 200 grains, 200,000 steps (about 5 s here), a checkpoint every 2,000 steps.
   std::ofstream(cfg) << "seed = 5\n[pack]\ngrains = 200\nbox_m = [0, 1.2e-3, 0, 1.2e-3, 0, 6e-3]\n"
-                        "[settle]\nmax_steps = 12000\n[output]\ncheckpoint_every = 1000\nprogress_every = 0\n";
+                        "[settle]\nmax_steps = 200000\n[output]\ncheckpoint_every = 2000\nprogress_every = 0\n";
   const std::string ref = base + "/ref";
   ASSERT_EQ(wait_exit(spawn({kSediment, "--config", cfg, "--threads", "2", "--out", ref}, base + "/ref.log")), 0)
       << slurp(base + "/ref.log");

@@ -90,12 +90,14 @@ TEST(TriaxialRun, CiScaleSphereSpecimenShowsAPeak) {
 
 // sedrock-calibrate recovers, within 3%, the grain kn and the strength scale of a run made with
 // known ones (kn 1.25× and strengths 1.2× the paper's), starting from the paper's values, on one
-// reduced specimen (scale 0.2, 485 disks) bonded and tested anew in every evaluation.
+// reduced specimen (scale 0.3, 1,092 disks; at 0.2 the peak of 485 disks scatters by ±2.5% between
+// runs a 0.004% change of kn apart, more than the 3% recovery allows) bonded and tested anew in
+// every evaluation.
 TEST(Calibrate, RecoversKnownStiffnessAndStrengthScale) {
   const std::string base = golden::run_dir("calibrate_base"), ref = golden::run_dir("calibrate_ref"),
                     cal = golden::run_dir("calibrate_run");
   const std::string common = " --rate 2 --seed 3 --threads 1";
-  ASSERT_EQ(golden::run(kBiaxial + " --scale 0.2" + common + " --out " + base + " 2> " + base + ".log"), 0);
+  ASSERT_EQ(golden::run(kBiaxial + " --scale 0.3" + common + " --out " + base + " 2> " + base + ".log"), 0);
   const std::string cfg = ref + ".toml";
   {
     std::ofstream f(cfg);
