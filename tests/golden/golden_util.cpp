@@ -25,6 +25,16 @@ std::string slurp(const std::string& path) {
   s << f.rdbuf();
   return s.str();
 }
+Outcome run_capture(const std::string& command, const std::string& dir) {
+  const std::string log = dir + "/stderr.txt";
+  const int rc = run(command + " 2> " + log);
+  return {rc, slurp(log)};
+}
+std::string write(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string p = dir + "/" + name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
 std::string run_dir(const std::string& name) {
   const std::string d = std::string(SEDROCK_GOLDEN_DIR) + "/" + name;
   std::filesystem::create_directories(d);

@@ -9,6 +9,14 @@ int run(const std::string& command);
 nlohmann::json read_summary(const std::string& dir);
 /// The whole content of a file ("" if it cannot be read).
 std::string slurp(const std::string& path);
+/// Exit status and stderr of a command line (stderr goes through `dir`/stderr.txt).
+struct Outcome {
+  int rc;
+  std::string err;
+};
+Outcome run_capture(const std::string& command, const std::string& dir);
+/// Write `text` to `dir`/`name`; returns the path.
+std::string write(const std::string& dir, const std::string& name, const std::string& text);
 /// Folder for this run under the build tree.
 std::string run_dir(const std::string& name);
 }  // namespace golden

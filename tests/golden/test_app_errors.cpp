@@ -13,25 +13,9 @@ namespace {
 const std::string kSed = SEDROCK_SEDIMENT_EXE;
 const std::string kCompact = SEDROCK_COMPACT_EXE;
 
-struct Outcome {
-  int rc;
-  std::string err;
-};
-
-Outcome run_capture(const std::string& cmd, const std::string& dir) {
-  const std::string log = dir + "/stderr.txt";
-  const int rc = golden::run(cmd + " 2> " + log);
-  std::ifstream f(log);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return {rc, ss.str()};
-}
-
-std::string write(const std::string& dir, const std::string& name, const std::string& text) {
-  const std::string p = dir + "/" + name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
+using golden::Outcome;
+using golden::run_capture;
+using golden::write;
 }  // namespace
 
 TEST(AppErrors, SedimentConfigErrorsNameTheField) {

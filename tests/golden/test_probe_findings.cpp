@@ -15,22 +15,9 @@ const std::string kSed = SEDROCK_SEDIMENT_EXE;
 const std::string kCompact = SEDROCK_COMPACT_EXE;
 const std::string kDia = SEDROCK_DIAGENESIS_EXE;
 
-struct Outcome {
-  int rc;
-  std::string err;
-};
-
-Outcome run_capture(const std::string& cmd, const std::string& dir) {
-  const std::string log = dir + "/stderr.txt";
-  const int rc = golden::run(cmd + " 2> " + log);
-  return {rc, golden::slurp(log)};
-}
-
-std::string write(const std::string& dir, const std::string& name, const std::string& text) {
-  const std::string p = dir + "/" + name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
+using golden::Outcome;
+using golden::run_capture;
+using golden::write;
 
 void expect_error(const std::string& cmd, const std::string& dir, const std::string& what) {
   const Outcome o = run_capture(cmd, dir);
