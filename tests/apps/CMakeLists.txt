@@ -20,4 +20,4 @@ target_compile_definitions(test_kill_resume PRIVATE
   SEDROCK_SEDIMENT_EXE="$<TARGET_FILE:sedrock-sediment>"
   SEDROCK_APPS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
 add_dependencies(test_kill_resume sedrock-sediment)
-gtest_discover_tests(test_kill_resume PROPERTIES LABELS verification TIMEOUT 300)
+gtest_discover_tests(test_kill_resume PROPERTIES LABELS verification TIMEOUT 300 PROCESSORS 2)

@@ -35,7 +35,12 @@ target_compile_definitions(test_golden_biaxial PRIVATE
   SEDROCK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
   SEDROCK_GOLDEN_DIR="${SEDROCK_GOLDEN_DIR}")
 add_dependencies(test_golden_biaxial sedrock-biaxial sedrock-cracks sedrock-calibrate)
-gtest_discover_tests(test_golden_biaxial PROPERTIES LABELS golden TIMEOUT 900)
+# The two CI-scale runs use two OpenMP threads each. PROCESSORS 2 keeps `ctest -j2` from running
+# anything beside them: two spinning 2-thread runs on 2 cores slowed each other past the timeout.
+gtest_discover_tests(test_golden_biaxial TEST_FILTER "BiaxialRun.*:TriaxialRun.*"
+                     PROPERTIES LABELS golden TIMEOUT 900 PROCESSORS 2)
+gtest_discover_tests(test_golden_biaxial TEST_FILTER "Calibrate.*" TEST_SUFFIX ""
+                     PROPERTIES LABELS golden TIMEOUT 900)
 add_executable(test_biaxial_errors test_biaxial_errors.cpp golden_util.cpp)
 target_link_libraries(test_biaxial_errors PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_biaxial_errors PRIVATE SEDROCK_BIAXIAL_EXE="$<TARGET_FILE:sedrock-biaxial>"
