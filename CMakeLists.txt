@@ -10,13 +10,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 # Sanitizer build type: cmake -DCMAKE_BUILD_TYPE=Asan
-set(CMAKE_CXX_FLAGS_ASAN "-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
+set(CMAKE_CXX_FLAGS_ASAN "-O2 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
 
 option(SEDROCK_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SEDROCK_BUILD_APPS "Build the experiment apps" ON)
 option(SEDROCK_BUILD_BENCH "Build the benchmarks" ON)
 option(SEDROCK_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
-option(SEDROCK_FUZZ "Build only the DEM library and the libFuzzer harnesses (clang; scripts/fuzz.sh)" OFF)
+option(SEDROCK_FUZZ "Build only the DEM and voxel libraries and the libFuzzer harnesses (clang; scripts/fuzz.sh)" OFF)
 if(SEDROCK_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "SEDROCK_FUZZ needs clang (CXX=clang++)")
@@ -45,6 +45,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/sedrock/version.hpp
 
 add_subdirectory(dem)
 if(SEDROCK_FUZZ)
+  add_subdirectory(voxel)
   add_subdirectory(fuzz)
   return()
 endif()

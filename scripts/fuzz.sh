@@ -17,7 +17,7 @@ esac
 mkdir -p build-fuzz
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DSEDROCK_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo > build-fuzz/build.log
 cmake --build build-fuzz -j"$(nproc)" >> build-fuzz/build.log || { tail -30 build-fuzz/build.log; exit 1; }
-for h in pack_csv cracks_csv stress_strain_csv checkpoint config_toml args; do
+for h in pack_csv cracks_csv stress_strain_csv checkpoint config_toml args biaxial_config diagenesis_options; do
   work=build-fuzz/corpus/$h
   rm -rf "$work"
   mkdir -p "$work" build-fuzz/artifacts

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <iostream>
 
+#include "cli_options.hpp"
+#include "resources.hpp"
 #include "sedrock/dem/errors.hpp"
 
 namespace sedrock::app {
@@ -22,8 +24,9 @@ void nonneg(double v, const std::string& field) {
 bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   CLI::App cli{"sedrock-biaxial: bonded-grain compression test at constant lateral stress (paper Sec. IV)"};
   std::string damping_cli, resume_cli;
-  double scale = -1, rate = -1, p3 = -1, max_strain = -1;
+  double scale = -1, rate = -1, p3 = -1, max_strain = -1, checkpoint_wall = -1;
   long long seed = -1;
+  long checkpoint_every = -1;
   int threads = -1, dim = -1;
   cli.add_option("--config", spec.config_path, "TOML config (the paper's case: configs/paper/fig13-17-biaxial.toml)")
       ->check(CLI::ExistingFile);
@@ -45,6 +48,7 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
                  "test the bonded specimen an earlier run saved (its genesis.bin), e.g. at another rate or P3")
       ->check(CLI::ExistingFile);
   cli.add_flag("--resume", spec.resume, "continue the run in --out from its checkpoint.bin");
+  add_checkpoint_options(cli, checkpoint_every, checkpoint_wall);
   cli.add_flag("--force", spec.force, "run although the quasi-static check fails");
   try {
     cli.parse(argc, argv);
@@ -83,14 +87,17 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   positive(sp.r_max_m, "specimen.r_max_m");
   if (sp.r_min_m > sp.r_max_m) throw dem::InputError("'specimen.r_min_m' > 'specimen.r_max_m'");
   if (n0 < 0) throw dem::InputError("'specimen.n_grains' must be >= 0 (0: from the solid fraction)");
+  double n_grains = 0;  // in double first: a box of a kilometre holds more grains than a long
   if (n0 > 0) {
-    sp.n_grains = std::lround(double(n0) * std::pow(spec.scale, nd));
+    n_grains = double(n0) * std::pow(spec.scale, nd);
   } else {
     // 3D default: grains for a solid fraction of 0.62 at the drawn sizes.
     const double rm3 = (std::pow(sp.r_max_m, 4) - std::pow(sp.r_min_m, 4)) / (4 * (sp.r_max_m - sp.r_min_m + 1e-300));
     const double vol = sp.size_m[0] * sp.size_m[1] * (nd == 3 ? sp.size_m[2] : 1.0);
-    sp.n_grains = std::lround(0.62 * vol / (4.0 / 3.0 * M_PI * rm3));
+    n_grains = 0.62 * vol / (4.0 / 3.0 * M_PI * rm3);
   }
+  check_grain_memory(n_grains, nd, 2 * nd, n0 > 0 ? "specimen.n_grains" : "specimen size (grains from the box)");
+  sp.n_grains = std::lround(n_grains);
   sp.seating_stress_pa = c.number("specimen.seating_stress_pa", -1);
   sp.placement_solid_fraction = c.number("specimen.placement_solid_fraction", nd == 2 ? 0.40 : 0.30);
   sp.min_contacts = int(c.integer("specimen.min_contacts", 3));
@@ -186,7 +193,9 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   if (spec.bonding_gap_m >= sc.skin_m && sc.skin_m > 0)
     throw dem::InputError("'specimen.bonding_gap_m' must be smaller than 'solver.skin_m'");
 
-  spec.checkpoint_every = c.integer("output.checkpoint_every", 200000);
+  spec.checkpoint_every = checkpoint_every >= 0 ? checkpoint_every : c.integer("output.checkpoint_every", 200000);
+  spec.checkpoint_every_wall_s = checkpoint_wall >= 0 ? checkpoint_wall : c.number("output.checkpoint_every_wall_s", 0);
+  check_checkpoint_wall_s(spec.checkpoint_every_wall_s);
   spec.progress_every = c.integer("output.progress_every", 20000);
   if (spec.checkpoint_every < 0 || spec.progress_every < 0)
     throw dem::InputError("'output.checkpoint_every' and 'output.progress_every' must be >= 0");

@@ -33,6 +33,7 @@ struct RunSpec {
   double bonding_gap_m = 1e-6;
   double max_specimen_overlap = 0.05; ///< --specimen: largest overlap / smaller radius accepted
   long checkpoint_every = 200000;
+  double checkpoint_every_wall_s = 0;  ///< also a checkpoint every this many wall seconds (0: off)
   long progress_every = 20000;
   bool max_strain_given = false;
 };

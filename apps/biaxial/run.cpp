@@ -167,6 +167,7 @@ Json run_compression(const RunSpec& spec) {
   dem::CompressionTest test(sys, spec.test);
   if (spec.resume) test.restore_state();
   hooks.periodic_every = spec.checkpoint_every;
+  hooks.periodic_every_wall_s = spec.checkpoint_every_wall_s;
   hooks.periodic = [&](dem::System& s) { s.save_checkpoint(ckpt); };
   if (test.phase() == dem::TestPhase::Confining) {
     dem::RunHooks h = hooks;

@@ -153,4 +153,10 @@ void check_threads(long long n, const std::string& field) {
                           ", got " + std::to_string(n));
 }
 
+void check_checkpoint_wall_s(double s) {
+  if (!(s >= 0 && s <= 1e9))
+    throw dem::InputError("'output.checkpoint_every_wall_s' must be a number of seconds in [0, 1e9] (0: off), got " +
+                          std::to_string(s));
+}
+
 }  // namespace sedrock::app

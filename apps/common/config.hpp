@@ -46,6 +46,9 @@ constexpr int kMaxThreads = 256;
 /// Throws InputError naming `field` unless 1 <= n <= kMaxThreads.
 void check_threads(long long n, const std::string& field);
 
+/// Throws InputError unless 0 <= s <= 1e9 and finite ('output.checkpoint_every_wall_s').
+void check_checkpoint_wall_s(double s);
+
 /// Parse a whole number; throws InputError naming `field` ("1.5abc" is rejected).
 double parse_number(const std::string& text, const std::string& field);
 

@@ -10,6 +10,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli_options.hpp"
+#include "resources.hpp"
 #include "config.hpp"
 #include "dem_config.hpp"
 #include "pack_measures.hpp"
@@ -40,7 +42,8 @@ std::array<bool, 3> parse_axes(const std::string& s) {
 int body(int argc, char** argv) {
   CLI::App cli{"sedrock-compact: compaction of a grain pack"};
   std::string pack_path, config_path, out = "out/compact", method_cli, axes_cli, resume;
-  double reduction_cli = -1, rate_cli = -1;
+  double reduction_cli = -1, rate_cli = -1, checkpoint_wall_cli = -1;
+  long checkpoint_every_cli = -1;
   int threads = 0;
   bool force = false;
   cli.add_option("--pack", pack_path, "settled pack (pack.csv)")->required()->check(CLI::ExistingFile);
@@ -53,6 +56,7 @@ int body(int argc, char** argv) {
   cli.add_option("--axes", axes_cli, "compaction axes, e.g. z or x,y,z");
   cli.add_option("--threads", threads, "threads (1..256)")->check(CLI::Range(1, app::kMaxThreads));
   cli.add_option("--resume", resume, "continue a wall compaction from a checkpoint")->check(CLI::ExistingFile);
+  app::add_checkpoint_options(cli, checkpoint_every_cli, checkpoint_wall_cli);
   cli.add_flag("--force", force, "run with a time step above sqrt(m_min/Kn)");
   try {
     cli.parse(argc, argv);
@@ -76,9 +80,14 @@ int body(int argc, char** argv) {
   const double wall_friction = cfg.number("compact.wall_friction", -1);  // < 0: the grains' μ
   const dem::SystemConfig sc = app::read_system_config(cfg, threads, force);
   const double voxel_m = cfg.number("output.voxel_m", 5e-6);
-  const long checkpoint_every = cfg.integer("output.checkpoint_every", 50000);
+  const long checkpoint_every = checkpoint_every_cli >= 0 ? checkpoint_every_cli : cfg.integer("output.checkpoint_every", 50000);
+  const double checkpoint_wall_s =
+      checkpoint_wall_cli >= 0 ? checkpoint_wall_cli : cfg.number("output.checkpoint_every_wall_s", 0);
   const long progress_every = cfg.integer("output.progress_every", 10000);
   cfg.reject_unknown();
+  app::check_checkpoint_wall_s(checkpoint_wall_s);
+  if (checkpoint_every < 0 || progress_every < 0)
+    throw dem::InputError("'output.checkpoint_every' and 'output.progress_every' must be >= 0");
   if (method != "wall" && method != "shift") throw dem::InputError("'method' must be wall or shift");
   if (!(plan.target_reduction > 0 && plan.target_reduction < 1))
     throw dem::InputError("'compact.reduction' must be a fraction in (0, 1)");
@@ -88,6 +97,7 @@ int body(int argc, char** argv) {
     throw dem::InputError("'compact.strain_rate_per_s' must be finite and positive");
 
   const dem::Pack input = dem::read_pack_csv(pack_path);
+  app::check_grain_memory(double(input.grains.size()), 3, 6, "--pack");
   if (input.dimension != 3) throw dem::InputError("'--pack': sedrock-compact needs a 3D pack");
   app::make_output_dir(out);
   const dem::Box box0 = input.box;
@@ -130,6 +140,7 @@ int body(int argc, char** argv) {
       app::print_progress("compact", p.step, "reduction", p.figure, p.target, p.elapsed_s, p.eta_s);
     };
     hooks.periodic_every = checkpoint_every;
+    hooks.periodic_every_wall_s = checkpoint_wall_s;
     hooks.periodic = [&](dem::System& s) { s.save_checkpoint(out + "/checkpoint.bin"); };
     cres = dem::compact(sys, plan, geom, hooks);
     if (!cres.reached_target)

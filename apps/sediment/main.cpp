@@ -3,7 +3,8 @@
 // snapshots and summary.json (porosity in the paper's region and in the golden layer).
 //
 //   sedrock-sediment [--config FILE] [--out DIR] [--seed N] [--grains N] [--threads N]
-//                    [--resume CHECKPOINT] [--force]
+//                    [--resume CHECKPOINT] [--checkpoint-every STEPS] [--checkpoint-every-wall-s S]
+//                    [--force]
 // Defaults are the paper's Fig. 4 case; every config key: docs/config-reference.md.
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -11,6 +12,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli_options.hpp"
+#include "resources.hpp"
 #include "config.hpp"
 #include "dem_config.hpp"
 #include "pack_measures.hpp"
@@ -50,7 +53,8 @@ bool parse_sediment_state(const std::string& s, dem::Box& b, std::uint64_t& seed
 int body(int argc, char** argv) {
   CLI::App cli{"sedrock-sediment: gravity sedimentation of a grain pack"};
   std::string config_path, out = "out/sediment", resume;
-  long seed = -1, grains = -1;
+  long seed = -1, grains = -1, checkpoint_every_cli = -1;
+  double checkpoint_wall_cli = -1;
   int threads = 0;
   bool force = false;
   cli.add_option("--config", config_path, "TOML config file (keys: docs/config-reference.md)")->check(CLI::ExistingFile);
@@ -60,6 +64,7 @@ int body(int argc, char** argv) {
       ->check(CLI::Range(2L, 100'000'000L));
   cli.add_option("--threads", threads, "threads, 1..256 (overrides 'solver.threads')")->check(CLI::Range(1, app::kMaxThreads));
   cli.add_option("--resume", resume, "continue from a checkpoint written by an earlier run")->check(CLI::ExistingFile);
+  app::add_checkpoint_options(cli, checkpoint_every_cli, checkpoint_wall_cli);
   cli.add_flag("--force", force, "run with a time step above sqrt(m_min/Kn)");
   try {
     cli.parse(argc, argv);
@@ -110,9 +115,12 @@ int body(int argc, char** argv) {
   so.max_floating_fraction = cfg.number("settle.max_floating_fraction", 0.01);
   const double voxel_m = cfg.number("output.voxel_m", 5e-6);
   const long snapshot_every = cfg.integer("output.snapshot_every", 0);
-  const long checkpoint_every = cfg.integer("output.checkpoint_every", 50000);
+  const long checkpoint_every = checkpoint_every_cli >= 0 ? checkpoint_every_cli : cfg.integer("output.checkpoint_every", 50000);
+  const double checkpoint_wall_s =
+      checkpoint_wall_cli >= 0 ? checkpoint_wall_cli : cfg.number("output.checkpoint_every_wall_s", 0);
   const long progress_every = cfg.integer("output.progress_every", 10000);
   cfg.reject_unknown();
+  app::check_checkpoint_wall_s(checkpoint_wall_s);
   app::check_voxel_size(app::paper_region(setup.box), voxel_m, "output.voxel_m");
   if (so.max_steps < 1) throw dem::InputError("'settle.max_steps' must be >= 1");
   if (so.min_steps < 0) throw dem::InputError("'settle.min_steps' must be >= 0");
@@ -126,6 +134,19 @@ int body(int argc, char** argv) {
     throw dem::InputError("'pack.max_placement_solid_fraction' must lie in (0, 0.5), got " +
                           std::to_string(setup.max_placement_solid_fraction));
   if (setup.n_grains < 2) throw dem::InputError("'pack.grains' must be >= 2, got " + std::to_string(setup.n_grains));
+  app::check_grain_memory(double(setup.n_grains), 3, 5, grains > 0 ? "--grains" : "pack.grains");
+  {
+    // The grains must at least cover the floor once: a box of a kilometre with 14,000 grains is a
+    // mistake (and a settled "pack" one grain thick has no region to measure).
+    setup.sizes.validate();
+    const double r_eff = std::cbrt(setup.sizes.mean_r3());
+    const double floor_m2 = setup.box.extent(0) * setup.box.extent(1);
+    if (double(setup.n_grains) * M_PI * r_eff * r_eff < floor_m2)
+      throw dem::InputError("'pack.box_m': " + std::to_string(setup.n_grains) + " grains do not cover the floor of a " +
+                            dem::format_g(setup.box.extent(0)) + " x " + dem::format_g(setup.box.extent(1)) +
+                            " m box once (that needs about " +
+                            dem::format_g(std::ceil(floor_m2 / (M_PI * r_eff * r_eff))) + "); use a smaller box or more grains");
+  }
 
   app::make_output_dir(out);
   dem::Pack placed;
@@ -165,6 +186,7 @@ int body(int argc, char** argv) {
     app::print_progress("settle", p.step, "Fu/Fc", p.figure, p.target, p.elapsed_s, p.eta_s);
   };
   hooks.periodic_every = checkpoint_every;
+  hooks.periodic_every_wall_s = checkpoint_wall_s;
   dem::Box out_box = setup.box;
   hooks.periodic = [&](dem::System& s) {
     s.save_checkpoint(out + "/checkpoint.bin");

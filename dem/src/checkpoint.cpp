@@ -1,12 +1,13 @@
 // Binary checkpoints: the complete solver state, so that a resumed run is bitwise identical to the
 // uninterrupted one at the same thread count (same binary).
 //
-// Format 2: magic "SDRKCKP2", the format number (uint32), then every field written on its own
+// Format 3: magic "SDRKCKP3", the format number (uint32), then every field written on its own
 // (scalars as their bytes, arrays as a uint64 count followed by the elements; a struct is never
 // written as a block, so a change of a struct cannot be misread silently: it changes the format
 // number), the producer string (app and stage), and last a 64-bit FNV-1a checksum of everything
 // before it. The reader checks the magic, the format, the checksum, the producer if asked, and
-// every index against its array before the state is used. Written atomically.
+// every index against its array before the state is used. Written atomically. Format 3 added the
+// thread split (drawn at each list build); format 2 files are still read (the split is redrawn).
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -19,8 +20,9 @@
 namespace sedrock::dem {
 
 namespace {
-constexpr char kMagic[8] = {'S', 'D', 'R', 'K', 'C', 'K', 'P', '2'};
-constexpr std::uint32_t kFormat = 2;
+constexpr char kMagic[8] = {'S', 'D', 'R', 'K', 'C', 'K', 'P', '3'};
+constexpr std::uint32_t kFormat = 3;
+constexpr std::uint32_t kOldestFormat = 2;
 
 std::uint64_t fnv1a(const char* data, std::size_t n) {
   std::uint64_t h = 1469598103934665603ull;
@@ -33,6 +35,7 @@ std::uint64_t fnv1a(const char* data, std::size_t n) {
 
 struct Writer {
   std::ostringstream o;
+  std::uint32_t format = kFormat;
   template <class T>
   void raw(const T& v) {
     static_assert(std::is_arithmetic_v<T>, "fields are written one scalar at a time");
@@ -62,6 +65,7 @@ struct Reader {
   std::size_t pos = 0;
   std::size_t end = 0;
   std::string path;
+  std::uint32_t format = kFormat;
   void need(std::size_t n) {
     if (n > end - pos) throw InputError("checkpoint '" + path + "' is truncated");
   }
@@ -159,6 +163,10 @@ struct CheckpointIO {
     s.wall_friction_set_.assign(wf.begin(), wf.end());
     each(io, s.wall_ref_point_);
     each(io, s.row_contacts_);  // decides the thread split, hence the summation order
+    if (io.format >= 3) {
+      each(io, s.thread_bounds_);
+      io.f(s.thread_bounds_build_);
+    }
     s.wall_cand_.clear();       // derived: rebuilt on the next step (a superset gives identical forces)
     auto& b = s.bonds_;
     each(io, b.tag_a); each(io, b.tag_b);
@@ -259,6 +267,13 @@ void System::validate_after_load(const std::string& path) const {
     if (!std::isfinite(w.area_factor) || !std::isfinite(w.area)) bad("wall area");
   }
   if (!row_contacts_.empty() && row_contacts_.size() != n) bad("thread cost model");
+  if (!thread_bounds_.empty()) {
+    if (thread_bounds_.size() < 2 || thread_bounds_.size() > 257 || thread_bounds_.front() != 0 ||
+        std::size_t(thread_bounds_.back()) != n)
+      bad("thread split");
+    for (std::size_t t = 1; t < thread_bounds_.size(); ++t)
+      if (thread_bounds_[t] < thread_bounds_[t - 1]) bad("thread split");
+  }
   const std::size_t nb = bonds_.size();
   if (bonds_.tag_b.size() != nb || bonds_.constants.size() != nb || bonds_.shear.size() != nb ||
       bonds_.state.size() != nb || bonds_.break_step.size() != nb)
@@ -286,9 +301,10 @@ System System::load_checkpoint(const std::string& path, const std::string& expec
 System System::parse_checkpoint(const std::string& data, const std::string& path, const std::string& expected_producer) {
   if (data.size() < 8 || std::memcmp(data.data(), kMagic, 7) != 0)
     throw InputError("'" + path + "' is not a sedrock checkpoint");
-  if (data[7] != kMagic[7])
-    throw InputError("checkpoint '" + path + "': format " + std::string(1, data[7]) + " is not supported (this build reads format " +
-                     std::to_string(kFormat) + ")");
+  const auto supported = [](std::uint32_t f) { return f >= kOldestFormat && f <= kFormat; };
+  const std::string reads = "this build reads formats " + std::to_string(kOldestFormat) + " to " + std::to_string(kFormat);
+  if (!(data[7] >= '0' && data[7] <= '9' && supported(std::uint32_t(data[7] - '0'))))
+    throw InputError("checkpoint '" + path + "': format " + std::string(1, data[7]) + " is not supported (" + reads + ")");
   if (data.size() < 8 + 4 + 8) throw InputError("checkpoint '" + path + "' is truncated");
   std::uint64_t sum;
   std::memcpy(&sum, data.data() + data.size() - 8, 8);
@@ -297,9 +313,9 @@ System System::parse_checkpoint(const std::string& data, const std::string& path
   Reader r{data, 8, data.size() - 8, path};
   std::uint32_t fmt;
   r.raw(fmt);
-  if (fmt != kFormat)
-    throw InputError("checkpoint '" + path + "': format " + std::to_string(fmt) + " is not supported (this build reads format " +
-                     std::to_string(kFormat) + ")");
+  if (!supported(fmt) || fmt != std::uint32_t(data[7] - '0'))
+    throw InputError("checkpoint '" + path + "': format " + std::to_string(fmt) + " is not supported (" + reads + ")");
+  r.format = fmt;
   System s{SystemConfig{}};
   CheckpointIO::fields(r, s);
   if (r.pos != r.end) throw InputError("checkpoint '" + path + "': trailing bytes");

@@ -91,7 +91,7 @@ CompactionResult compact(System& sys, const CompactionPlan& plan, const Compacti
     sys.step();
     red = reduction_now(sys, geom);
     const long s = sys.step_count();
-    if (hooks.periodic && hooks.periodic_every > 0 && s % hooks.periodic_every == 0) hooks.periodic(sys);
+    if (hooks.periodic_due(s)) hooks.periodic(sys);
     if (hooks.progress && hooks.progress_every > 0 && s % hooks.progress_every == 0) {
       Progress p;
       p.step = s;

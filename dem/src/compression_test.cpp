@@ -119,7 +119,7 @@ bool CompressionTest::confine(const RunHooks& hooks) {
       p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       hooks.progress(p);
     }
-    if (hooks.periodic && hooks.periodic_every > 0 && sys_.step_count() % hooks.periodic_every == 0) {
+    if (hooks.periodic_due(sys_.step_count())) {
       store_state();
       hooks.periodic(sys_);
     }
@@ -189,7 +189,7 @@ void CompressionTest::load(const RunHooks& hooks) {
       p.eta_s = s > start && done < 1 ? p.elapsed_s / double(s - start) * (p.target - p.figure) / strain_per_step : -1;
       hooks.progress(p);
     }
-    if (hooks.periodic && hooks.periodic_every > 0 && s % hooks.periodic_every == 0) {
+    if (hooks.periodic_due(s)) {
       store_state();
       hooks.periodic(sys_);
     }

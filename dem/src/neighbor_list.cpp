@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+
+#include <omp.h>
 
 namespace sedrock::dem {
 
@@ -25,7 +28,7 @@ struct HistoryEntry {
 
 void NeighborList::build(Particles& p, int dimension, bool reorder,
                          const std::function<void(const std::vector<int>&)>& on_permute,
-                         const BondList* bonds) {
+                         const BondList* bonds, int threads) {
   const int n = int(p.size());
   // 1. Gather the live histories by the lower tag of each pair.
   std::vector<int> hist_start(std::size_t(n) + 1, 0);
@@ -107,7 +110,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
 
   // 4. Intact bonds by the lower particle index of their pair (after any reordering).
   const bool with_bonds = bonds && bonds->size() > 0;
-  std::vector<int> bond_start, bond_items, stamp, index_of_tag;
+  std::vector<int> bond_start, bond_items, index_of_tag;
   if (with_bonds) {
     index_of_tag.assign(std::size_t(n), -1);
     for (int i = 0; i < n; ++i) index_of_tag[std::size_t(p.tag[std::size_t(i)])] = i;
@@ -122,72 +125,105 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
     std::vector<int> fill(bond_start.begin(), bond_start.end() - 1);
     for (std::size_t b = 0; b < bonds->size(); ++b)
       if (bonds->intact(b)) bond_items[std::size_t(fill[std::size_t(low_index(b))]++)] = int(b);
-    stamp.assign(std::size_t(n), -1);
-    bond_of.clear();
-  } else {
-    bond_of.clear();
   }
 
-  // 5. Pairs j > i within ri + rj + skin, and their carried-over histories.
-  offsets.assign(std::size_t(n) + 1, 0);
-  partners.clear();
-  shear.clear();
-  touching.clear();
-  partners.reserve(std::size_t(n) * 8);
-  shear.reserve(std::size_t(n) * 8);
+  // 5. Pairs j > i within ri + rj + skin, and their carried-over histories. The rows are split
+  // into contiguous blocks, one per thread; each block is listed into its own buffers, then the
+  // blocks are joined in row order, so the list is the same whatever the thread count.
   const int zr = dimension == 2 ? 0 : 1;
-  for (int i = 0; i < n; ++i) {
-    const Vec3 xi = p.x[std::size_t(i)];
-    const double ri = p.r[std::size_t(i)];
-    const int ci = cell_of_[std::size_t(i)];
-    const int cx = ci % nc[0], cy = (ci / nc[0]) % nc[1], cz = ci / (nc[0] * nc[1]);
-    const int ti = p.tag[std::size_t(i)];
-    if (with_bonds)
-      for (int e = bond_start[std::size_t(i)]; e < bond_start[std::size_t(i) + 1]; ++e) {
-        const std::size_t b = std::size_t(bond_items[std::size_t(e)]);
-        const int ta = bonds->tag_a[b], tb = bonds->tag_b[b];
-        const int j = index_of_tag[std::size_t(ta == ti ? tb : ta)];  // the partner, j > i
-        stamp[std::size_t(j)] = i;
-        partners.push_back(j);
-        touching.push_back(2);
-        shear.push_back(Vec3::Zero());
-        bond_of.push_back(int(b));
-      }
-    for (int dz = -zr; dz <= zr; ++dz) {
-      const int z = cz + dz;
-      if (z < 0 || z >= nc[2]) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int y = cy + dy;
-        if (y < 0 || y >= nc[1]) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int x = cx + dx;
-          if (x < 0 || x >= nc[0]) continue;
-          const int c = (z * nc[1] + y) * nc[0] + x;
-          for (int k = cell_start_[std::size_t(c)]; k < cell_start_[std::size_t(c) + 1]; ++k) {
-            const int j = cell_items_[std::size_t(k)];
-            if (j <= i) continue;
-            if (with_bonds && stamp[std::size_t(j)] == i) continue;  // listed above as a bond
-            const double cut = ri + p.r[std::size_t(j)] + skin;
-            if ((p.x[std::size_t(j)] - xi).squaredNorm() >= cut * cut) continue;
-            partners.push_back(j);
-            Vec3 s = Vec3::Zero();
-            if (!hist.empty()) {
-              const int tj = p.tag[std::size_t(j)];
-              const int a = std::min(ti, tj), b = std::max(ti, tj);
-              for (int e = hist_start[std::size_t(a)]; e < hist_start[std::size_t(a) + 1]; ++e)
-                if (hist[std::size_t(e)].partner_tag == b) {
-                  s = ti < tj ? hist[std::size_t(e)].shear : Vec3(-hist[std::size_t(e)].shear);
-                  break;
-                }
+  const int nt = std::max(1, std::min(threads, n / 256));
+  struct Block {
+    std::vector<int> partners, bond_of, row_end;
+    std::vector<Vec3> shear;
+    std::vector<unsigned char> touching;
+  };
+  std::vector<Block> blocks(static_cast<std::size_t>(nt));
+  auto list_rows = [&](int row_lo, int row_hi, Block& out) {
+    out.row_end.resize(std::size_t(row_hi - row_lo));
+    out.partners.reserve(std::size_t(row_hi - row_lo) * 8);
+    out.shear.reserve(std::size_t(row_hi - row_lo) * 8);
+    for (int i = row_lo; i < row_hi; ++i) {
+      const Vec3 xi = p.x[std::size_t(i)];
+      const double ri = p.r[std::size_t(i)];
+      const int ci = cell_of_[std::size_t(i)];
+      const int cx = ci % nc[0], cy = (ci / nc[0]) % nc[1], cz = ci / (nc[0] * nc[1]);
+      const int ti = p.tag[std::size_t(i)];
+      const std::size_t row_start = out.partners.size();
+      if (with_bonds)
+        for (int e = bond_start[std::size_t(i)]; e < bond_start[std::size_t(i) + 1]; ++e) {
+          const std::size_t b = std::size_t(bond_items[std::size_t(e)]);
+          const int ta = bonds->tag_a[b], tb = bonds->tag_b[b];
+          out.partners.push_back(index_of_tag[std::size_t(ta == ti ? tb : ta)]);  // the partner, j > i
+          out.touching.push_back(2);
+          out.shear.push_back(Vec3::Zero());
+          out.bond_of.push_back(int(b));
+        }
+      const std::size_t bonded_end = out.partners.size();
+      for (int dz = -zr; dz <= zr; ++dz) {
+        const int z = cz + dz;
+        if (z < 0 || z >= nc[2]) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int y = cy + dy;
+          if (y < 0 || y >= nc[1]) continue;
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int x = cx + dx;
+            if (x < 0 || x >= nc[0]) continue;
+            const int c = (z * nc[1] + y) * nc[0] + x;
+            for (int k = cell_start_[std::size_t(c)]; k < cell_start_[std::size_t(c) + 1]; ++k) {
+              const int j = cell_items_[std::size_t(k)];
+              if (j <= i) continue;
+              const double cut = ri + p.r[std::size_t(j)] + skin;
+              if ((p.x[std::size_t(j)] - xi).squaredNorm() >= cut * cut) continue;
+              if (bonded_end > row_start &&  // listed above as a bond (a row has a few at most)
+                  std::find(out.partners.begin() + std::ptrdiff_t(row_start),
+                            out.partners.begin() + std::ptrdiff_t(bonded_end), j) !=
+                      out.partners.begin() + std::ptrdiff_t(bonded_end))
+                continue;
+              out.partners.push_back(j);
+              Vec3 s = Vec3::Zero();
+              if (!hist.empty()) {
+                const int tj = p.tag[std::size_t(j)];
+                const int a = std::min(ti, tj), b = std::max(ti, tj);
+                for (int e = hist_start[std::size_t(a)]; e < hist_start[std::size_t(a) + 1]; ++e)
+                  if (hist[std::size_t(e)].partner_tag == b) {
+                    s = ti < tj ? hist[std::size_t(e)].shear : Vec3(-hist[std::size_t(e)].shear);
+                    break;
+                  }
+              }
+              out.touching.push_back(s.squaredNorm() > 0 ? 1 : 0);
+              out.shear.push_back(s);
+              if (with_bonds) out.bond_of.push_back(-1);
             }
-            touching.push_back(s.squaredNorm() > 0 ? 1 : 0);
-            shear.push_back(s);
-            if (with_bonds) bond_of.push_back(-1);
           }
         }
       }
+      out.row_end[std::size_t(i - row_lo)] = int(out.partners.size());
     }
-    offsets[std::size_t(i) + 1] = int(partners.size());
+  };
+  std::vector<std::size_t> block_offset(std::size_t(nt) + 1, 0);
+  offsets.assign(std::size_t(n) + 1, 0);
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    const int row_lo = int(std::int64_t(n) * t / nt), row_hi = int(std::int64_t(n) * (t + 1) / nt);
+    Block& blk = blocks[std::size_t(t)];
+    list_rows(row_lo, row_hi, blk);
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int b = 0; b < nt; ++b) block_offset[std::size_t(b) + 1] = block_offset[std::size_t(b)] + blocks[std::size_t(b)].partners.size();
+      const std::size_t total = block_offset[std::size_t(nt)];
+      partners.resize(total);
+      shear.resize(total);
+      touching.resize(total);
+      bond_of.assign(with_bonds ? total : 0, -1);
+    }
+    const std::size_t o = block_offset[std::size_t(t)];
+    std::copy(blk.partners.begin(), blk.partners.end(), partners.begin() + std::ptrdiff_t(o));
+    std::copy(blk.shear.begin(), blk.shear.end(), shear.begin() + std::ptrdiff_t(o));
+    std::copy(blk.touching.begin(), blk.touching.end(), touching.begin() + std::ptrdiff_t(o));
+    if (with_bonds) std::copy(blk.bond_of.begin(), blk.bond_of.end(), bond_of.begin() + std::ptrdiff_t(o));
+    for (int i = row_lo; i < row_hi; ++i) offsets[std::size_t(i) + 1] = int(o) + blk.row_end[std::size_t(i - row_lo)];
   }
   ref_x = p.x;
   ++builds;

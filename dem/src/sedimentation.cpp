@@ -22,7 +22,7 @@ SettleResult settle(System& sys, const SettleOptions& opt, const RunHooks& hooks
   while (sys.step_count() < opt.max_steps) {
     sys.step();
     const long s = sys.step_count();
-    if (hooks.periodic && hooks.periodic_every > 0 && s % hooks.periodic_every == 0) hooks.periodic(sys);
+    if (hooks.periodic_due(s)) hooks.periodic(sys);
     const bool check = s % opt.check_every == 0;
     // Progress is reported on check steps only (the statistics are computed there).
     const bool report = check && hooks.progress && hooks.progress_every > 0 && (s / opt.check_every) % std::max(1L, hooks.progress_every / opt.check_every) == 0;

@@ -94,6 +94,13 @@ System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, Speci
     throw InputError("'n_grains': " + std::to_string(plan.n_grains) + " grains do not fit in the box (solid fraction " +
                      std::to_string(plan.n_grains * grain_measure / box_measure) + ")");
   if (nd == 2 && config.disk_thickness_m <= 0) throw InputError("'disk_thickness_m' must be positive");
+  // Too few grains for the box: the genesis grows the radii until the pack jams (solid fraction
+  // ≈ 0.83 in 2D, 0.62 in 3D), so the grains would end far larger than their drawn sizes.
+  const double min_fill = nd == 2 ? 0.40 : 0.30;
+  if (plan.n_grains * grain_measure < min_fill * box_measure)
+    throw InputError("'n_grains': " + std::to_string(plan.n_grains) + " grains at their drawn sizes fill only " +
+                     format_g(plan.n_grains * grain_measure / box_measure) + " of the box (at least " + format_g(min_fill) +
+                     " needed: the genesis would have to grow them far beyond r_max); use more grains or a smaller box");
 
   // 1. Draw the radii and place the grains at a reduced size.
   Random rng(plan.seed);

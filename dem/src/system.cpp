@@ -269,7 +269,7 @@ void System::initialize() {
   if (first_time) {
     // First force evaluation. Later calls only re-check the time step: evaluating the forces
     // again would advance the tangential histories twice in one step.
-    nlist_.build(p_, config_.dimension, false, {}, &bonds_);
+    nlist_.build(p_, config_.dimension, false, {}, &bonds_, config_.threads);
     build_wall_candidates(true);
     compute_forces(false);
   }
@@ -459,11 +459,7 @@ void System::build_wall_candidates(bool reset_reference) {
   }
 }
 
-void System::rebuild_if_needed(bool grains_moved) {
-  if (!grains_moved && !walls_moved_too_far()) {
-    if (wall_cand_.size() != walls_.size()) build_wall_candidates(false);
-    return;
-  }
+void System::rebuild_list() {
   const bool sort = config_.sort_every_builds > 0 && (nlist_.builds % config_.sort_every_builds) == 0;
   nlist_.build(p_, config_.dimension, sort, [this](const std::vector<int>& perm) {
     for (auto& ws : wall_shear_) {
@@ -476,62 +472,80 @@ void System::rebuild_if_needed(bool grains_moved) {
       for (std::size_t k = 0; k < perm.size(); ++k) b[k] = row_contacts_[std::size_t(perm[k])];
       row_contacts_.swap(b);
     }
-  }, &bonds_);
+  }, &bonds_, config_.threads);
   build_wall_candidates(true);
   growth_since_build_ = 0;
 }
 
-void System::compute_forces(bool second_kick) {
-  with_contact_model(config_.contact_model, [&](auto model) { compute_forces_with<decltype(model)>(second_kick); });
+int System::thread_count() const {
+  return std::min(config_.threads, std::max(1, int(p_.size()) / 64));
 }
 
-
-template <class Model>
-void System::compute_forces_with(bool second_kick) {
-  const int n = int(p_.size());
-  const int nt = std::min(config_.threads, std::max(1, n / 64));
-  deferred_.resize(std::size_t(nt));
-  break_partial_.resize(std::size_t(nt));
-  const double dt = dt_;
-  const ContactParams law = law_;
-  const bool two_d = config_.dimension == 2;
-  const bool want = stats_interval_ <= 1 || (step_ + 1) % stats_interval_ == 0 || !stats_valid_;
-  struct Acc {
-    double sum_c = 0, max_c = 0, max_ov = 0;
-    long nc = 0;
-  };
-  std::vector<Acc> acc(static_cast<std::size_t>(nt), Acc{});
-
+void System::update_thread_bounds(int nt) {
   // Balance the threads by work, not by particle count: split where the running count of listed
   // pairs (plus a little per particle) crosses equal shares. A dense base and a loose top of a
   // settling pack would otherwise leave one thread waiting for the other.
   // Cost model per row: 1 per listed pair, 3 more per pair in contact at the last evaluation
-  // (a contact costs several times an apart pair), 2 per particle.
+  // (a contact costs several times an apart pair), 2 per particle. The split is redrawn at each
+  // list build (the rows change only then) and kept in checkpoints: it decides the order in
+  // which cross-range forces are summed, hence the last bits of a run.
+  const int n = int(p_.size());
   if (row_contacts_.size() != std::size_t(n)) row_contacts_.assign(std::size_t(n), 0);
-  std::vector<int> bounds(std::size_t(nt) + 1, n);
-  bounds[0] = 0;
-  if (nt > 1) {
-    const int* off = nlist_.offsets.data();
-    double total = 0;
-    for (int i = 0; i < n; ++i) total += double(off[i + 1] - off[i]) + 3.0 * row_contacts_[std::size_t(i)] + 2.0;
-    double run = 0;
-    int i = 0;
-    for (int t = 1; t < nt; ++t) {
-      const double share = total * t / nt;
-      while (i < n && run < share) {
-        run += double(off[i + 1] - off[i]) + 3.0 * row_contacts_[std::size_t(i)] + 2.0;
-        ++i;
-      }
-      bounds[std::size_t(t)] = i;
+  if (thread_bounds_.size() == std::size_t(nt) + 1 && thread_bounds_.back() == n &&
+      thread_bounds_build_ == nlist_.builds)
+    return;
+  thread_bounds_.assign(std::size_t(nt) + 1, n);
+  thread_bounds_[0] = 0;
+  thread_bounds_build_ = nlist_.builds;
+  if (nt == 1) return;
+  const int* off = nlist_.offsets.data();
+  double total = 0;
+  for (int i = 0; i < n; ++i) total += double(off[i + 1] - off[i]) + 3.0 * row_contacts_[std::size_t(i)] + 2.0;
+  double run = 0;
+  int i = 0;
+  for (int t = 1; t < nt; ++t) {
+    const double share = total * t / nt;
+    while (i < n && run < share) {
+      run += double(off[i + 1] - off[i]) + 3.0 * row_contacts_[std::size_t(i)] + 2.0;
+      ++i;
     }
+    thread_bounds_[std::size_t(t)] = i;
   }
+}
+
+void System::prepare_force_pass(int nt) {
+  update_thread_bounds(nt);
+  deferred_.resize(std::size_t(nt));
+  break_partial_.resize(std::size_t(nt));
+  acc_.assign(std::size_t(nt), ForcePartial{});
+  wall_partial_.assign(std::size_t(nt) * walls_.size(), WallPartial{});
+}
+
+void System::compute_forces(bool second_kick) {
+  const int nt = thread_count();
+  prepare_force_pass(nt);
+  const bool want = stats_wanted();
+  with_contact_model(config_.contact_model, [&](auto model) {
+#pragma omp parallel num_threads(nt)
+    force_pass<decltype(model)>(omp_get_thread_num(), nt, second_kick, want);
+  });
+  finish_force_pass(nt, want);
+}
+
+bool System::stats_wanted() const {
+  return stats_interval_ <= 1 || (step_ + 1) % stats_interval_ == 0 || !stats_valid_;
+}
+
+template <class Model>
+void System::force_pass(int tid, int nt, bool second_kick, bool want) {
+  // Called by every thread of a parallel region (the barriers below bind to it).
+  const double dt = dt_;
+  const ContactParams law = law_;
+  const bool two_d = config_.dimension == 2;
   int* row_contacts = row_contacts_.data();
   const std::size_t nw_par = walls_.size();
-  wall_partial_.assign(std::size_t(nt) * nw_par, WallPartial{});
-#pragma omp parallel num_threads(nt)
   {
-    const int tid = omp_get_thread_num();
-    const int lo = bounds[std::size_t(tid)], hi = bounds[std::size_t(tid) + 1];
+    const int lo = thread_bounds_[std::size_t(tid)], hi = thread_bounds_[std::size_t(tid) + 1];
     {
       Vec3* __restrict f0 = p_.f.data();
       Vec3* __restrict t0 = p_.t.data();
@@ -544,8 +558,9 @@ void System::compute_forces_with(bool second_kick) {
     defer.clear();
     auto& broke = break_partial_[std::size_t(tid)];
     broke.clear();
-    Acc a;
-#pragma omp barrier
+    ForcePartial a;
+    // No barrier here: a thread writes the forces of its own rows only (a pair whose other grain
+    // belongs to another thread is deferred), so no thread can see another's zeroing half done.
     const Vec3 g = g_;
     const Vec3* X = p_.x.data();
     const Vec3* Vv = p_.v.data();
@@ -655,7 +670,6 @@ void System::compute_forces_with(bool second_kick) {
       row_contacts[i] = contacts_i;
       To[i] += ti;
     }
-    acc[std::size_t(tid)] = a;
 
     // Walls: each grain of this thread's range against each plane, the same contact law.
     for (std::size_t w = 0; w < nw_par; ++w) {
@@ -724,8 +738,24 @@ void System::compute_forces_with(bool second_kick) {
           W2[i] = (W2[i] + (half * II2[i]) * To[i]) * inv_post;
         }
     }
+    // Unbalanced-force statistics of this thread's rows (their forces are final here).
+    if (want) {
+      for (int i = lo; i < hi; ++i) {
+        const Vec3& f = Fo[i];
+        // A grain that touches nothing carries exactly its weight (no contact term was added).
+        // (In 2D the z component was zeroed; the weight has none.)
+        if (f == Mm[i] * g && To[i].squaredNorm() == 0) ++a.floating;
+        const double fu = f.norm();
+        a.sum_u += fu;
+        a.max_u = std::max(a.max_u, fu);
+      }
+    }
+    acc_[std::size_t(tid)] = a;
   }
+}
 
+void System::finish_force_pass(int nt, bool want) {
+  const int n = int(p_.size());
   // Bond breaks of this step, in thread order (deterministic), converted to SI.
   for (const auto& part : break_partial_)
     for (BondBreakEvent e : part) {
@@ -752,23 +782,17 @@ void System::compute_forces_with(bool second_kick) {
     wall_nc += ncw;
   }
 
-  // Body force and unbalanced-force statistics.
+  // Unbalanced-force and contact statistics: per-thread partials combined in thread order.
+  if (!want) return;
   double sum_u = 0, max_u = 0;
   long floating = 0;
-  if (!want) return;
-  for (int i = 0; i < n; ++i) {
-    const Vec3& f = p_.f[std::size_t(i)];
-    // A grain that touches nothing carries exactly its weight (no contact term was added).
-    // (In 2D the z component was zeroed; the weight has none.)
-    if (f == p_.m[std::size_t(i)] * g_ && p_.t[std::size_t(i)].squaredNorm() == 0) ++floating;
-    const double fu = f.norm();
-    sum_u += fu;
-    max_u = std::max(max_u, fu);
-  }
   StepStats st;
   double sum_c = wall_sum, max_c = wall_max, max_ov = 0;
   long nc = 0;
-  for (const auto& a : acc) {
+  for (const auto& a : acc_) {
+    sum_u += a.sum_u;
+    max_u = std::max(max_u, a.max_u);
+    floating += a.floating;
     sum_c += a.sum_c;
     max_c = std::max(max_c, a.max_c);
     max_ov = std::max(max_ov, a.max_ov);
@@ -821,11 +845,20 @@ void System::update_walls_before_drift() {
 
 void System::step() {
   if (!initialized_) initialize();
-  const int n = int(p_.size());
+  with_contact_model(config_.contact_model, [&](auto model) { step_with<decltype(model)>(); });
+}
+
+template <class Model>
+void System::step_with() {
+  // One parallel region per step: the first half kick and drift, the Verlet decision (one
+  // thread), then the forces and the closing half kick. Only a step that rebuilds the list leaves
+  // the region for the build (itself parallel) and opens a second one for the forces.
   const double dt = dt_, half = 0.5 * dt_;
   const double damp_pre = 1.0 - alpha_ * half;  // explicit half of the drag (Crank-Nicolson)
   const bool two_d = config_.dimension == 2;
-  const int nt = std::min(config_.threads, std::max(1, n / 64));
+  const int nt = thread_count();
+  prepare_force_pass(nt);  // the split of the last build; a rebuild below redraws it
+  const bool want = stats_wanted();
   // First half kick and drift: v(n+1/2) = v(n)(1 - α dt/2) + dt/2 F/m ; x += dt v(n+1/2)
   // Raw pointers hoisted out of the loops: the compiler cannot prove the vectors do not alias.
   Vec3* __restrict X = p_.x.data();
@@ -838,39 +871,68 @@ void System::step() {
   // The Verlet-list check (largest displacement since the last build) rides along.
   const bool have_ref = nlist_.ref_x.size() == p_.size();
   const Vec3* __restrict REF = have_ref ? nlist_.ref_x.data() : nullptr;
-  double worst = have_ref ? 0.0 : 1e300;
-  long nonfinite = 0;  // a NaN displacement would vanish from the max: counted on its own
   const double cl = config_.material.local_damping;
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(max : worst) reduction(+ : nonfinite)
-  for (int i = 0; i < n; ++i) {
-    if (cl > 0) {
-      V[i] = V[i] * damp_pre + (half * IM[i]) * locally_damped(F[i], V[i], cl);
-      W[i] = W[i] * damp_pre + (half * II[i]) * locally_damped(T[i], W[i], cl);
-    } else {
-      V[i] = V[i] * damp_pre + (half * IM[i]) * F[i];
-      W[i] = W[i] * damp_pre + (half * II[i]) * T[i];
+  std::vector<double> worst_t(std::size_t(nt), have_ref ? 0.0 : 1e300);
+  std::vector<long> nonfinite_t(std::size_t(nt), 0);  // a NaN displacement would vanish from the max
+  long nonfinite = 0;
+  bool rebuild = false;
+#pragma omp parallel num_threads(nt)
+  {
+    const int tid = omp_get_thread_num();
+    const int lo = thread_bounds_[std::size_t(tid)], hi = thread_bounds_[std::size_t(tid) + 1];
+    double worst = worst_t[std::size_t(tid)];
+    long bad = 0;
+    for (int i = lo; i < hi; ++i) {
+      if (cl > 0) {
+        V[i] = V[i] * damp_pre + (half * IM[i]) * locally_damped(F[i], V[i], cl);
+        W[i] = W[i] * damp_pre + (half * II[i]) * locally_damped(T[i], W[i], cl);
+      } else {
+        V[i] = V[i] * damp_pre + (half * IM[i]) * F[i];
+        W[i] = W[i] * damp_pre + (half * II[i]) * T[i];
+      }
+      if (two_d) {
+        V[i].z() = 0;
+        W[i].x() = W[i].y() = 0;
+      }
+      X[i] += dt * V[i];
+      if (REF) {
+        const double d2 = (X[i] - REF[i]).squaredNorm();
+        if (!(d2 < 1e300)) ++bad;
+        worst = std::max(worst, d2);
+      }
     }
-    if (two_d) {
-      V[i].z() = 0;
-      W[i].x() = W[i].y() = 0;
-    }
-    X[i] += dt * V[i];
-    if (REF) {
-      const double d2 = (X[i] - REF[i]).squaredNorm();
-      if (!(d2 < 1e300)) ++nonfinite;
-      worst = std::max(worst, d2);
-    }
+    worst_t[std::size_t(tid)] = worst;
+    nonfinite_t[std::size_t(tid)] = bad;
+#pragma omp barrier
+#pragma omp single
+    {
+      double w = 0;
+      for (int t = 0; t < nt; ++t) {
+        w = std::max(w, worst_t[std::size_t(t)]);
+        nonfinite += nonfinite_t[std::size_t(t)];
+      }
+      if (nonfinite == 0) {
+        update_walls_before_drift();
+        const bool moved = growth_since_build_ > 0 ? std::sqrt(w) + growth_since_build_ > 0.5 * nlist_.skin
+                                                   : w > 0.25 * nlist_.skin * nlist_.skin;
+        rebuild = moved || walls_moved_too_far();
+        if (!rebuild && wall_cand_.size() != walls_.size()) build_wall_candidates(false);
+      }
+    }  // implicit barrier: every thread sees `rebuild` and `nonfinite`
+    if (nonfinite == 0 && !rebuild) force_pass<Model>(tid, nt, /*second_kick=*/true, want);
   }
   if (nonfinite > 0)
     throw SimulationError("the state is no longer finite at step " + std::to_string(step_) + ": " +
                           std::to_string(nonfinite) + " grains moved to NaN or infinity (a time step far above the "
                           "stability limit sqrt(m_min/Kn) = " + format_g(critical_dt_s()) + " s? dt = " +
                           format_g(config_.dt_s) + " s)");
-  update_walls_before_drift();
-  const bool moved = growth_since_build_ > 0 ? std::sqrt(worst) + growth_since_build_ > 0.5 * nlist_.skin
-                                             : worst > 0.25 * nlist_.skin * nlist_.skin;
-  rebuild_if_needed(moved);
-  compute_forces(/*second_kick=*/true);
+  if (rebuild) {
+    rebuild_list();
+    prepare_force_pass(nt);
+#pragma omp parallel num_threads(nt)
+    force_pass<Model>(omp_get_thread_num(), nt, /*second_kick=*/true, want);
+  }
+  finish_force_pass(nt, want);
   ++step_;
   time_ += dt;
   update_wall_areas();

@@ -47,3 +47,29 @@ TEST(FuzzRegressions, PackInputsAreRefusedCleanly) {
   }
   EXPECT_GE(n, 1);
 }
+
+// A checkpoint of format 2 (before the thread split was stored) still loads and runs: the split
+// is then redrawn from the stored cost model.
+TEST(FuzzRegressions, FormatTwoCheckpointStillLoads) {
+  const std::filesystem::path p = std::filesystem::path(SEDROCK_SOURCE_DIR) / "fuzz" / "corpus" / "checkpoint" / "sediment6.bin";
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  std::string bytes = ss.str();
+  ASSERT_GT(bytes.size(), 16u);
+  ASSERT_EQ(bytes[7], '2');
+  const std::uint64_t sum = System::checkpoint_checksum(bytes.data(), bytes.size());
+  bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  System s = System::parse_checkpoint(bytes, "sediment6.bin");
+  const long step0 = s.step_count();
+  s.step();
+  EXPECT_EQ(s.step_count(), step0 + 1);
+  // Format 9 is refused with a message naming the formats this build reads.
+  bytes[7] = '9';
+  try {
+    (void)System::parse_checkpoint(bytes, "future.bin");
+    ADD_FAILURE() << "format 9 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("formats 2 to 3"), std::string::npos) << e.what();
+  }
+}

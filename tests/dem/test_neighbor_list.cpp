@@ -60,3 +60,42 @@ TEST(NeighborList, HistoryCarriedThroughReorder) {
       EXPECT_EQ(nl.shear[std::size_t(k)], (ti < tj ? 1.0 : -1.0) * Vec3(v, 1, 0));
     }
 }
+
+// The parallel pair search gives the same list, pair for pair, as one thread: rows, partners,
+// carried histories, bonded pairs (listed first, whatever the distance) and the bond map.
+TEST(NeighborList, ParallelBuildEqualsSerialBuild) {
+  Random rng(13);
+  Particles p = random_particles(3000, rng);
+  BondList bonds;
+  for (int b = 0; b < 400; ++b) {  // some bonds between far-apart grains too
+    const int a = int(rng.uniform(0, 2999.99)), c = int(rng.uniform(0, 2999.99));
+    if (a == c) continue;
+    bonds.tag_a.push_back(std::min(a, c));
+    bonds.tag_b.push_back(std::max(a, c));
+    bonds.constants.push_back(BondConstants{});
+    bonds.shear.push_back(Vec3::Zero());
+    bonds.state.push_back(static_cast<unsigned char>(b % 5 == 0 ? BondState::BrokenTension : BondState::Intact));
+    bonds.break_step.push_back(-1);
+  }
+  NeighborList serial, parallel;
+  serial.skin = parallel.skin = 0.3;
+  serial.build(p, 3, false, {}, &bonds, 1);
+  // A history on every apart pair, to be carried over by both builds.
+  for (std::size_t k = 0; k < serial.pair_count(); ++k)
+    if (serial.touching[k] == 0) {
+      serial.touching[k] = 1;
+      serial.shear[k] = Vec3(double(k), 1, 2);
+    }
+  parallel = serial;
+  serial.build(p, 3, false, {}, &bonds, 1);
+  parallel.build(p, 3, false, {}, &bonds, 2);
+  EXPECT_EQ(serial.offsets, parallel.offsets);
+  EXPECT_EQ(serial.partners, parallel.partners);
+  EXPECT_EQ(serial.touching, parallel.touching);
+  EXPECT_EQ(serial.bond_of, parallel.bond_of);
+  ASSERT_EQ(serial.shear.size(), parallel.shear.size());
+  for (std::size_t k = 0; k < serial.shear.size(); ++k) ASSERT_EQ(serial.shear[k], parallel.shear[k]) << k;
+  long bonded = 0;
+  for (unsigned char t : parallel.touching) bonded += t == 2;
+  EXPECT_GT(bonded, 300);
+}

@@ -42,6 +42,12 @@ TEST(BiaxialErrors, BadInputNamesTheFieldAndKeepsTheOutputFolder) {
       {"--genesis " + outside + " --specimen " + outside, "exclude each other"},
       {"--genesis " + outside, "no genesis.json beside"},
       {"--config " + write(d, "c6.toml", "[specimen]\njam_growth = 0.0\n"), "'jam_growth'"},
+      // Resource limits: a kilometre-wide 3D box (grains from the solid fraction) is refused with
+      // the memory it would need; 12,130 disks in a kilometre-wide 2D box cannot fill it.
+      {"--dim 3 --config " + write(d, "c7.toml", "[specimen]\nwidth_m = 1000.0\n"), "GiB of memory"},
+      {"--config " + write(d, "c8.toml", "[specimen]\nwidth_m = 1000.0\n"), "fill only"},
+      {"--checkpoint-every-wall-s -1", "--checkpoint-every-wall-s"},
+      {"--config " + write(d, "c9.toml", "[output]\ncheckpoint_every_wall_s = -3.0\n"), "'output.checkpoint_every_wall_s'"},
   };
   for (const auto& [args, expect] : cases) {
     const std::string log = d + "/stderr.txt";

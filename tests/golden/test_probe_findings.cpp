@@ -158,3 +158,39 @@ TEST(ProbeFindings, DivergenceStopsTheRunAndKeepsTheLastGoodOutput) {
   EXPECT_TRUE(stopped(t.err)) << t.err;
   EXPECT_EQ(golden::slurp(out + "/pack.csv"), "precious\n");
 }
+
+// Resource limits: a run that would need more memory than the machine has is refused before it
+// allocates, with the estimate; a box no number of these grains could cover is an error.
+TEST(ProbeFindings, RunsTooLargeForTheMachineAreRefusedBeforeAllocating) {
+  const std::string d = golden::run_dir("probe_resources");
+  const std::string out = d + "/out";
+  const std::string huge = write(d, "huge.toml", "[pack]\ngrains = 1000000000\n");
+  const Outcome o = run_capture(kSed + " --config " + huge + " --out " + out, d);
+  EXPECT_NE(o.rc, 0);
+  EXPECT_NE(o.err.find("'pack.grains' = 1e+09 grains would need about"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("GiB"), std::string::npos) << o.err;
+  const std::string km = write(d, "km.toml", "[pack]\nbox_m = [0, 1000, 0, 1000, 0, 6e-3]\n");
+  expect_error(kSed + " --config " + km + " --out " + out, d, "do not cover the floor");
+  EXPECT_FALSE(std::filesystem::exists(out + "/summary.json"));
+}
+
+// A wall-clock checkpoint interval beside the step interval (config key and flag).
+TEST(ProbeFindings, WallClockCheckpointInterval) {
+  const std::string d = golden::run_dir("probe_wall_checkpoint");
+  const std::string cfg = write(d, "long.toml",
+                                "seed = 11\n[pack]\ngrains = 150\nbox_m = [0, 1.4e-3, 0, 1.4e-3, 0, 6e-3]\n"
+                                "[settle]\ncriterion = 1e-12\nmax_steps = 60000\n[output]\nprogress_every = 0\n");
+  // The step interval is switched off, so that only the wall clock can write a checkpoint.
+  const std::string off = d + "/off", wall = d + "/wall";
+  ASSERT_EQ(run_capture(kSed + " --config " + cfg + " --threads 1 --checkpoint-every 0 --out " + off, d).rc, 0);
+  EXPECT_FALSE(std::filesystem::exists(off + "/checkpoint.bin"));
+  ASSERT_EQ(run_capture(kSed + " --config " + cfg + " --threads 1 --checkpoint-every 0 --checkpoint-every-wall-s 0.05 --out " + wall, d).rc, 0);
+  EXPECT_TRUE(std::filesystem::exists(wall + "/checkpoint.bin"));
+  // A checkpoint never changes the state: the packs are the same byte for byte.
+  EXPECT_EQ(golden::slurp(off + "/pack.csv"), golden::slurp(wall + "/pack.csv"));
+  expect_error(kSed + " --checkpoint-every-wall-s -2 --out " + d + "/x", d, "--checkpoint-every-wall-s");
+  const std::string bad = write(d, "bad.toml", "[output]\ncheckpoint_every_wall_s = nan\n");
+  expect_error(kSed + " --config " + bad + " --out " + d + "/x", d, "'output.checkpoint_every_wall_s'");
+  expect_error(kCompact + " --pack " + off + "/pack.csv --checkpoint-every-wall-s -2 --out " + d + "/x", d,
+               "--checkpoint-every-wall-s");
+}

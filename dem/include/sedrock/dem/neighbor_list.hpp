@@ -29,10 +29,11 @@ class NeighborList {
   /// @brief Rebuild from scratch, carrying over non-zero histories (by tag). With `reorder`, the
   /// particles are first sorted by cell for memory locality; `on_permute(perm)` is then called so
   /// that the owner can permute its own per-particle arrays (new index k = old index perm[k]).
-  /// With `bonds`, every intact bond is listed and mapped (see above).
+  /// With `bonds`, every intact bond is listed and mapped (see above). The pair search runs on up
+  /// to `threads` OpenMP threads; the list is the same for every thread count.
   void build(Particles& p, int dimension, bool reorder,
              const std::function<void(const std::vector<int>&)>& on_permute = {},
-             const BondList* bonds = nullptr);
+             const BondList* bonds = nullptr, int threads = 1);
   std::size_t pair_count() const { return partners.size(); }
 
  private:

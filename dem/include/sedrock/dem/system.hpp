@@ -206,13 +206,26 @@ class System {
   /// Forces and torques of the current state; with `second_kick` also the closing half kick of
   /// step(), fused into the same parallel region.
   void compute_forces(bool second_kick);
+  /// One time step with the contact evaluator `Model` (one parallel region, see system.cpp).
+  template <class Model>
+  void step_with();
+  /// Threads of the pair loop: config threads, at most one per 64 grains.
+  int thread_count() const;
+  /// The rows of each thread (thread_bounds_), redrawn at each list build.
+  void update_thread_bounds(int nt);
+  /// Per-thread buffers of a force pass, and the split.
+  void prepare_force_pass(int nt);
+  /// The force pass of thread `tid` of `nt`, called inside a parallel region of nt threads.
+  template <class Model>
+  void force_pass(int tid, int nt, bool second_kick, bool want_stats);
+  /// After the region: bond breaks, wall forces and statistics, combined in thread order.
+  void finish_force_pass(int nt, bool want_stats);
+  bool stats_wanted() const;
   void update_walls_before_drift();
-  /// Rebuild the Verlet list if a grain moved more than skin/2 (`grains_moved`) or a wall did.
-  void rebuild_if_needed(bool grains_moved);
+  /// Rebuild the Verlet list (parallel pair search), the wall candidates and the references.
+  void rebuild_list();
   bool walls_moved_too_far() const;
   void build_wall_candidates(bool reset_reference);
-  template <class Model>
-  void compute_forces_with(bool second_kick);
   void update_wall_areas();
   void validate_after_load(const std::string& path) const;
 
@@ -232,6 +245,8 @@ class System {
   std::vector<std::vector<int>> wall_cand_;        // [wall] grains within r + skin at the last build
   std::vector<Vec3> wall_ref_point_;               // wall points at the last build
   std::vector<int> row_contacts_;                  // contacts per list row: the thread split's cost model
+  std::vector<int> thread_bounds_;                 // first row of each thread, and N (size threads + 1)
+  long thread_bounds_build_ = -1;                  // the list build the split was drawn at
   long step_ = 0;
   double time_ = 0;
   StepStats stats_;
@@ -248,6 +263,11 @@ class System {
     double sum_abs = 0, max_abs = 0;
   };
   std::vector<WallPartial> wall_partial_;  // [thread][wall]
+  struct ForcePartial {  // a thread's share of the step statistics
+    double sum_c = 0, max_c = 0, max_ov = 0, sum_u = 0, max_u = 0;
+    long nc = 0, floating = 0;
+  };
+  std::vector<ForcePartial> acc_;  // [thread]
   BondList bonds_;
   bool bonds_unbreakable_ = false;
   std::vector<std::vector<BondBreakEvent>> break_partial_;  // [thread]: breaks of this step (solver units)
