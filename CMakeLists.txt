@@ -45,7 +45,13 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/sedrock/version.hpp
 
 add_subdirectory(dem)
 if(SEDROCK_FUZZ)
+  # The voxel library is needed by one harness (diagenesis options, for its clay checks) and is
+  # built without instrumentation: compiling OpenVDB and CGAL code with ASan and coverage would
+  # double the fuzz build for code no harness explores.
+  get_directory_property(sedrock_fuzz_opts COMPILE_OPTIONS)
+  set_directory_properties(PROPERTIES COMPILE_OPTIONS "-O2")
   add_subdirectory(voxel)
+  set_directory_properties(PROPERTIES COMPILE_OPTIONS "${sedrock_fuzz_opts}")
   add_subdirectory(fuzz)
   return()
 endif()

@@ -5,17 +5,30 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# sedrock_add_test(NAME name LABEL tier SOURCES a.cpp ... LIBS lib ...)
+# sedrock_add_test(NAME name LABEL tier SOURCES a.cpp ... LIBS lib ...
+#                  [SPLIT_LABEL tier2 SPLIT_FILTER "Suite.Test:Other.*"])
+# With SPLIT_FILTER (a gtest filter of positive patterns only), the tests it matches get
+# SPLIT_LABEL and all the others LABEL: one executable, every test registered once.
 function(sedrock_add_test)
-  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT;SPLIT_LABEL;SPLIT_FILTER" "SOURCES;LIBS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE SEDROCK_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
-                       DISCOVERY_TIMEOUT 60)
+  if(T_SPLIT_FILTER)
+    if(NOT T_SPLIT_LABEL)
+      message(FATAL_ERROR "sedrock_add_test(${T_NAME}): SPLIT_FILTER needs SPLIT_LABEL")
+    endif()
+    gtest_discover_tests(${T_NAME} TEST_FILTER "-${T_SPLIT_FILTER}"
+                         PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${T_NAME} TEST_FILTER "${T_SPLIT_FILTER}" TEST_SUFFIX ""
+                         PROPERTIES LABELS ${T_SPLIT_LABEL} TIMEOUT ${T_TIMEOUT} DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+                         DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 add_subdirectory(dem)

@@ -1,6 +1,8 @@
 // Region porosity and profiles through the voxel library.
 #include "pack_measures.hpp"
 
+#include <unordered_map>
+
 #include <cmath>
 #include <iostream>
 
@@ -77,6 +79,29 @@ Json size_curve_json(const std::vector<double>& radii) {
   const auto q = dem::radius_quantiles(radii, {0.1, 0.5, 0.9});
   if (q.size() != 3) return Json::object();
   return Json{{"r10_m", q[0]}, {"r50_m", q[1]}, {"r90_m", q[2]}};
+}
+
+std::pair<double, long> tracked_vertical_strain(const dem::Pack& before, const dem::Pack& after, const Region& region) {
+  std::unordered_map<std::int64_t, double> z_after;
+  z_after.reserve(after.grains.size());
+  for (const auto& g : after.grains) z_after[g.id] = g.z;
+  double sz = 0, sz2 = 0, sw = 0, szw = 0;
+  long n = 0;
+  for (const auto& g : before.grains) {
+    if (g.x < region[0] || g.x >= region[1] || g.y < region[2] || g.y >= region[3] || g.z < region[4] || g.z >= region[5])
+      continue;
+    const auto it = z_after.find(g.id);
+    if (it == z_after.end()) continue;
+    sz += g.z;
+    sz2 += g.z * g.z;
+    sw += it->second;
+    szw += g.z * it->second;
+    ++n;
+  }
+  if (n < 10) return {std::nan(""), n};
+  const double var = sz2 / double(n) - (sz / double(n)) * (sz / double(n));
+  const double cov = szw / double(n) - (sz / double(n)) * (sw / double(n));
+  return {var > 0 ? 1 - cov / var : std::nan(""), n};
 }
 
 }  // namespace sedrock::app

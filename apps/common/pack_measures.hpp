@@ -37,6 +37,12 @@ Region paper_region(const dem::Box& box);
 Region paper_layer(const dem::Box& box);
 
 Json region_json(const Region& r);
+
+/// @brief The vertical strain the grains starting in `region` (centres inside it in `before`) saw:
+/// 1 - b, with b the least-squares slope of their final heights (`after`, matched by id) against
+/// their initial ones. Lateral walls are fixed, so it is their slab's volumetric strain too. The
+/// second value is the number of grains tracked (a strain of NaN if fewer than 10).
+std::pair<double, long> tracked_vertical_strain(const dem::Pack& before, const dem::Pack& after, const Region& region);
 /// d10, d50, d90 of the radii (m), for the input/output size curve report.
 Json size_curve_json(const std::vector<double>& radii);
 

@@ -78,6 +78,12 @@ int body(int argc, char** argv) {
   if (!axes_cli.empty()) axes = axes_cli;
   plan.axes = parse_axes(axes);
   const double wall_friction = cfg.number("compact.wall_friction", -1);  // < 0: the grains' μ
+  dem::CompactionWallFriction friction;  // each < 0: compact.wall_friction, then the grains' μ
+  friction.floor = cfg.number("compact.floor_friction", wall_friction);
+  friction.platen = cfg.number("compact.platen_friction", wall_friction);
+  friction.sides = cfg.number("compact.side_wall_friction", wall_friction);
+  plan.h0_rule = dem::parse_h0_rule(cfg.string("compact.h0_rule", "half_density"));
+  plan.seat_stress_factor = cfg.number("compact.seat_stress_factor", 1.0);
   const dem::SystemConfig sc = app::read_system_config(cfg, threads, force);
   const double voxel_m = cfg.number("output.voxel_m", 5e-6);
   const long checkpoint_every = checkpoint_every_cli >= 0 ? checkpoint_every_cli : cfg.integer("output.checkpoint_every", 50000);
@@ -95,13 +101,19 @@ int body(int argc, char** argv) {
   if (plan.relax_steps < 0) throw dem::InputError("'compact.relax_steps' must be >= 0");
   if (!(plan.strain_rate_per_s > 0) || !std::isfinite(plan.strain_rate_per_s))
     throw dem::InputError("'compact.strain_rate_per_s' must be finite and positive");
+  for (const auto& [key, mu] : {std::pair{"compact.wall_friction", wall_friction}, {"compact.floor_friction", friction.floor},
+                                {"compact.platen_friction", friction.platen}, {"compact.side_wall_friction", friction.sides}})
+    if (!std::isfinite(mu)) throw dem::InputError(std::string("'") + key + "' must be finite (negative: the grains' friction)");
+  if (!(plan.seat_stress_factor > 0) || !std::isfinite(plan.seat_stress_factor))
+    throw dem::InputError("'compact.seat_stress_factor' must be finite and positive");
 
   const dem::Pack input = dem::read_pack_csv(pack_path);
   app::check_grain_memory(double(input.grains.size()), 3, 6, "--pack");
   if (input.dimension != 3) throw dem::InputError("'--pack': sedrock-compact needs a 3D pack");
   app::make_output_dir(out);
   const dem::Box box0 = input.box;
-  const double h0 = dem::pack_top(input) - box0.lo[2];
+  const double h0 = dem::pack_top(input) - box0.lo[2];  // the top grain: the reachability check's (conservative) height
+  const double h0_half = dem::pack_top_half_density(input, plan.h0_bin_m) - box0.lo[2];
   app::check_voxel_size(app::paper_region(box0), voxel_m, "output.voxel_m");
   {
     // A reduction cannot take away more than the pore volume: refuse one that would leave the bulk
@@ -125,7 +137,7 @@ int body(int argc, char** argv) {
     cres.reduction = plan.target_reduction;
   } else {
     dem::CompactionGeometry geom;
-    dem::System sys = dem::make_compaction_system(input, plan, sc, wall_friction, geom);
+    dem::System sys = dem::make_compaction_system(input, plan, sc, friction, geom);
     if (!resume.empty()) {
       sys = dem::System::load_checkpoint(resume, "sedrock-compact");
       if (sys.size() != std::size_t(input.grains.size()))
@@ -170,6 +182,11 @@ int body(int argc, char** argv) {
   // Whole-pack porosity from volumes: bulk = box footprint × compacted height; solid = Σ V - Σ lens.
   const double bulk = result.box.extent(0) * result.box.extent(1) * (result.box.hi[2] - result.box.lo[2]);
   const double phi_whole = 1 - (ov.grain_volume_m3 - ov.lens_volume_m3) / bulk;
+  // The strain the grains actually saw: those starting in the golden layer, and all of them.
+  const auto [strain_layer, tracked_layer] = app::tracked_vertical_strain(input, result, layer);
+  const app::Region everything{box0.lo[0], box0.hi[0], box0.lo[1], box0.hi[1], box0.lo[2], box0.lo[2] + 2 * h0};
+  const auto [strain_all, tracked_all] = app::tracked_vertical_strain(input, result, everything);
+  auto num_or_null = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
   app::Json summary{
       {"app", "sedrock-compact"},
       {"method", method},
@@ -177,7 +194,15 @@ int body(int argc, char** argv) {
       {"n_grains", result.grains.size()},
       {"bulk_volume_reduction", cres.reduction},
       {"target_reached", method == "shift" || cres.reached_target},
-      {"h0_m", h0},
+      {"h0_rule", method == "shift" ? "(shift: every height scales by 1 - reduction)" : dem::h0_rule_name(plan.h0_rule)},
+      {"h0_m", method == "shift" ? h0_half : cres.h0_m},
+      {"h0_top_m", h0},
+      {"h0_half_density_m", h0_half},
+      {"seated_step", cres.seated_step >= 0 ? Json(cres.seated_step) : Json(nullptr)},
+      {"shift_factor", method == "shift" ? Json(1 - plan.target_reduction) : Json(nullptr)},
+      {"tracked_strain_layer", num_or_null(strain_layer)},
+      {"tracked_grains_layer", tracked_layer},
+      {"tracked_strain_whole", num_or_null(strain_all)},
       {"pack_height_m", result.box.hi[2] - result.box.lo[2]},
       {"porosity_region", phi_region},
       {"region_m", app::region_json(region)},
@@ -200,11 +225,17 @@ int body(int argc, char** argv) {
       {"seed", input.seed >= 0 ? Json(input.seed) : Json(nullptr)},  // the input pack's (no draws here)
       {"unbalanced_force_ratio", unbalanced},
       {"config", {{"file", config_path}, {"axes", axes}, {"material", app::material_json(sc.material)},
-                  {"wall_friction", wall_friction < 0 ? sc.material.friction : wall_friction}}}};
+                  {"wall_friction", wall_friction < 0 ? sc.material.friction : wall_friction},
+                  {"floor_friction", friction.floor < 0 ? sc.material.friction : friction.floor},
+                  {"platen_friction", friction.platen < 0 ? sc.material.friction : friction.platen},
+                  {"side_wall_friction", friction.sides < 0 ? sc.material.friction : friction.sides},
+                  {"seat_stress_factor", plan.seat_stress_factor}}}};
   app::write_summary(out, summary);
   std::cerr << "compaction (" << method << "): reduction " << cres.reduction << ", porosity region " << phi_region.dump()
             << ", layer " << phi_layer.dump() << ", whole " << phi_whole << ", overlap volume fraction "
-            << ov.overlap_volume_fraction() << ", wall stress " << cres.wall_stress_pa << " Pa\n";
+            << ov.overlap_volume_fraction() << ", wall stress " << cres.wall_stress_pa << " Pa; H0 "
+            << (method == "shift" ? h0_half : cres.h0_m) << " m (top " << h0 << ", half density " << h0_half
+            << "); strain of the layer's grains " << strain_layer << "\n";
   return 0;
 }
 

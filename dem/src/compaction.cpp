@@ -3,14 +3,29 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <sstream>
 
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/dem/pack_stats.hpp"
 
 namespace sedrock::dem {
 
+H0Rule parse_h0_rule(const std::string& name) {
+  if (name == "top") return H0Rule::Top;
+  if (name == "half_density") return H0Rule::HalfDensity;
+  if (name == "seated") return H0Rule::Seated;
+  throw InputError("'compact.h0_rule' must be top, half_density or seated, got '" + name + "'");
+}
+
+std::string h0_rule_name(H0Rule r) {
+  return r == H0Rule::Top ? "top" : r == H0Rule::HalfDensity ? "half_density" : "seated";
+}
+
 System make_compaction_system(const Pack& pack, const CompactionPlan& plan, const SystemConfig& config,
-                              double wall_friction, CompactionGeometry& geom) {
+                              const CompactionWallFriction& friction, CompactionGeometry& geom) {
+  if (!(plan.seat_stress_factor > 0) || !std::isfinite(plan.seat_stress_factor))
+    throw InputError("'compact.seat_stress_factor' must be finite and positive");
   if (!(plan.target_reduction > 0 && plan.target_reduction < 1))
     throw InputError("'reduction' must lie in (0, 1), got " + std::to_string(plan.target_reduction));
   if (!(plan.strain_rate_per_s > 0) || !std::isfinite(plan.strain_rate_per_s))
@@ -29,8 +44,13 @@ System make_compaction_system(const Pack& pack, const CompactionPlan& plan, cons
     double top = -1e300;
     for (const auto& g : pack.grains) top = std::max(top, (a == 0 ? g.x : a == 1 ? g.y : g.z) + g.r);
     geom.box.hi[std::size_t(a)] = top;
-    geom.h0[std::size_t(a)] = top - geom.box.lo[std::size_t(a)];
+    geom.h0_top[std::size_t(a)] = top - geom.box.lo[std::size_t(a)];
+    geom.h0[std::size_t(a)] = geom.h0_top[std::size_t(a)];
+    if (a == up && nd == 3 && plan.h0_rule == H0Rule::HalfDensity)
+      geom.h0[std::size_t(a)] = pack_top_half_density(pack, plan.h0_bin_m) - geom.box.lo[std::size_t(a)];
   }
+  if (plan.h0_rule == H0Rule::Seated && config.gravity_m_s2.norm() == 0)
+    throw InputError("'compact.h0_rule' = seated needs gravity (the self-weight stress is its reference)");
   // Walls: lower faces on every axis, upper faces on lateral axes and on compacted axes.
   for (int a = 0; a < nd; ++a) {
     Vec3 n = Vec3::Zero();
@@ -50,8 +70,19 @@ System make_compaction_system(const Pack& pack, const CompactionPlan& plan, cons
       if (plan.axes[std::size_t(a)]) geom.moving_wall[std::size_t(a)] = wh;
     }
   }
-  if (wall_friction >= 0)
-    for (int w = 0; w < sys.wall_count(); ++w) sys.set_wall_friction(w, wall_friction);
+  // Walls were added per axis: lower, then upper (absent for an uncompacted vertical axis).
+  int w = 0;
+  for (int a = 0; a < nd; ++a) {
+    const bool has_upper = a != up || plan.axes[std::size_t(a)];
+    const double lo_mu = a == up ? friction.floor : friction.sides;
+    const double hi_mu = a == up ? friction.platen : friction.sides;
+    if (lo_mu >= 0) sys.set_wall_friction(w, lo_mu);
+    ++w;
+    if (has_upper) {
+      if (hi_mu >= 0) sys.set_wall_friction(w, hi_mu);
+      ++w;
+    }
+  }
   return sys;
 }
 
@@ -84,12 +115,46 @@ CompactionResult compact(System& sys, const CompactionPlan& plan, const Compacti
     }
   };
   CompactionResult res;
-  double red = reduction_now(sys, geom);
+  CompactionGeometry g = geom;  // the Seated rule sets H0 on the way down
+  const int up = sys.config().dimension - 1;
+  const int up_wall = g.moving_wall[std::size_t(up)];
+  bool seated = plan.h0_rule != H0Rule::Seated || up_wall < 0;
+  double seat_stress_pa = 0;
+  if (!seated) {
+    double weight = 0;
+    for (std::size_t i = 0; i < sys.size(); ++i) weight += sys.mass_kg(int(i)) * sys.config().gravity_m_s2.norm();
+    double area = 1;
+    for (int a = 0; a < sys.config().dimension; ++a)
+      if (a != up) area *= g.box.extent(a);
+    if (sys.config().dimension == 2) area *= sys.config().disk_thickness_m;
+    seat_stress_pa = plan.seat_stress_factor * weight / area;
+    g.h0[std::size_t(up)] = g.h0_top[std::size_t(up)];  // until seated: reductions from the top
+    // A resumed run was seated before its checkpoint: its H0 is in the protocol state.
+    std::istringstream st(sys.protocol_state());
+    std::string w1, w2, h0_text;
+    long step = -1;
+    if (st >> w1 >> w2 >> h0_text >> step && w1 == "compaction" && w2 == "seated") {
+      const double h0 = std::strtod(h0_text.c_str(), nullptr);
+      if (!(h0 > 0) || !std::isfinite(h0)) throw InputError("checkpoint: a corrupt seated height '" + h0_text + "'");
+      g.h0[std::size_t(up)] = h0;
+      res.seated_step = step;
+      seated = true;
+    }
+  }
+  double red = reduction_now(sys, g);
   if (red < plan.target_reduction) set_speed(plan.strain_rate_per_s);
   while (red < plan.target_reduction && sys.step_count() < plan.max_steps) {
     // Do not overshoot: the last step moves the wall just far enough.
     sys.step();
-    red = reduction_now(sys, geom);
+    if (!seated && sys.wall_stress_pa(up_wall) >= seat_stress_pa) {
+      seated = true;
+      g.h0[std::size_t(up)] = sys.wall_point_m(up_wall)[up] - g.box.lo[std::size_t(up)];
+      res.seated_step = sys.step_count();
+      std::ostringstream st;
+      st << "compaction seated " << std::hexfloat << g.h0[std::size_t(up)] << ' ' << res.seated_step;
+      sys.set_protocol_state(st.str());
+    }
+    red = seated ? reduction_now(sys, g) : -1;
     const long s = sys.step_count();
     if (hooks.periodic_due(s)) hooks.periodic(sys);
     if (hooks.progress && hooks.progress_every > 0 && s % hooks.progress_every == 0) {
@@ -108,17 +173,22 @@ CompactionResult compact(System& sys, const CompactionPlan& plan, const Compacti
   sys.run(plan.relax_steps);
   (void)start;
   res.steps = sys.step_count();
-  res.reduction = reduction_now(sys, geom);
+  res.reduction = reduction_now(sys, g);
+  for (int a = 0; a < 3; ++a)
+    if (g.moving_wall[std::size_t(a)] >= 0) {
+      res.h0_m = g.h0[std::size_t(a)];
+      break;
+    }
   for (int a = 0; a < 3; ++a) {
     const int w = geom.moving_wall[std::size_t(a)];
     if (w < 0) continue;
     res.wall_stress_pa = sys.wall_stress_pa(w);
     break;
   }
-  res.final_box = geom.box;
+  res.final_box = g.box;
   for (int a = 0; a < 3; ++a)
-    if (geom.moving_wall[std::size_t(a)] >= 0)
-      res.final_box.hi[std::size_t(a)] = sys.wall_point_m(geom.moving_wall[std::size_t(a)])[a];
+    if (g.moving_wall[std::size_t(a)] >= 0)
+      res.final_box.hi[std::size_t(a)] = sys.wall_point_m(g.moving_wall[std::size_t(a)])[a];
   // Inertial number with the mean grain diameter.
   double dsum = 0;
   for (std::size_t i = 0; i < sys.size(); ++i) dsum += 2 * sys.radius_m(int(i));
@@ -134,26 +204,13 @@ Pack vertical_shift(const Pack& pack, double reduction) {
     throw InputError("'reduction' must lie in (0, 1), got " + std::to_string(reduction));
   const int up = pack.dimension - 1;
   const double z0 = pack.box.lo[std::size_t(up)];
-  const double h0 = pack_top(pack) - z0;
-  const double target = z0 + (1 - reduction) * h0;
-  auto coord = [&](const Grain& g) { return up == 2 ? g.z : g.y; };
-  auto top_for = [&](double s) {
-    double t = -1e300;
-    for (const auto& g : pack.grains) t = std::max(t, z0 + s * (coord(g) - z0) + g.r);
-    return t;
-  };
-  double lo = 0, hi = 1;
-  if (top_for(lo) > target) throw InputError("vertical shift: reduction too large for the largest grain");
-  for (int it = 0; it < 200; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (top_for(mid) > target ? hi : lo) = mid;
-  }
+  const double s = 1 - reduction;
   Pack out = pack;
   for (auto& g : out.grains) {
     double& z = up == 2 ? g.z : g.y;
-    z = z0 + lo * (z - z0);
+    z = z0 + s * (z - z0);
   }
-  out.box.hi[std::size_t(up)] = target;
+  out.box.hi[std::size_t(up)] = z0 + s * (pack_top(pack) - z0);
   return out;
 }
 

@@ -1,6 +1,8 @@
 // Pair statistics of a pack on a cell grid.
 #include "sedrock/dem/pack_stats.hpp"
 
+#include "sedrock/dem/errors.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -32,6 +34,50 @@ double pack_top(const Pack& pack) {
   double t = -1e300;
   for (const auto& g : pack.grains) t = std::max(t, (pack.dimension == 3 ? g.z : g.y) + g.r);
   return t;
+}
+
+std::vector<double> solid_fraction_profile_z(const Pack& pack, double bin_m) {
+  if (pack.dimension != 3) throw InputError("solid-fraction profile: a 3D pack is needed");
+  if (!(bin_m > 0) || !std::isfinite(bin_m)) throw InputError("solid-fraction profile: the bin must be positive");
+  const double z0 = pack.box.lo[2], top = pack_top(pack);
+  const double area = pack.box.extent(0) * pack.box.extent(1);
+  if (!(area > 0)) throw InputError("solid-fraction profile: the box has no footprint");
+  const std::size_t nb = std::size_t(std::max(1.0, std::ceil((top - z0) / bin_m)));
+  if (nb > 100'000'000) throw InputError("solid-fraction profile: too many bins");
+  std::vector<double> v(nb, 0.0);
+  // Volume of a sphere of radius r below the plane at t (centre at 0), t in [-r, r].
+  auto below = [](double r, double t) {
+    t = std::clamp(t, -r, r);
+    return M_PI * (r * r * t - t * t * t / 3 + 2 * r * r * r / 3);
+  };
+  for (const auto& g : pack.grains) {
+    const long k0 = std::max(0L, long(std::floor((g.z - g.r - z0) / bin_m)));
+    const long k1 = std::min(long(nb) - 1, long(std::floor((g.z + g.r - z0) / bin_m)));
+    for (long k = k0; k <= k1; ++k) {
+      const double a = z0 + double(k) * bin_m - g.z, b = a + bin_m;
+      v[std::size_t(k)] += below(g.r, b) - below(g.r, a);
+    }
+  }
+  for (auto& x : v) x /= area * bin_m;
+  return v;
+}
+
+double pack_top_half_density(const Pack& pack, double bin_m) {
+  const std::vector<double> f = solid_fraction_profile_z(pack, bin_m);
+  const std::size_t nb = f.size();
+  if (nb < 10) throw InputError("pack surface: the pack is lower than 10 slabs of " + format_g(bin_m) + " m");
+  std::vector<double> mid(f.begin() + std::ptrdiff_t(nb / 5), f.begin() + std::ptrdiff_t(4 * nb / 5));
+  std::nth_element(mid.begin(), mid.begin() + std::ptrdiff_t(mid.size() / 2), mid.end());
+  const double half = 0.5 * mid[mid.size() / 2];
+  const double z0 = pack.box.lo[2];
+  // From the top down: the highest slab at or above half the bulk value; the surface lies between
+  // its centre and the next slab's, where the profile crosses the half.
+  for (std::size_t k = nb - 1; k-- > 0;)
+    if (f[k] >= half) {
+      const double zk = z0 + (double(k) + 0.5) * bin_m;
+      return zk + bin_m * (f[k] - half) / (f[k] - f[k + 1]);
+    }
+  return pack_top(pack);  // not reached: the median slab is at or above half
 }
 
 std::vector<double> radii(const Pack& pack) {

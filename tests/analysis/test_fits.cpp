@@ -19,11 +19,12 @@ TEST(QuadraticFit, RecoversAnExactParabola) {
   std::vector<double> x{-1, 0, 0.5, 2, 3}, y;
   for (double v : x) y.push_back(1.25 * v * v - 0.5 * v + 3);
   const auto f = fit_quadratic(x, y);
+  // Exact data: the coefficients and R² are round-off away from the parabola's.
   EXPECT_NEAR(f.a, 1.25, 1e-12);
   EXPECT_NEAR(f.b, -0.5, 1e-12);
   EXPECT_NEAR(f.c, 3, 1e-12);
   EXPECT_NEAR(f.r_squared, 1, 1e-12);
-  EXPECT_NEAR(f.a_stderr, 0, 1e-6);
+  EXPECT_NEAR(f.a_stderr, 0, 1e-6);  // TODO(tolerance): reason unknown (zero residuals, so ~round-off)
   EXPECT_NEAR(f(2.0), 1.25 * 4 - 1 + 3, 1e-12);
 }
 
@@ -34,7 +35,7 @@ TEST(QuadraticFit, ThePapersTenPointsGiveTheLeastSquaresCoefficients) {
   EXPECT_NEAR(f.a, -2.42, 0.005);
   EXPECT_NEAR(f.b, 6.03, 0.005);
   EXPECT_NEAR(f.c, -1.65, 0.005);
-  EXPECT_GT(f.r_squared, 0.98);
+  EXPECT_GT(f.r_squared, 0.98);  // the fit's R² is 0.982 (docs/cracks.md)
   // Its residual sum is smaller than Eq. 17's: the least-squares property itself.
   double ss_fit = 0, ss_eq17 = 0;
   for (size_t i = 0; i < kPaperX.size(); ++i) {
@@ -73,6 +74,7 @@ TEST(QuadraticFit, RejectsBadInput) {
 }
 
 TEST(Spearman, RanksAndTies) {
+  // Closed forms of rank sums: 1e-12 is round-off.
   EXPECT_NEAR(spearman_rank_correlation({1, 2, 3, 4}, {10, 20, 25, 100}), 1.0, 1e-12);
   EXPECT_NEAR(spearman_rank_correlation({1, 2, 3, 4}, {4, 3, 2, 1}), -1.0, 1e-12);
   // 1 - 6 Σd² / (n (n² - 1)) with d = (-1, 1, -1, 1, 0): 1 - 24/120.
@@ -88,6 +90,7 @@ TEST(BoxCountingFit, PowerLawGivesItsExponentAndLocalSlopes) {
   std::vector<double> a{0.04, 0.02, 0.01, 0.005}, n;
   for (double v : a) n.push_back(3.0 * std::pow(v / 0.04, -1.5));
   const auto f = fit_box_counting(a, n);
+  // An exact power law (and exact slopes 2 and 1 below): round-off of the logarithms only.
   EXPECT_NEAR(f.dimension, 1.5, 1e-12);
   EXPECT_NEAR(f.r_squared, 1, 1e-12);
   EXPECT_EQ(f.n, 4);

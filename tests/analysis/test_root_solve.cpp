@@ -14,6 +14,7 @@ TEST(RootSolve, FindsTheRootOfASmoothSystem) {
   };
   const auto r = solve_roots(f, {0.0, 0.0}, 1e-6, 50);
   ASSERT_TRUE(r.converged);
+  // 10× the stopping test |f_i| < 1e-6.
   EXPECT_NEAR(std::exp(r.x[0]), 1.25, 1e-5);
   EXPECT_NEAR(std::exp(r.x[1]) * (1 + 0.1 * r.x[0]), 1.2, 1e-5);
 }
@@ -27,6 +28,7 @@ TEST(RootSolve, ToleratesNoiseBelowTheJacobianStep) {
   };
   const auto r = solve_roots(f, {0.0, 0.0}, 0.005, 30, 0.05);
   ASSERT_TRUE(r.converged);
+  // |f_i| < 0.005 plus the 0.002 noise: x0 within 0.007; x1 within 0.007 + 0.3 × 0.007 = 0.0091.
   EXPECT_NEAR(r.x[0], 0.223, 0.01);
   EXPECT_NEAR(r.x[1], 0.182 - 0.3 * 0.223, 0.01);
 }

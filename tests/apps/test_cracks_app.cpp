@@ -169,9 +169,9 @@ TEST(CracksApp, SyntheticCompressionTestEndToEnd) {
   EXPECT_TRUE(s["seed"].is_null());
   EXPECT_TRUE(s.contains("version"));
   ASSERT_EQ(s["box_sizes_m"].size(), 4u);  // 5, 2.5, 1.25, 0.625 mm: the mean length is ~0.46 mm
-  EXPECT_NEAR(s["box_sizes_m"][0].get<double>(), 5e-3, 1e-12);
+  EXPECT_NEAR(s["box_sizes_m"][0].get<double>(), 5e-3, 1e-12);  // width/8 = 40 mm/8: round-off only
   ASSERT_EQ(s["table"].size(), 20u);
-  EXPECT_NEAR(s["peak"]["strain"].get<double>(), 0.00614, 1e-9);
+  EXPECT_NEAR(s["peak"]["strain"].get<double>(), 0.00614, 1e-9);  // a sampled row (step 61,400): round-off only
   EXPECT_EQ(s["broken_bonds_check"]["mismatches"], 0);
   EXPECT_GT(s["broken_bonds_check"]["rows"].get<int>(), 300);
   // Early states have a D; late ones fill more than half of the large boxes and are left without

@@ -98,7 +98,7 @@ TEST(PlotCanvas, ClipAndDiscs) {
   Canvas d(30, 30);
   d.disc(15, 15, 5, colours::black);
   int n = ink_count(d);
-  EXPECT_NEAR(n, M_PI * 25, 10);  // lattice points in a disc of radius 5 (Gauss: 81)
+  EXPECT_NEAR(n, M_PI * 25, 10);  // lattice points in a disc of radius 5 (Gauss: 81); loose, 81 pinned below
   EXPECT_EQ(n, 81);
   Canvas e(30, 30);
   e.circle(15, 15, 8, colours::black, 1.0);
@@ -113,6 +113,7 @@ TEST(PlotCanvas, AntialiasedLineBlendsEdges) {
   c.line(0, 4.5, 19, 4.5, colours::black, 1.0);  // between two rows: both half covered
   const Colour a = c.pixel(10, 4), b = c.pixel(10, 5);
   EXPECT_EQ(a, b);
+  // Half covered: about 128 of 255. TODO(tolerance): reason unknown (the 100..160 window).
   EXPECT_GT(a[0], 100);
   EXPECT_LT(a[0], 160);
   EXPECT_TRUE(is_white(c, 10, 3));
@@ -170,7 +171,7 @@ TEST(PlotTicks, NiceLinearAndLogTicks) {
   auto t = nice_ticks(0, 0.0071, AxisScale::Linear, 7);
   ASSERT_EQ(t.size(), 8u);
   EXPECT_DOUBLE_EQ(t.front(), 0);
-  EXPECT_NEAR(t.back(), 0.007, 1e-15);
+  EXPECT_NEAR(t.back(), 0.007, 1e-15);  // 7 steps of 0.001: round-off only
   auto l = tick_labels(t, AxisScale::Linear);
   EXPECT_EQ(l[0], "0");
   EXPECT_EQ(l[1], "0.001");

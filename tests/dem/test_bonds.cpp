@@ -71,14 +71,14 @@ TEST(BondLaw, ShearBreaksAtShearStrengthThenSlidesAtMuFn) {
     max_ft = std::max(max_ft, std::abs(f.force_on_b.y()));
   }
   ASSERT_EQ(f.broke, BondBreak::Shear);
-  EXPECT_NEAR(max_ft, b.shear_strength_force, p.kt * 1e-10);
+  EXPECT_NEAR(max_ft, b.shear_strength_force, p.kt * 1e-10);  // within one shear increment (kt · 1e-10 m)
   // After the break: an ordinary contact sliding at μ Fn, from the capped history.
   const double mu_fn = p.friction * p.kn * overlap;
-  EXPECT_NEAR(std::abs(f.force_on_b.y()), mu_fn, 1e-9 * mu_fn);
+  EXPECT_NEAR(std::abs(f.force_on_b.y()), mu_fn, 1e-9 * mu_fn);  // the cap is exact: round-off only
   for (int j = 0; j < 100; ++j) {
     const ContactForce c = linear_contact(n, overlap, Vec3(0, vt, 0), shear, 0, dt, p);
     EXPECT_TRUE(c.slipping);
-    EXPECT_NEAR(std::abs(c.force_on_b.y()), mu_fn, 1e-9 * mu_fn);
+    EXPECT_NEAR(std::abs(c.force_on_b.y()), mu_fn, 1e-9 * mu_fn);  // the Coulomb cap: round-off only
   }
 }
 
@@ -90,7 +90,7 @@ TEST(BondLaw, UnbreakableBondCarriesAnyTension) {
   Vec3 shear = Vec3::Zero();
   const BondForce f = contact_bond(Vec3::UnitX(), -1e-6, Vec3::Zero(), shear, 0, 1e-8, p, b, true);
   EXPECT_EQ(f.broke, BondBreak::None);
-  EXPECT_NEAR(f.normal, -p.kn * 1e-6, 1e-6);
+  EXPECT_NEAR(f.normal, -p.kn * 1e-6, 1e-6);  // kn·δ of 4e4 N: round-off only (1e-6 N)
 }
 
 TEST(BondedPair, PulledApartBreaksAtTheStretchOfItsStrengthAndIsRecorded) {
@@ -120,13 +120,14 @@ TEST(BondedPair, PulledApartBreaksAtTheStretchOfItsStrengthAndIsRecorded) {
   // The break is detected at the first step past the stretch: the stretch before that step lies
   // within one step's relative displacement (<= 0.4 m/s × 1e-9 s) below it.
   EXPECT_LE(stretch, stretch_at_break);
-  EXPECT_GE(stretch, stretch_at_break - 0.4 * c.dt_s * 1.0001);
+  EXPECT_GE(stretch, stretch_at_break - 0.4 * c.dt_s * 1.0001);  // × 1.0001: round-off margin on that bound
   const auto ev = s.take_bond_breaks();
   ASSERT_EQ(ev.size(), 1u);
   EXPECT_EQ(ev[0].mode, BondBreak::Tension);
-  EXPECT_NEAR(std::abs(ev[0].normal.x()), 1.0, 1e-12);
+  EXPECT_NEAR(std::abs(ev[0].normal.x()), 1.0, 1e-12);  // a unit vector along x: round-off only
+  // TODO(tolerance): reason unknown (1e-6 m = 0.5% of R; the symmetric pair keeps its midpoint).
   EXPECT_NEAR(ev[0].point_m.x(), 0.5 * (s.position_m(0).x() + s.position_m(1).x()), 1e-6);
-  EXPECT_NEAR(s.bond_area_m2(0), 2 * r * 1.0, 1e-15);
+  EXPECT_NEAR(s.bond_area_m2(0), 2 * r * 1.0, 1e-15);  // 2 min(R) t of 4e-4 m²: round-off only
   EXPECT_EQ(s.bond_grain_id(0, 0), 10);
   EXPECT_EQ(s.bond_grain_id(0, 1), 11);
   EXPECT_THROW(s.add_bond(0, 1, sc, ss), InputError);  // the pair is bonded already
@@ -157,7 +158,7 @@ TEST(BondStrengths, DrawsHaveTheStatedMeanAndDeviationAndRepeat) {
   EXPECT_NEAR(sd1, 35e6, 0.01 * 35e6);
   EXPECT_NEAR(sd2, 20e6, 0.01 * 20e6);
   EXPECT_GT(redraws, 0);
-  EXPECT_LT(redraws, 200);
+  EXPECT_LT(redraws, 200);  // expected ≈ 84 (1 in 1,200 of 1e5, σ ≈ 9)
   BondStrengths bad = st;
   bad.normal_sd_pa = -1;
   EXPECT_THROW(draw_bond_strengths(bad, 1, 10), InputError);

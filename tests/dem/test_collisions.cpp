@@ -70,9 +70,11 @@ TEST(Verification, ObliqueImpactSlidesAtCoulombLimit) {
   }
   ASSERT_TRUE(touched);
   EXPECT_LE(max_excess, 1e-12);  // |Ft| <= μ Fn at every step (Eq. 8)
+  // TODO(tolerance): reason unknown (2e-4 = 2% of v_n; Verlet's error at dt = T/200 is far smaller).
   EXPECT_NEAR(s.velocity_m_s(0).z(), 0.01, 2e-4);  // elastic rebound
   EXPECT_NEAR(s.velocity_m_s(0).x(), 0.05 - 0.3 * 0.02, 2e-4);
   // The friction impulse spins the sphere: I Δω = r J_t, I = 2/5 m r^2.
+  // TODO(tolerance): reason unknown (2% of the closed-form spin).
   EXPECT_NEAR(s.angular_velocity_rad_s(0).y(), 0.3 * 0.02 * 2.5 / kR, 0.02 * 0.3 * 0.02 * 2.5 / kR);
 }
 

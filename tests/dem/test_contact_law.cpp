@@ -23,18 +23,19 @@ TEST(ContactLaw, TangentialSpringThenCoulombSlip) {
   Vec3 s = Vec3::Zero();
   // Small sliding: elastic, Ft = -kt * v dt.
   auto f = linear_contact(Vec3::UnitX(), 0.1, Vec3(0, 0.01, 0), s, 1.0, 1.0, p);
-  EXPECT_NEAR(f.force_on_b.y(), -0.05, 1e-15);
+  EXPECT_NEAR(f.force_on_b.y(), -0.05, 1e-15);  // closed form kt·v·dt: round-off of one product
   EXPECT_FALSE(f.slipping);
   // Large sliding: capped at c + mu Fn = 0.5 (Eq. 8-9), history rescaled to match.
   f = linear_contact(Vec3::UnitX(), 0.1, Vec3(0, 1.0, 0), s, 1.0, 1.0, p);
   EXPECT_TRUE(f.slipping);
+  // Closed forms: round-off of the cap and of the rescaled history only.
   EXPECT_NEAR(f.force_on_b.y(), -0.5, 1e-12);
   EXPECT_NEAR(s.norm() * p.kt, 0.5, 1e-12);
   // Cohesion raises the limit.
   p.cohesion = 0.25;
   s.setZero();
   f = linear_contact(Vec3::UnitX(), 0.1, Vec3(0, 1.0, 0), s, 1.0, 1.0, p);
-  EXPECT_NEAR(f.force_on_b.y(), -0.75, 1e-12);
+  EXPECT_NEAR(f.force_on_b.y(), -0.75, 1e-12);  // closed form c + μ Fn: round-off only
 }
 
 TEST(ContactLaw, HistoryRotatesIntoTangentPlaneKeepingLength) {
@@ -42,6 +43,7 @@ TEST(ContactLaw, HistoryRotatesIntoTangentPlaneKeepingLength) {
   Vec3 s(0, 0.01, 0);
   const Vec3 n = Vec3(1, 1, 0).normalized();
   linear_contact(n, 0.1, Vec3::Zero(), s, 1.0, 1.0, p);
+  // Projection and rescale of a 0.01 vector: round-off only.
   EXPECT_NEAR(s.dot(n), 0.0, 1e-15);
   EXPECT_NEAR(s.norm(), 0.01, 1e-15);
 }
@@ -54,7 +56,7 @@ TEST(ContactLaw, DampingTerms) {
   Vec3 s = Vec3::Zero();
   const auto f = linear_contact(Vec3::UnitX(), 0.0, Vec3(-1, 0, 0), s, 1.0, 0.01, p);
   EXPECT_DOUBLE_EQ(f.normal, 4.0);  // approaching at 1: (2 + 2) * 1
-  EXPECT_NEAR(restitution_linear_dashpot(1.0, 1.0, 0.0), 1.0, 1e-15);
+  EXPECT_NEAR(restitution_linear_dashpot(1.0, 1.0, 0.0), 1.0, 1e-15);  // no damping: e = 1 up to round-off
 }
 
 TEST(Servo, SpeedTowardsTargetAndCapped) {

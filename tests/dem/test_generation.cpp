@@ -54,15 +54,17 @@ TEST(SizeDistribution, TruncatedNormalLogNormalAndTable) {
   t.table_cdf = {0, 0.5, 1};
   t.validate();
   const auto qs = radius_quantiles(t.sample(rng, 20000), {0.5});
+  // Table {0, 0.5, 1} is uniform on [0.07, 0.13] mm: 0.002 mm is ~9 standard errors of a 20,000-draw median.
   EXPECT_NEAR(qs[0], 0.1e-3, 0.002e-3);
   const auto qn = radius_quantiles(n.sample(rng, 20000), {0.5});
-  EXPECT_NEAR(qn[0], 0.1e-3, 0.001e-3);
+  EXPECT_NEAR(qn[0], 0.1e-3, 0.001e-3);  // truncation at ±3σ is symmetric; ~11 standard errors of the median
   const auto ql = radius_quantiles(ln.sample(rng, 20000), {0.5});
+  // The asymmetric truncation moves the median to ≈0.0986 mm; the rest is ~4 standard errors (1.5e-4 mm).
   EXPECT_NEAR(ql[0], 0.1e-3, 0.002e-3);
   // Mass-basis table puts more grains at small radii than the number basis.
   t.table_basis = CurveBasis::Mass;
   const auto qm = radius_quantiles(t.sample(rng, 20000), {0.5});
-  EXPECT_LT(qm[0], 0.098e-3);
+  EXPECT_LT(qm[0], 0.098e-3);  // direction only: bins weighted by 1/<R³> put the median at ≈0.091 mm
 }
 
 TEST(Placement, NoOverlapsInsideBox) {
@@ -77,7 +79,7 @@ TEST(Placement, NoOverlapsInsideBox) {
     EXPECT_GE(g.x - g.r, 0.0);
     EXPECT_LE(g.z + g.r, p.box.hi[2]);
   }
-  EXPECT_LE(solid_fraction(r, p.box, 3), 0.25 + 1e-12);  // the box grew
+  EXPECT_LE(solid_fraction(r, p.box, 3), 0.25 + 1e-12);  // the box grew to the default cap 0.25; 1e-12: round-off
 }
 
 TEST(Placement, MoreThanFitIsAnError) {

@@ -65,7 +65,7 @@ TEST(HexLattice, ModuliMatchTheClosedForm) {
   const double sigma = s.wall_normal_force_N(platen) / (nx * 2 * r * t);  // a row carries nx disks, 2r apart
   const double e_closed = 2 * std::sqrt(3.0) * kn * (kn + ks) / (t * (3 * kn + ks));
   const double nu_closed = (kn - ks) / (3 * kn + ks);
-  ASSERT_GT(eps_y, 5e-5);
+  ASSERT_GT(eps_y, 5e-5);  // the platen did load: half the ~1e-4 strain aimed for
   // 2%: the tolerance; edge relaxation and the residual motion after the hold are smaller.
   EXPECT_NEAR(sigma / eps_y, e_closed, 0.02 * e_closed);
   EXPECT_NEAR(-eps_x / eps_y, nu_closed, 0.02 * nu_closed);

@@ -25,6 +25,7 @@ TEST(Verification, FreeFallIsExact) {
   s.add_grain(Vec3(0, 0, 1.0), 1e-4, 0);
   s.run(10000);
   const double t = 1e-2;
+  // Velocity Verlet is exact under a constant force: 1e-12 is the round-off of 1e4 steps.
   EXPECT_NEAR(s.position_m(0).z(), 1.0 - 0.5 * 9.81 * t * t, 1e-12);
   EXPECT_NEAR(s.velocity_m_s(0).z(), -9.81 * t, 1e-12);
 }
@@ -50,6 +51,8 @@ TEST(Verification, SphereAtRestOnFloor) {
   s.run(50000);
   const double m = 4.0 / 3.0 * M_PI * 2650 * r * r * r;
   const double overlap = r - s.position_m(0).z();
+  // 1e-6 relative: the damped bounce falls below 1e-6 within a few thousand of the 50,000 steps;
+  // then Kn·δ = m g holds up to round-off.
   EXPECT_NEAR(overlap, m * 9.81 / 100, 1e-6 * m * 9.81 / 100);
   EXPECT_NEAR(s.wall_normal_force_N(0), m * 9.81, 1e-6 * m * 9.81);
 }
@@ -65,6 +68,6 @@ TEST(Verification, DiskAtRestOnWall2D) {
   s.run(50000);
   const double m = M_PI * 2650 * r * r * 1e-3;
   const double overlap = r - s.position_m(0).y();
-  EXPECT_NEAR(overlap, m * 9.81 / 100, 1e-6 * m * 9.81 / 100);
+  EXPECT_NEAR(overlap, m * 9.81 / 100, 1e-6 * m * 9.81 / 100);  // as in 3D: at rest, round-off only
   EXPECT_DOUBLE_EQ(s.position_m(0).z(), 0.0);
 }

@@ -38,7 +38,7 @@ System small_sediment(bool dimensionless, int threads) {
 TEST(Verification, DimensionlessEqualsSI) {
   System a = small_sediment(true, 1), b = small_sediment(false, 1);
   EXPECT_GT(a.gravity_number(), 0.0);
-  EXPECT_NEAR(b.scales().length_m, 1.0, 0.0);
+  EXPECT_NEAR(b.scales().length_m, 1.0, 0.0);  // exact: the SI solver's length unit is 1 m
   a.run(3000);
   b.run(3000);
   double worst = 0;

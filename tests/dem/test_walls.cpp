@@ -18,7 +18,7 @@ TEST(Walls, MovingWallPosition) {
   const int w = s.add_wall(Vec3(0, 0, 2e-3), -Vec3::UnitZ());
   s.set_wall_velocity(w, Vec3(0, 0, -0.01));
   s.run(1000);
-  EXPECT_NEAR(s.wall_point_m(w).z(), 2e-3 - 0.01 * 1000 * c.dt_s, 1e-12);
+  EXPECT_NEAR(s.wall_point_m(w).z(), 2e-3 - 0.01 * 1000 * c.dt_s, 1e-12);  // round-off of 1,000 updates
 }
 
 TEST(Walls, ServoReachesTargetStress) {
@@ -37,6 +37,7 @@ TEST(Walls, ServoReachesTargetStress) {
   const double gain = 2 * area / c.material.kn_N_m / (200 * c.dt_s);
   s.set_wall_servo(lid, target, gain, 0.05);
   s.run(60000);
+  // TODO(tolerance): reason unknown (60,000 steps are ~300 of the servo's ~200-step time constants).
   EXPECT_NEAR(s.wall_stress_pa(lid), target, 1e-3 * target);
   EXPECT_NEAR(s.wall_normal_force_N(0), target * area, 1e-3 * target * area);
 }

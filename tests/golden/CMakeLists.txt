@@ -23,7 +23,14 @@ endforeach()
 gtest_discover_tests(test_golden_sediment PROPERTIES LABELS golden TIMEOUT 900 FIXTURES_SETUP golden_poly_pack)
 gtest_discover_tests(test_golden_compaction PROPERTIES LABELS golden TIMEOUT 900 FIXTURES_REQUIRED golden_poly_pack)
 gtest_discover_tests(test_golden_app_errors PROPERTIES LABELS unit TIMEOUT 300)
-gtest_discover_tests(test_golden_probe_findings PROPERTIES LABELS unit TIMEOUT 300)
+# Input checks are unit tier; the two that run sedrock-sediment and compare packs byte for byte
+# (a resumed run, a run checkpointed by the clock) are verification.
+gtest_discover_tests(test_golden_probe_findings
+                     TEST_FILTER "-ProbeFindings.CheckpointsCarryTheirProducerBoxAndSeed:ProbeFindings.WallClockCheckpointInterval"
+                     PROPERTIES LABELS unit TIMEOUT 300)
+gtest_discover_tests(test_golden_probe_findings
+                     TEST_FILTER "ProbeFindings.CheckpointsCarryTheirProducerBoxAndSeed:ProbeFindings.WallClockCheckpointInterval"
+                     TEST_SUFFIX "" PROPERTIES LABELS verification TIMEOUT 300)
 
 # The compression test (sedrock-biaxial) and its crack analysis (sedrock-cracks), CI scale.
 add_executable(test_golden_biaxial test_golden_biaxial.cpp golden_util.cpp)

@@ -85,7 +85,7 @@ TEST(TriaxialRun, CiScaleSphereSpecimenShowsAPeak) {
   EXPECT_TRUE(s.at("peak_found").get<bool>());
   EXPECT_GT(s.at("broken_bonds_at_peak").get<long>(), 0);
   EXPECT_GT(s.at("youngs_modulus_pa").get<double>(), 0);
-  EXPECT_LT(s.at("confining_stress_max_deviation").get<double>(), 0.01);
+  EXPECT_LT(s.at("confining_stress_max_deviation").get<double>(), 0.01);  // 1%, as in 2D: the servo's job
 }
 
 // sedrock-calibrate recovers, within 3%, the grain kn and the strength scale of a run made with

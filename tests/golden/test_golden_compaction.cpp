@@ -17,6 +17,7 @@ TEST(GoldenCompaction, WallCompactionAndVerticalShift) {
   ASSERT_EQ(golden::run(kCompact + " --pack " + pack + " --config " + kCfg + "/paper/fig5-compaction.toml --threads 1 --out " + wall), 0);
   ASSERT_EQ(golden::run(kCompact + " --pack " + pack + " --config " + kCfg + "/paper/fig5-compaction.toml --threads 1 --method shift --out " + shift), 0);
   const auto w = golden::read_summary(wall), s = golden::read_summary(shift);
+  // Stops at the first step past 0.188 (~2e-6 a step at 2/s, dt 1e-6): 1e-3 is loose.
   EXPECT_NEAR(w["bulk_volume_reduction"].get<double>(), 0.188, 1e-3);
   // Paper (Fig. 5): 28.7% in the central region. Tolerance +-2.5 points.
   EXPECT_NEAR(w["porosity_layer"].get<double>(), 0.287, 0.025);

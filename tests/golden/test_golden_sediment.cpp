@@ -22,7 +22,7 @@ TEST(GoldenSediment, PolydisperseLayerPorosity) {
     EXPECT_TRUE(s["converged"].get<bool>());
     // Settled under gravity with a softened stiffness: overlaps must stay far below 1% of Rmin.
     EXPECT_LT(s["max_overlap_over_rmin"].get<double>(), 0.01);
-    EXPECT_LT(s["unbalanced_force_ratio"].get<double>(), 0.01);
+    EXPECT_LT(s["unbalanced_force_ratio"].get<double>(), 0.01);  // the paper's equilibrium criterion (config: 0.01)
     sum += s["porosity_layer"].get<double>();
   }
   // Paper (Fig. 4): 40% voxel porosity at 5 um. Tolerance +-2.5 points.

@@ -1,7 +1,9 @@
 // Unit tier: the findings of a new user's probe of the depositional apps (issue "Hardening and
 // speed", items 2-9), each a regression test: a clear error naming the field and a nonzero exit
 // before any work, or a warning and a flag where a run ends short, and checkpoints that say which
-// app wrote them and carry their own box and seed.
+// app wrote them and carry their own box and seed. Verification tier (tests/golden/CMakeLists.txt):
+// CheckpointsCarryTheirProducerBoxAndSeed and WallClockCheckpointInterval, which compare packs of
+// real runs byte for byte.
 #include <gtest/gtest.h>
 
 #include <filesystem>

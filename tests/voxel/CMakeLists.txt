@@ -4,8 +4,12 @@ add_library(sedrock_voxel_testpack STATIC synthetic_pack.cpp)
 target_link_libraries(sedrock_voxel_testpack PUBLIC sedrock::voxel)
 target_compile_options(sedrock_voxel_testpack PRIVATE -O2)
 
-sedrock_add_test(NAME voxel_rasterize_test LABEL verification SOURCES test_rasterize.cpp LIBS sedrock::voxel)
-sedrock_add_test(NAME voxel_power_cells_test LABEL verification SOURCES test_power_cells.cpp LIBS sedrock::voxel)
+# The *Unit suites of these two files (errors, storage, estimators and cells on hand-made input)
+# are unit tier; the *Verification suites check against exact values.
+sedrock_add_test(NAME voxel_rasterize_test LABEL verification SOURCES test_rasterize.cpp LIBS sedrock::voxel
+                 SPLIT_LABEL unit SPLIT_FILTER "*Unit.*")
+sedrock_add_test(NAME voxel_power_cells_test LABEL verification SOURCES test_power_cells.cpp LIBS sedrock::voxel
+                 SPLIT_LABEL unit SPLIT_FILTER "*Unit.*")
 sedrock_add_test(NAME voxel_cement_golden_test LABEL golden SOURCES test_cement_golden.cpp
                  LIBS sedrock_voxel_testpack)
 target_compile_options(voxel_power_cells_test PRIVATE -O2)

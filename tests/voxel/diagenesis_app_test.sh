@@ -21,7 +21,9 @@ assert not missing, missing
 assert len(s["region_m"]) == 6 and set(s["connected_porosity"]) == {"x", "y", "z"}
 for k in ["porosity_before", "porosity_after", "cement_fraction", "clay_fraction"]:
     assert 0 <= s[k] <= 1, k
+# TODO(tolerance): reason unknown (0.002, as in CementUnit.SolvedKappaHitsTargetAndUnreachableTargetsAreErrors).
 assert abs(s["porosity_after"] - 0.18) < 0.002, s["porosity_after"]
+# Clay amounts are exact to a voxel (ClayUnit.ExactAmountsOnlyInPoreAndSeeded): 0.001 is loose.
 assert abs(s["clay_fraction"] - 0.015) < 0.001, s["clay_fraction"]
 for f in s["files"]:
     assert os.path.getsize(os.path.join("good", f)) > 0, f

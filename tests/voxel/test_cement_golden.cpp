@@ -46,27 +46,27 @@ double mean_connected_fraction(const LabelVolume& v) {
 }  // namespace
 
 TEST(CementGolden, PackResemblesPapersCompactedPack) {
-  EXPECT_NEAR(fixture().porosity_before, 0.287, 0.01);
+  EXPECT_NEAR(fixture().porosity_before, 0.287, 0.01);  // ±1 point: precondition, η chosen for 28.7% (docs/voxel.md)
 }
 
 TEST(CementGolden, PapersParametersGive18Percent) {
   const Fixture& f = fixture();
   LabelGrid g = f.grid;
   const auto st = apply_cement(g, *f.geometry, {1.0, 1.0, 0.435});
-  EXPECT_NEAR(st.porosity_after, 0.180, 0.02);
+  EXPECT_NEAR(st.porosity_after, 0.180, 0.02);  // ±2 points: DESIGN.md's cement tolerance
 }
 
 TEST(CementGolden, SolvedKappaForUniformGrowthNearPaper) {
   const Fixture& f = fixture();
   const double k = solve_kappa_for_porosity(f.grid, *f.geometry, {1.0, 0.0, 0}, 0.18);
-  EXPECT_GT(k, 7.9e-3 / 2);
+  EXPECT_GT(k, 7.9e-3 / 2);  // ×2: DESIGN.md's tolerance on κ
   EXPECT_LT(k, 7.9e-3 * 2);
 }
 
 TEST(CementGolden, SolvedKappaForThroatGrowthNearPaper) {
   const Fixture& f = fixture();
   const double k = solve_kappa_for_porosity(f.grid, *f.geometry, {1.0, -1.0, 0}, 0.18);
-  EXPECT_GT(k, 1.46e-4 / 2);
+  EXPECT_GT(k, 1.46e-4 / 2);  // ×2: DESIGN.md's tolerance on κ
   EXPECT_LT(k, 1.46e-4 * 2);
 }
 

@@ -36,7 +36,7 @@ TEST(ClayUnit, ExactAmountsOnlyInPoreAndSeeded) {
     const double n = static_cast<double>(after.labels.size());
     EXPECT_EQ(st.lining_voxels, std::llround(0.005 * n));
     EXPECT_EQ(st.filling_voxels, std::llround(0.01 * n));
-    EXPECT_NEAR(label_fraction(after, Label::clay), 0.015, 1.0 / n);
+    EXPECT_NEAR(label_fraction(after, Label::clay), 0.015, 1.0 / n);  // two amounts, each rounded to a whole voxel
     for (std::size_t i = 0; i < after.labels.size(); ++i) {
       if (after.labels[i] != before.labels[i]) {
         ASSERT_EQ(before.labels[i], 0);
@@ -114,5 +114,6 @@ TEST(ClayUnit, NormalFlakesStandOutParallelFlakesLieFlat) {
   std::printf("mean distance from the surface: normal %.2f um, parallel %.2f um\n", mean_gap[0] * 1e6,
               mean_gap[1] * 1e6);
   EXPECT_GT(mean_gap[0], 2 * mean_gap[1]);
+  // About half the 20 µm flake (11.4 µm measured, docs/voxel.md). TODO(tolerance): reason unknown (±4 µm).
   EXPECT_NEAR(mean_gap[0], 10e-6, 4e-6);
 }

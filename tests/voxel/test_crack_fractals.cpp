@@ -135,7 +135,7 @@ TEST(CrackFractals, KochCurve) {
   const auto fine = voxel::box_count_segments_2(k, box, sizes({1.0 / 19683, 1.0 / 59049}));
   const double tail = std::log(fine[1].count / fine[0].count) / std::log(3.0);
   std::cout << "Koch curve below its smallest segment: local slope " << tail << std::endl;
-  EXPECT_NEAR(tail, 1.0, 0.1);
+  EXPECT_NEAR(tail, 1.0, 0.1);  // TODO(tolerance): reason unknown (a two-size local slope, not a fit)
 }
 
 TEST(CrackFractals, DenseHatchFillsASquare) {
@@ -242,5 +242,5 @@ TEST(CrackFractals, DimensionDependsOnTheRange) {
   report("100 random cracks from 40 mm", nw, fw);
   report("100 random cracks from 5 mm", n5, f5);
   EXPECT_NEAR(fw.dimension, 1.1, 0.15);  // "about": one random set, ±0.15
-  EXPECT_NEAR(f5.dimension, 0.5, 0.15);
+  EXPECT_NEAR(f5.dimension, 0.5, 0.15);  // the same: one random set, ±0.15
 }

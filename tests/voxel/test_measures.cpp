@@ -99,6 +99,7 @@ TEST(BoxCountVerification, LineAndPlane) {
   line.dims = {128, 128, 1};
   line.occupied.assign(128 * 128, 0);
   for (int i = 0; i < 128; ++i) line.occupied[37 * 128 + i] = 1;
+  // TODO(tolerance): reason unknown (a straight line and a plane on grid rows are counted exactly).
   EXPECT_NEAR(box_counting_dimension(line).dimension, 1.0, 0.02);
   BinaryImage plane;
   plane.dims = {64, 64, 64};
@@ -110,5 +111,5 @@ TEST(BoxCountVerification, LineAndPlane) {
   diagonal.dims = {128, 128, 1};
   diagonal.occupied.assign(128 * 128, 0);
   for (int i = 0; i < 128; ++i) diagonal.occupied[i * 128 + i] = 1;
-  EXPECT_NEAR(box_counting_dimension(diagonal).dimension, 1.0, 0.05);
+  EXPECT_NEAR(box_counting_dimension(diagonal).dimension, 1.0, 0.05);  // ±0.05 as for the fractals (issue 3)
 }

@@ -97,6 +97,7 @@ TEST(PowerCellsVerification, TouchingUnequalSpheresShareFaceThroughContact) {
   const Box3 box{{0, 0, 0}, {1e-3, 1e-3, 1e-3}};
   const PowerCells cells = compute_power_cells(s, box);
   ASSERT_EQ(cells.neighbours(0), std::vector<std::uint32_t>{1});
+  // Exit distances of 0.07–0.5 mm from a radical plane or a box face: 1e-15 m is round-off.
   EXPECT_NEAR(cell_exit_distance_m(cells, s, 0, {1, 0, 0}), r1, 1e-15);
   EXPECT_NEAR(cell_exit_distance_m(cells, s, 1, {-1, 0, 0}), r2, 1e-15);
   EXPECT_EQ(surface_to_cell_m(cells, s, 0, {1, 0, 0}), 0.0);
@@ -130,7 +131,7 @@ TEST(PowerCellsUnit, CentreOutsideOwnCellGrowsNothingThere) {
   std::vector<Sphere> s{{{0.5e-3, 0.5e-3, 0.5e-3}, 0.13e-3}, {{0.52e-3, 0.5e-3, 0.5e-3}, 0.07e-3}};
   const PowerCells cells = compute_power_cells(s, {{0, 0, 0}, {1e-3, 1e-3, 1e-3}});
   const auto t = cell_ray_interval_m(cells, s, 1, {1, 0, 0});
-  EXPECT_NEAR(t[0], 0.29e-3, 1e-12);
+  EXPECT_NEAR(t[0], 0.29e-3, 1e-12);  // radical plane at (d² + R0² − R1²)/(2d) from grain 0, less d: round-off only
   EXPECT_EQ(surface_to_cell_m(cells, s, 1, {1, 0, 0}), 0.0);
 }
 
@@ -166,6 +167,7 @@ TEST(CementVerification, MatchesBruteForceOnRandomPack) {
   const auto lat = make_lattice(box, 10e-6);
   for (CementParams p : {CementParams{1, 1, 0.435}, CementParams{1, 0, 0.02}, CementParams{2, -1, 1e-3},
                          CementParams{-2, 0.5, 0.1}}) {
+    // As above: 0 mismatches but for ties (a voxel centre exactly on a cell face or on the rim).
     EXPECT_LE(cement_mismatches(s, box, lat, p, nullptr), 2) << "xi=" << p.xi << " zeta=" << p.zeta;
   }
 }
@@ -195,7 +197,7 @@ TEST(CementUnit, SolvedKappaHitsTargetAndUnreachableTargetsAreErrors) {
   // Porosity is a step function of κ (voxels at equal distance switch together): the solved κ is
   // the smallest reaching the target, so just below it the porosity is above the target.
   EXPECT_LE(st.porosity_after, target + 1e-12);
-  EXPECT_GT(st.porosity_after, target - 0.002);
+  EXPECT_GT(st.porosity_after, target - 0.002);  // TODO(tolerance): reason unknown (bounds one step of φ(κ))
   LabelGrid below = grid;
   EXPECT_GT(apply_cement(below, geo, {1, 0, kappa * (1 - 1e-12)}).porosity_after, target);
   EXPECT_THROW(solve_kappa_for_porosity(grid, geo, {1, 0, 0}, phi0 + 0.01), InputError);

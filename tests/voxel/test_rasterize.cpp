@@ -111,7 +111,8 @@ TEST(MeasuresUnit, ProfilesAndSpecificSurfaceOfASphere) {
   const auto prof = porosity_profile(vol, 2);
   ASSERT_EQ(prof.size(), 150u);
   EXPECT_DOUBLE_EQ(prof.front(), 1.0);
-  EXPECT_LT(prof[75], 1.0 - kPi / 9 + 0.01);  // central slice: π R² / (3 mm)²
+  // Central slice: π R² / (3 mm)². TODO(tolerance): reason unknown (the 0.01 slack over the continuum value).
+  EXPECT_LT(prof[75], 1.0 - kPi / 9 + 0.01);
   EXPECT_EQ(connected_porosity(vol, 0), porosity(vol));
 }
 

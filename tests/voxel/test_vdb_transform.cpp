@@ -23,8 +23,9 @@ TEST(ImagesUnit, VdbTransformIsVoxelSizeAndOriginInMillimetres) {
   file.close();
   auto g = openvdb::gridPtrCast<openvdb::Int32Grid>(base);
   ASSERT_TRUE(g);
-  EXPECT_NEAR(g->voxelSize()[0], 5e-3, 1e-12);  // mm
+  EXPECT_NEAR(g->voxelSize()[0], 5e-3, 1e-12);  // mm; m → mm conversion: round-off only
   const auto w = g->indexToWorld(openvdb::Vec3d(0, 0, 0));
+  // Origin + h/2 in mm, through OpenVDB's transform: round-off only.
   EXPECT_NEAR(w[0], 0.1025, 1e-9);
   EXPECT_NEAR(w[1], 0.1525, 1e-9);
   EXPECT_NEAR(w[2], 0.2025, 1e-9);

@@ -29,6 +29,18 @@ double lens_area(double a, double b, double d);
 /// Top of the pack along the vertical axis: max(z + r) (2D: max(y + r)).
 double pack_top(const Pack& pack);
 
+/// @brief Solid fraction of a 3D pack in horizontal slabs of thickness `bin_m` over the box
+/// footprint, from z = box.lo.z up to pack_top: exact sphere–slab volumes (overlaps counted
+/// twice). Element k is the slab [lo + k bin, lo + (k+1) bin).
+std::vector<double> solid_fraction_profile_z(const Pack& pack, double bin_m);
+
+/// @brief The surface of the bulk of a 3D pack: coming down from the top, the first height where
+/// the solid fraction of `bin_m` slabs reaches half the bulk value (the median of the slabs between
+/// 20% and 80% of the height), interpolated linearly between slab centres. The loose skin of
+/// isolated grains above it (and the top grain, which sets pack_top) is not counted.
+/// Throws InputError for a 2D pack, a pack lower than 10 slabs or `bin_m` <= 0.
+double pack_top_half_density(const Pack& pack, double bin_m);
+
 /// Radii of a pack.
 std::vector<double> radii(const Pack& pack);
 

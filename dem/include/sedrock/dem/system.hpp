@@ -159,6 +159,7 @@ class System {
   Vec3 velocity_m_s(int i) const { return p_.v[std::size_t(i)] * V_; }
   Vec3 angular_velocity_rad_s(int i) const { return p_.w[std::size_t(i)] / T_; }
   double radius_m(int i) const { return p_.r[std::size_t(i)] * L_; }
+  double mass_kg(int i) const { return p_.m[std::size_t(i)] * M_; }
   std::int64_t id(int i) const { return p_.id[std::size_t(i)]; }
   int index_of_id(std::int64_t id) const;
   void set_velocity(int i, const Vec3& v_m_s) { p_.v[std::size_t(i)] = v_m_s / V_; }
