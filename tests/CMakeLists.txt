@@ -5,6 +5,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Timeouts (s). A sanitizer build (CMAKE_BUILD_TYPE=Asan, scripts/test-sanitizers.sh) runs the
+# DEM loops 10-20 times slower (UBSan's checks stop vectorization), so its timeouts are 4x.
+if(CMAKE_BUILD_TYPE STREQUAL "Asan")
+  set(SEDROCK_TIMEOUT_SCALE 4)
+else()
+  set(SEDROCK_TIMEOUT_SCALE 1)
+endif()
+foreach(t 300 600 900)
+  math(EXPR SEDROCK_T${t} "${t} * ${SEDROCK_TIMEOUT_SCALE}")
+endforeach()
+
 # sedrock_add_test(NAME name LABEL tier SOURCES a.cpp ... LIBS lib ...
 #                  [SPLIT_LABEL tier2 SPLIT_FILTER "Suite.Test:Other.*"])
 # With SPLIT_FILTER (a gtest filter of positive patterns only), the tests it matches get
@@ -15,7 +26,7 @@ function(sedrock_add_test)
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE SEDROCK_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   if(NOT T_TIMEOUT)
-    set(T_TIMEOUT 600)
+    set(T_TIMEOUT ${SEDROCK_T600})
   endif()
   if(T_SPLIT_FILTER)
     if(NOT T_SPLIT_LABEL)

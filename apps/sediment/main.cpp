@@ -223,6 +223,7 @@ int body(int argc, char** argv) {
       {"app", "sedrock-sediment"},
       {"n_grains", pack.grains.size()},
       {"pack_height_m", top - setup.box.lo[2]},
+      {"pack_surface_height_m", dem::pack_top_half_density(pack, 20e-6) - setup.box.lo[2]},
       {"porosity_region", phi_region},
       {"region_m", app::region_json(region)},
       {"porosity_layer", phi_layer},

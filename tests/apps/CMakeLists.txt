@@ -11,8 +11,8 @@ target_compile_definitions(test_cracks_app PRIVATE
   SEDROCK_SYNTH_EXE="$<TARGET_FILE:make_synthetic_cracks>"
   SEDROCK_APPS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
 add_dependencies(test_cracks_app sedrock-cracks make_synthetic_cracks)
-gtest_discover_tests(test_cracks_app TEST_FILTER "CracksApp.*" PROPERTIES LABELS verification TIMEOUT 300)
-gtest_discover_tests(test_cracks_app TEST_FILTER "CracksAppErrors.*" TEST_SUFFIX "" PROPERTIES LABELS unit TIMEOUT 300)
+gtest_discover_tests(test_cracks_app TEST_FILTER "CracksApp.*" PROPERTIES LABELS verification TIMEOUT ${SEDROCK_T300})
+gtest_discover_tests(test_cracks_app TEST_FILTER "CracksAppErrors.*" TEST_SUFFIX "" PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})
 # Kill -9 then resume, with a real sedrock-sediment process and signal.
 add_executable(test_kill_resume test_kill_resume.cpp)
 target_link_libraries(test_kill_resume PRIVATE GTest::gtest GTest::gtest_main)
@@ -20,4 +20,4 @@ target_compile_definitions(test_kill_resume PRIVATE
   SEDROCK_SEDIMENT_EXE="$<TARGET_FILE:sedrock-sediment>"
   SEDROCK_APPS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
 add_dependencies(test_kill_resume sedrock-sediment)
-gtest_discover_tests(test_kill_resume PROPERTIES LABELS verification TIMEOUT 300 PROCESSORS 2)
+gtest_discover_tests(test_kill_resume PROPERTIES LABELS verification TIMEOUT ${SEDROCK_T300} PROCESSORS 2)

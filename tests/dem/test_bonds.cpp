@@ -192,7 +192,7 @@ System small_bonded_specimen(int threads) {
 TEST(CompressionTest, RestartInTheMiddleEqualsTheUninterruptedRun) {
   for (int threads : {1, 2}) {
     CompressionPlan plan;
-    plan.strain_rate_per_s = 20;  // a short test: only the restart is checked here
+    plan.strain_rate_per_s = 60;  // a short test: only the restart is checked here, not quasi-statics
     plan.max_strain = 0.008;
     System a = small_bonded_specimen(threads);
     System b = a;

@@ -20,17 +20,17 @@ foreach(t sediment compaction app_errors probe_findings)
     SEDROCK_GOLDEN_DIR="${SEDROCK_GOLDEN_DIR}")
   add_dependencies(test_golden_${t} sedrock-sediment sedrock-compact sedrock-diagenesis)
 endforeach()
-gtest_discover_tests(test_golden_sediment PROPERTIES LABELS golden TIMEOUT 900 FIXTURES_SETUP golden_poly_pack)
-gtest_discover_tests(test_golden_compaction PROPERTIES LABELS golden TIMEOUT 900 FIXTURES_REQUIRED golden_poly_pack)
-gtest_discover_tests(test_golden_app_errors PROPERTIES LABELS unit TIMEOUT 300)
+gtest_discover_tests(test_golden_sediment PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900} FIXTURES_SETUP golden_poly_pack)
+gtest_discover_tests(test_golden_compaction PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900} FIXTURES_REQUIRED golden_poly_pack)
+gtest_discover_tests(test_golden_app_errors PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})
 # Input checks are unit tier; the two that run sedrock-sediment and compare packs byte for byte
 # (a resumed run, a run checkpointed by the clock) are verification.
 gtest_discover_tests(test_golden_probe_findings
                      TEST_FILTER "-ProbeFindings.CheckpointsCarryTheirProducerBoxAndSeed:ProbeFindings.WallClockCheckpointInterval"
-                     PROPERTIES LABELS unit TIMEOUT 300)
+                     PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})
 gtest_discover_tests(test_golden_probe_findings
                      TEST_FILTER "ProbeFindings.CheckpointsCarryTheirProducerBoxAndSeed:ProbeFindings.WallClockCheckpointInterval"
-                     TEST_SUFFIX "" PROPERTIES LABELS verification TIMEOUT 300)
+                     TEST_SUFFIX "" PROPERTIES LABELS verification TIMEOUT ${SEDROCK_T300})
 
 # The compression test (sedrock-biaxial) and its crack analysis (sedrock-cracks), CI scale.
 add_executable(test_golden_biaxial test_golden_biaxial.cpp golden_util.cpp)
@@ -45,12 +45,12 @@ add_dependencies(test_golden_biaxial sedrock-biaxial sedrock-cracks sedrock-cali
 # The two CI-scale runs use two OpenMP threads each. PROCESSORS 2 keeps `ctest -j2` from running
 # anything beside them: two spinning 2-thread runs on 2 cores slowed each other past the timeout.
 gtest_discover_tests(test_golden_biaxial TEST_FILTER "BiaxialRun.*:TriaxialRun.*"
-                     PROPERTIES LABELS golden TIMEOUT 900 PROCESSORS 2)
+                     PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900} PROCESSORS 2)
 gtest_discover_tests(test_golden_biaxial TEST_FILTER "Calibrate.*" TEST_SUFFIX ""
-                     PROPERTIES LABELS golden TIMEOUT 900)
+                     PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900})
 add_executable(test_biaxial_errors test_biaxial_errors.cpp golden_util.cpp)
 target_link_libraries(test_biaxial_errors PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_biaxial_errors PRIVATE SEDROCK_BIAXIAL_EXE="$<TARGET_FILE:sedrock-biaxial>"
   SEDROCK_GOLDEN_DIR="${SEDROCK_GOLDEN_DIR}")
 add_dependencies(test_biaxial_errors sedrock-biaxial)
-gtest_discover_tests(test_biaxial_errors PROPERTIES LABELS unit TIMEOUT 300)
+gtest_discover_tests(test_biaxial_errors PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})

@@ -21,8 +21,19 @@ TEST(GoldenCompaction, WallCompactionAndVerticalShift) {
   EXPECT_NEAR(w["bulk_volume_reduction"].get<double>(), 0.188, 1e-3);
   // Paper (Fig. 5): 28.7% in the central region. Tolerance +-2.5 points.
   EXPECT_NEAR(w["porosity_layer"].get<double>(), 0.287, 0.025);
-  // The paper: the vertical shift gives 30.6% against 28.7%: without rearrangement it loses more
-  // volume to interpenetration, and the whole pack keeps more pore space.
+  // Paper (Fig. 5 and Sec. III.B): in its central region the vertical shift ends at 30.6% against
+  // the wall's 28.7% — "grain rearrangement in uniaxial compaction leads to a closer grain packing".
+  // With H0 at the bulk's surface (the default h0_rule) sedrock gives the same ordering in the
+  // paper's region and in the layer; with H0 at the top grain it reversed in the layer at full
+  // scale (docs/depositional-results.md). The shift's layer porosity: paper 30.6%, +-2.5 points.
+  EXPECT_LT(w["porosity_layer"].get<double>(), s["porosity_layer"].get<double>());
+  EXPECT_LT(w["porosity_region"].get<double>(), s["porosity_region"].get<double>());
+  EXPECT_NEAR(s["porosity_layer"].get<double>(), 0.306, 0.025);
+  // The shift scales every height by exactly 1 - 0.188: the tracked grains see that strain
+  // (round-off of a least-squares slope).
+  EXPECT_NEAR(s["tracked_strain_layer"].get<double>(), 0.188, 1e-9);
+  // Without rearrangement the shift loses more volume to interpenetration, and the whole pack
+  // keeps more pore space.
   EXPECT_GT(s["overlap_volume_fraction"].get<double>(), w["overlap_volume_fraction"].get<double>());
   EXPECT_GT(s["porosity_whole"].get<double>(), w["porosity_whole"].get<double>());
   // Quasi-static: inertial number well below 1e-3.
@@ -43,4 +54,13 @@ TEST(GoldenCompaction, WallCompactionAndVerticalShift) {
   const double k0 = c0["kappa"].get<double>();
   EXPECT_GT(k0, 7.9e-3 / 2);
   EXPECT_LT(k0, 7.9e-3 * 2);
+  // Paper (Fig. 10e): kappa = 1.46e-4 mm^2 for 18% at zeta = -1 (cement favouring small pores), on
+  // this DEM-compacted pack as on the synthetic one (voxel tests). Tolerance: a factor of 2
+  // (DESIGN.md's tolerance on kappa).
+  const std::string cem_m1 = golden::run_dir("cement_zeta_m1");
+  ASSERT_EQ(golden::run(kDiagenesis + " --pack " + wall + "/pack.csv --region " + layer +
+                        " --voxel 5e-6 --xi 1 --zeta -1 --target-porosity 0.18 --threads 1 --out " + cem_m1), 0);
+  const double km1 = golden::read_summary(cem_m1)["kappa"].get<double>();
+  EXPECT_GT(km1, 1.46e-4 / 2);
+  EXPECT_LT(km1, 1.46e-4 * 2);
 }

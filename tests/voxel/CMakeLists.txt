@@ -23,7 +23,7 @@ if(TARGET sedrock-diagenesis)
   add_test(NAME voxel_diagenesis_app COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/diagenesis_app_test.sh
            $<TARGET_FILE:sedrock-diagenesis> $<TARGET_FILE:voxel_make_synthetic_pack>
            ${CMAKE_CURRENT_BINARY_DIR}/app_test)
-  set_tests_properties(voxel_diagenesis_app PROPERTIES LABELS verification TIMEOUT 300)
+  set_tests_properties(voxel_diagenesis_app PROPERTIES LABELS verification TIMEOUT ${SEDROCK_T300})
 endif()
 find_package(OpenVDB REQUIRED)
 sedrock_add_test(NAME voxel_vdb_transform_test LABEL unit SOURCES test_vdb_transform.cpp
