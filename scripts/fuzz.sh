@@ -2,7 +2,7 @@
 # Build the libFuzzer harnesses (clang, ASan + UBSan) and run each on a fresh copy of its seed
 # corpus in fuzz/corpus/: by default RUNS executions (200,000) with a fixed seed, so that CI runs
 # the same inputs every time; with a number of SECONDS instead ("60s"), for that long with a random
-# seed. A crash, leak, hang (-timeout) or allocation blow-up (-rss_limit_mb, -malloc_limit_mb)
+# seed (the two harnesses that write a config file per input run a quarter of RUNS). A crash, leak, hang (-timeout) or allocation blow-up (-rss_limit_mb, -malloc_limit_mb)
 # stops the script with the reproducer in build-fuzz/artifacts/.
 #   scripts/fuzz.sh [RUNS | SECONDSs] [-- extra libFuzzer flags]
 set -euo pipefail
@@ -18,13 +18,20 @@ mkdir -p build-fuzz
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DSEDROCK_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo > build-fuzz/build.log
 cmake --build build-fuzz -j"$(nproc)" >> build-fuzz/build.log || { tail -30 build-fuzz/build.log; exit 1; }
 for h in pack_csv cracks_csv stress_strain_csv checkpoint config_toml args biaxial_config diagenesis_options; do
+  lim=$limit
+  # The two harnesses that read a config by path write a file per input (~1,200 executions/s
+  # against 7,000-50,000 for the others): a quarter of the executions keeps each near a minute.
+  case "$h:$budget" in
+    biaxial_config:*s | diagenesis_options:*s) ;;
+    biaxial_config:* | diagenesis_options:*) lim="-runs=$((budget / 4)) -seed=1" ;;
+  esac
   work=build-fuzz/corpus/$h
   rm -rf "$work"
   mkdir -p "$work" build-fuzz/artifacts
   cp fuzz/corpus/$h/* "$work"/
-  echo "== fuzz_$h: $budget"
+  echo "== fuzz_$h: $lim"
   rc=0
-  build-fuzz/fuzz/fuzz_$h $limit -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
+  build-fuzz/fuzz/fuzz_$h $lim -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/$h- "$@" "$work" \
     > build-fuzz/fuzz_$h.log 2>&1 || rc=$?
   grep -E "DONE|stat::number_of_executed_units|stat::peak_rss_mb|SUMMARY|ERROR" build-fuzz/fuzz_$h.log || true
