@@ -22,11 +22,16 @@ SettleResult settle(System& sys, const SettleOptions& opt, const RunHooks& hooks
   while (sys.step_count() < opt.max_steps) {
     sys.step();
     const long s = sys.step_count();
-    if (hooks.periodic_due(s)) hooks.periodic(sys);
     const bool check = s % opt.check_every == 0;
     // Progress is reported on check steps only (the statistics are computed there).
     const bool report = check && hooks.progress && hooks.progress_every > 0 && (s / opt.check_every) % std::max(1L, hooks.progress_every / opt.check_every) == 0;
-    if (!check && !report) continue;
+    // The periodic hook (checkpoints) runs after this step's check, and not at all on the step
+    // that converges: a run resumed from a checkpoint starts with the next step, so a checkpoint
+    // written before a converging check would step past it (found by the kill -9 test).
+    if (!check && !report) {
+      if (hooks.periodic_due(s)) hooks.periodic(sys);
+      continue;
+    }
     if (check) {
       const long lost = sys.grains_behind_walls();
       if (lost > 0)
@@ -62,6 +67,7 @@ SettleResult settle(System& sys, const SettleOptions& opt, const RunHooks& hooks
       res.converged = true;
       break;
     }
+    if (hooks.periodic_due(s)) hooks.periodic(sys);
   }
   res.steps = sys.step_count();
   return res;

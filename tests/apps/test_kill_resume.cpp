@@ -68,7 +68,7 @@ TEST(KillResume, SigkillAfterACheckpointResumesToTheSameOutputs) {
   fs::remove_all(base);
   fs::create_directories(base);
   const std::string cfg = base + "/sediment.toml";
-  // 200 grains, 200,000 steps (about 5 s here), a checkpoint every 2,000 steps.
+  // 200 grains settling (about 68,000 steps, 1 s here), a checkpoint every 2,000 steps.
   std::ofstream(cfg) << "seed = 5\n[pack]\ngrains = 200\nbox_m = [0, 1.2e-3, 0, 1.2e-3, 0, 6e-3]\n"
                         "[settle]\nmax_steps = 200000\n[output]\ncheckpoint_every = 2000\nprogress_every = 0\n";
   const std::string ref = base + "/ref";
@@ -116,4 +116,27 @@ TEST(KillResume, SigkillAfterACheckpointResumesToTheSameOutputs) {
   EXPECT_EQ(slurp(out + "/pack.csv"), ref_pack);
   EXPECT_EQ(slurp(out + "/final.vtp"), ref_vtp);
   EXPECT_TRUE(temporaries(out).empty()) << temporaries(out).front();
+}
+
+// The last checkpoint a finished sedimentation leaves behind resumes to the same outputs. Once a
+// checkpoint was written on the step whose check converged: a run resumed from it started with
+// the next step, stepped past the check and converged 200 steps later (the kill -9 test caught it
+// when a kill landed after that last checkpoint).
+TEST(KillResume, TheLastCheckpointOfAFinishedRunResumesToItsOutputs) {
+  const std::string base = kRunDir + "/resume_last";
+  fs::remove_all(base);
+  fs::create_directories(base);
+  const std::string cfg = base + "/sediment.toml";
+  std::ofstream(cfg) << "seed = 5\n[pack]\ngrains = 200\nbox_m = [0, 1.2e-3, 0, 1.2e-3, 0, 6e-3]\n"
+                        "[settle]\nmax_steps = 200000\n[output]\ncheckpoint_every = 200\nprogress_every = 0\n";
+  const std::string ref = base + "/ref", again = base + "/again";
+  ASSERT_EQ(wait_exit(spawn({kSediment, "--config", cfg, "--threads", "2", "--out", ref}, base + "/ref.log")), 0)
+      << slurp(base + "/ref.log");
+  ASSERT_TRUE(fs::exists(ref + "/checkpoint.bin"));
+  // A checkpoint every check (200 steps): the converging check's step is a checkpoint step.
+  ASSERT_EQ(wait_exit(spawn({kSediment, "--config", cfg, "--threads", "2", "--out", again, "--resume", ref + "/checkpoint.bin"},
+                            base + "/again.log")),
+            0)
+      << slurp(base + "/again.log");
+  EXPECT_EQ(slurp(again + "/pack.csv"), slurp(ref + "/pack.csv"));
 }
