@@ -1,7 +1,8 @@
 // libFuzzer harness: sedrock-diagenesis's own option readers (diagenesis::parse_options). An
 // input whose first byte is even is a TOML config file (written to a file, as the app reads it by
 // path); an odd first byte means the rest is a command line, one argument a line (regions, numbers,
-// clay options, --help). Expected outcome: options, or std::invalid_argument naming the field.
+// clay options, --help). Expected outcome: options, or an error naming the field — the app's
+// std::invalid_argument, or the shared checks' dem/voxel InputError (the app exits 2 on all three).
 #include <unistd.h>
 
 #include <cstddef>
@@ -14,6 +15,8 @@
 #include <vector>
 
 #include "options.hpp"
+#include "sedrock/dem/errors.hpp"
+#include "sedrock/voxel/errors.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
@@ -37,7 +40,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   auto* old = std::cout.rdbuf(sink.rdbuf());
   try {
     (void)sedrock::diagenesis::parse_options(int(args.size()), argv.data());
-  } catch (const std::invalid_argument&) {
+  } catch (const std::invalid_argument&) {  // the app's own parsers
+  } catch (const sedrock::dem::InputError&) {  // the shared checks (threads, numbers); exit 2 as well
+  } catch (const sedrock::voxel::InputError&) {
   }
   std::cout.rdbuf(old);
   return 0;

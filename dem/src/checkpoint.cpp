@@ -231,8 +231,13 @@ void System::validate_after_load(const std::string& path) const {
     seen[std::size_t(t)] = 1;
   }
   for (std::size_t i = 0; i < n; ++i)
-    if (!p_.x[i].allFinite() || !p_.v[i].allFinite() || !(p_.r[i] > 0) || !(p_.m[i] > 0)) bad("particle state");
+    if (!p_.x[i].allFinite() || !p_.v[i].allFinite() || !p_.w[i].allFinite() || !(p_.r[i] > 0) ||
+        !std::isfinite(p_.r[i]) || !(p_.m[i] > 0) || !std::isfinite(p_.m[i]) || !std::isfinite(p_.inv_m[i]) ||
+        !std::isfinite(p_.inv_I[i]))
+      bad("particle state");
   const auto& nl = nlist_;
+  // A NaN skin once reached the cell grid as a NaN cell count (found by fuzz_checkpoint).
+  if (!std::isfinite(nl.skin) || nl.skin < 0) bad("neighbour list skin");
   if (!nl.offsets.empty()) {
     if (nl.offsets.size() != n + 1 || nl.offsets[0] != 0) bad("neighbour list offsets");
     for (std::size_t i = 0; i < n; ++i)

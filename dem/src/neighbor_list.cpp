@@ -1,6 +1,8 @@
 // Cell-grid construction of the Verlet list and the carrying of tangential histories by tag.
 #include "sedrock/dem/neighbor_list.hpp"
 
+#include "sedrock/dem/errors.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -63,6 +65,9 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
     hi = hi.cwiseMax(p.x[std::size_t(i)]);
   }
   double h = 2 * rmax + skin;
+  if (!(h > 0) || !std::isfinite(h) || !lo.allFinite() || !hi.allFinite())
+    throw SimulationError("neighbour list: grain positions or the cell size 2 Rmax + skin = " + format_g(h) +
+                          " are not finite");
   int nc[3];
   auto grid_dims = [&]() {
     for (int a = 0; a < 3; ++a)

@@ -1,5 +1,5 @@
 // Unit tier: inputs the fuzz harnesses found (fuzz/regressions/), each once a crash or undefined
-// behaviour, now a clear InputError. The checkpoint inputs are stored as fuzz_checkpoint sees
+// behaviour, now a clear InputError (or SimulationError at the first step). The checkpoint inputs are stored as fuzz_checkpoint sees
 // them: the checksum is appended here, as the harness does, so that the reader gets past it.
 #include <gtest/gtest.h>
 
@@ -23,13 +23,18 @@ TEST(FuzzRegressions, CheckpointInputsAreRefusedCleanly) {
     std::string bytes = ss.str();
     const std::uint64_t sum = System::checkpoint_checksum(bytes.data(), bytes.size());
     bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
-    EXPECT_THROW(
-        {
-          System s = System::parse_checkpoint(bytes, e.path().filename().string());
-          s.step();
-        },
-        InputError)
-        << e.path();
+    // A clear error: InputError at load, or SimulationError at the first step (nan-skin: radii of
+    // 1e279 load, and the first step's positions overflow; the list build now says so).
+    bool clear_error = false;
+    try {
+      System s = System::parse_checkpoint(bytes, e.path().filename().string());
+      s.step();
+    } catch (const InputError&) {
+      clear_error = true;
+    } catch (const SimulationError&) {
+      clear_error = true;
+    }
+    EXPECT_TRUE(clear_error) << e.path();
     ++n;
   }
   EXPECT_GE(n, 2);
