@@ -22,6 +22,20 @@ SystemConfig soft() {
   c.dt_s = 1e-6;
   return c;
 }
+
+/// A small pack settled under gravity, its box top at the top grain.
+Pack settled_pack(long grains, double height_m, std::uint64_t seed) {
+  SedimentSetup st;
+  st.n_grains = grains;
+  st.box.hi = {1.2e-3, 1.2e-3, height_m};
+  st.seed = seed;
+  Pack placed;
+  System sed = make_sediment_system(st, soft(), placed);
+  settle(sed, SettleOptions{});
+  Pack pack = sed.to_pack(st.box);
+  pack.box.hi[2] = pack_top(pack);
+  return pack;
+}
 }  // namespace
 
 TEST(Protocols, DroppedGrainsSettleInTheBox) {
@@ -45,15 +59,7 @@ TEST(Protocols, DroppedGrainsSettleInTheBox) {
 }
 
 TEST(Protocols, CompactionAlongTwoAxesReachesReduction) {
-  SedimentSetup st;
-  st.n_grains = 300;
-  st.box.hi = {1.2e-3, 1.2e-3, 2.5e-3};
-  st.seed = 5;
-  Pack placed;
-  System sed = make_sediment_system(st, soft(), placed);
-  settle(sed, SettleOptions{});
-  Pack pack = sed.to_pack(st.box);
-  pack.box.hi[2] = pack_top(pack);
+  const Pack pack = settled_pack(300, 2.5e-3, 5);
   CompactionPlan plan;
   plan.axes = {true, true, false};
   plan.target_reduction = 0.1;
@@ -73,15 +79,7 @@ TEST(Protocols, CompactionAlongTwoAxesReachesReduction) {
 // the top grain, the platen starts at the top grain in every case, and each run reaches its
 // reduction measured from its own H0.
 TEST(Protocols, CompactionH0RulesMeasureFromTheirOwnHeight) {
-  SedimentSetup st;
-  st.n_grains = 400;
-  st.box.hi = {1.2e-3, 1.2e-3, 3e-3};
-  st.seed = 6;
-  Pack placed;
-  System sed = make_sediment_system(st, soft(), placed);
-  settle(sed, SettleOptions{});
-  Pack pack = sed.to_pack(st.box);
-  pack.box.hi[2] = pack_top(pack);
+  const Pack pack = settled_pack(400, 3e-3, 6);
   const double top = pack_top(pack);
   std::array<double, 3> h0{};
   int k = 0;
