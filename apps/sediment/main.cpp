@@ -93,6 +93,7 @@ int body(int argc, char** argv) {
     for (int a = 0; a < 2; ++a) setup.box.hi[std::size_t(a)] = setup.box.lo[std::size_t(a)] + s * setup.box.extent(a);
   }
   setup.max_placement_solid_fraction = cfg.number("pack.max_placement_solid_fraction", 0.25);
+  setup.periodic_sides = cfg.boolean("pack.periodic_sides", false);
   const std::string placement = cfg.string("pack.placement", "random");
   if (placement != "random" && placement != "drop")
     throw dem::InputError(cfg.source() + ": 'pack.placement' must be random or drop");
@@ -223,6 +224,7 @@ int body(int argc, char** argv) {
       {"app", "sedrock-sediment"},
       {"n_grains", pack.grains.size()},
       {"pack_height_m", top - setup.box.lo[2]},
+      {"periodic_sides", setup.periodic_sides},
       {"pack_surface_height_m", dem::pack_top_half_density(pack, 20e-6) - setup.box.lo[2]},
       {"porosity_region", phi_region},
       {"region_m", app::region_json(region)},

@@ -7,7 +7,8 @@
 // number), the producer string (app and stage), and last a 64-bit FNV-1a checksum of everything
 // before it. The reader checks the magic, the format, the checksum, the producer if asked, and
 // every index against its array before the state is used. Written atomically. Format 3 added the
-// thread split (drawn at each list build); format 2 files are still read (the split is redrawn).
+// thread split (drawn at each list build), the periodic axes and the pairs' periodic images;
+// format 2 files are still read (the split is redrawn, nothing is periodic).
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -128,6 +129,12 @@ struct CheckpointIO {
     c.contact_model = static_cast<ContactModel>(model);
     io.f(c.gravity_m_s2); io.f(c.dt_s); io.f(c.skin_m); io.f(c.scale_radius_m); io.f(c.threads);
     io.f(c.sort_every_builds); io.f(c.disk_thickness_m); io.f(c.dimensionless); io.f(c.allow_large_dt);
+    if (io.format >= 3)
+      for (int a = 0; a < 3; ++a) {
+        io.f(c.periodic[std::size_t(a)]);
+        io.f(c.period_lo_m[std::size_t(a)]);
+        io.f(c.period_hi_m[std::size_t(a)]);
+      }
     io.f(s.scales_.length_m); io.f(s.scales_.mass_kg); io.f(s.scales_.stiffness_N_m);
     io.f(s.dimensionless_);
     io.f(s.initialized_);
@@ -140,6 +147,7 @@ struct CheckpointIO {
     auto& nl = s.nlist_;
     io.f(nl.skin);
     each(io, nl.offsets); each(io, nl.partners); each(io, nl.shear); each(io, nl.touching); each(io, nl.bond_of);
+    if (io.format >= 3) each(io, nl.image);
     each(io, nl.ref_x);
     io.f(nl.builds);
     io.count(s.walls_);
@@ -245,6 +253,9 @@ void System::validate_after_load(const std::string& path) const {
     const std::size_t np = std::size_t(nl.offsets[n]);
     if (nl.partners.size() != np || nl.shear.size() != np || nl.touching.size() != np) bad("neighbour list sizes");
     if (!nl.bond_of.empty() && nl.bond_of.size() != np) bad("neighbour list bond map");
+    if (config_.any_periodic() ? nl.image.size() != np : !nl.image.empty()) bad("neighbour list periodic images");
+    for (unsigned char c : nl.image)
+      if (c > 26) bad("neighbour list periodic image");
     for (std::size_t i = 0; i < n; ++i)
       for (int k = nl.offsets[i]; k < nl.offsets[i + 1]; ++k) {
         const int j = nl.partners[std::size_t(k)];
@@ -325,6 +336,7 @@ System System::parse_checkpoint(const std::string& data, const std::string& path
   CheckpointIO::fields(r, s);
   if (r.pos != r.end) throw InputError("checkpoint '" + path + "': trailing bytes");
   s.validate_after_load(path);
+  if (s.initialized_) s.set_periodicity();
   if (!expected_producer.empty() && s.producer_ != expected_producer)
     throw InputError("checkpoint '" + path + "' was written by '" + (s.producer_.empty() ? "(unknown)" : s.producer_) +
                      "', not by '" + expected_producer + "'");

@@ -35,6 +35,13 @@ System make_compaction_system(const Pack& pack, const CompactionPlan& plan, cons
   if (nd == 2 && plan.axes[2]) throw InputError("'axes': a 2D pack cannot be compacted along z");
   SystemConfig c = config;
   c.dimension = nd;
+  for (int a = 0; a < 3; ++a)
+    if (pack.periodic[std::size_t(a)]) {
+      if (plan.axes[std::size_t(a)]) throw InputError("'axes': cannot compact along a periodic axis of the pack");
+      c.periodic[std::size_t(a)] = true;
+      c.period_lo_m[std::size_t(a)] = pack.box.lo[std::size_t(a)];
+      c.period_hi_m[std::size_t(a)] = pack.box.hi[std::size_t(a)];
+    }
   System sys(c);
   sys.add_pack(pack);
   geom.box = pack.box;
@@ -53,6 +60,7 @@ System make_compaction_system(const Pack& pack, const CompactionPlan& plan, cons
     throw InputError("'compact.h0_rule' = seated needs gravity (the self-weight stress is its reference)");
   // Walls: lower faces on every axis, upper faces on lateral axes and on compacted axes.
   for (int a = 0; a < nd; ++a) {
+    if (pack.periodic[std::size_t(a)]) continue;  // no walls across a periodic axis
     Vec3 n = Vec3::Zero();
     n[a] = 1;
     Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
@@ -73,6 +81,7 @@ System make_compaction_system(const Pack& pack, const CompactionPlan& plan, cons
   // Walls were added per axis: lower, then upper (absent for an uncompacted vertical axis).
   int w = 0;
   for (int a = 0; a < nd; ++a) {
+    if (pack.periodic[std::size_t(a)]) continue;
     const bool has_upper = a != up || plan.axes[std::size_t(a)];
     const double lo_mu = a == up ? friction.floor : friction.sides;
     const double hi_mu = a == up ? friction.platen : friction.sides;

@@ -30,8 +30,19 @@ struct HistoryEntry {
 
 void NeighborList::build(Particles& p, int dimension, bool reorder,
                          const std::function<void(const std::vector<int>&)>& on_permute,
-                         const BondList* bonds, int threads) {
+                         const BondList* bonds, int threads, const Periodicity& per) {
   const int n = int(p.size());
+  // 0. Periodic axes: every centre back into [lo, lo + len).
+  if (per.any())
+    for (int i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a)
+        if (per.on[std::size_t(a)]) {
+          double& x = p.x[std::size_t(i)][a];
+          const double lo_a = per.lo[std::size_t(a)], len = per.len[std::size_t(a)];
+          x = lo_a + std::fmod(x - lo_a, len);
+          if (x < lo_a) x += len;
+          if (x >= lo_a + len) x = lo_a;  // fmod of a value a hair below len, plus len, rounds up
+        }
   // 1. Gather the live histories by the lower tag of each pair.
   std::vector<int> hist_start(std::size_t(n) + 1, 0);
   std::vector<HistoryEntry> hist;
@@ -69,14 +80,29 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
     throw SimulationError("neighbour list: grain positions or the cell size 2 Rmax + skin = " + format_g(h) +
                           " are not finite");
   int nc[3];
+  double hc[3];  // cell size per axis: h, or the period divided into whole cells
+  for (int a = 0; a < 3; ++a)
+    if (per.on[std::size_t(a)]) {
+      lo[a] = per.lo[std::size_t(a)];
+      const double cells = std::floor(per.len[std::size_t(a)] / h);
+      if (!(cells >= 3))
+        throw InputError("a periodic axis of " + format_g(per.len[std::size_t(a)]) +
+                         " (solver units) is shorter than three cells of 2 Rmax + skin = " + format_g(h));
+      nc[a] = int(std::min(cells, 1e6));
+      hc[a] = per.len[std::size_t(a)] / nc[a];
+    }
   auto grid_dims = [&]() {
-    for (int a = 0; a < 3; ++a)
+    for (int a = 0; a < 3; ++a) {
+      if (per.on[std::size_t(a)]) continue;
       // In double first: a far-flung grain makes the quotient too large for an int.
       nc[a] = (a == 2 && dimension == 2) ? 1 : int(std::clamp(std::floor((hi[a] - lo[a]) / h), 0.0, 1e8)) + 1;
+      hc[a] = h;
+    }
   };
   grid_dims();
   // Guard against a few far-flung grains blowing up the grid.
-  while (double(nc[0]) * nc[1] * nc[2] > 8.0 * n + 1000.0) {
+  while (double(nc[0]) * nc[1] * nc[2] > 8.0 * n + 1000.0 &&
+         !(per.on[0] && per.on[1] && (per.on[2] || dimension == 2))) {
     h *= 1.5;
     grid_dims();
   }
@@ -84,7 +110,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
   auto cell_index = [&](const Vec3& x) {
     int c[3];
     for (int a = 0; a < 3; ++a) {
-      const double q = (x[a] - lo[a]) / h;
+      const double q = (x[a] - lo[a]) / hc[a];
       c[a] = q >= 0 ? int(std::min(q, double(nc[a] - 1))) : 0;
     }
     return (c[2] * nc[1] + c[1]) * nc[0] + c[0];
@@ -140,7 +166,21 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
   struct Block {
     std::vector<int> partners, bond_of, row_end;
     std::vector<Vec3> shear;
-    std::vector<unsigned char> touching;
+    std::vector<unsigned char> touching, image;
+  };
+  const bool periodic = per.any();
+  // The image code of the partner j seen from i by the minimum image (bonded pairs).
+  auto min_image = [&](const Vec3& xi, const Vec3& xj) {
+    int code = 0, mul = 1;
+    for (int a = 0; a < 3; ++a, mul *= 3) {
+      int s = 0;
+      if (per.on[std::size_t(a)]) {
+        const double d = xj[a] - xi[a], len = per.len[std::size_t(a)];
+        s = d > 0.5 * len ? -1 : d < -0.5 * len ? 1 : 0;
+      }
+      code += (s + 1) * mul;
+    }
+    return code;
   };
   std::vector<Block> blocks(static_cast<std::size_t>(nt));
   auto list_rows = [&](int row_lo, int row_hi, Block& out) {
@@ -158,33 +198,50 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
         for (int e = bond_start[std::size_t(i)]; e < bond_start[std::size_t(i) + 1]; ++e) {
           const std::size_t b = std::size_t(bond_items[std::size_t(e)]);
           const int ta = bonds->tag_a[b], tb = bonds->tag_b[b];
-          out.partners.push_back(index_of_tag[std::size_t(ta == ti ? tb : ta)]);  // the partner, j > i
+          const int jb = index_of_tag[std::size_t(ta == ti ? tb : ta)];  // the partner, j > i
+          out.partners.push_back(jb);
+          if (periodic) out.image.push_back(static_cast<unsigned char>(min_image(xi, p.x[std::size_t(jb)])));
           out.touching.push_back(2);
           out.shear.push_back(Vec3::Zero());
           out.bond_of.push_back(int(b));
         }
       const std::size_t bonded_end = out.partners.size();
+      // A neighbour cell index past either end of a periodic axis wraps, and its grains are seen
+      // through the image one period away (image code s + 1 per axis, 13 = none).
+      auto wrap = [&](int a, int c, int& s) {
+        s = 0;
+        if (!per.on[std::size_t(a)]) return c;
+        if (c < 0) { s = -1; return c + nc[a]; }
+        if (c >= nc[a]) { s = 1; return c - nc[a]; }
+        return c;
+      };
       for (int dz = -zr; dz <= zr; ++dz) {
-        const int z = cz + dz;
+        int sz;
+        const int z = wrap(2, cz + dz, sz);
         if (z < 0 || z >= nc[2]) continue;
         for (int dy = -1; dy <= 1; ++dy) {
-          const int y = cy + dy;
+          int sy;
+          const int y = wrap(1, cy + dy, sy);
           if (y < 0 || y >= nc[1]) continue;
           for (int dx = -1; dx <= 1; ++dx) {
-            const int x = cx + dx;
+            int sx;
+            const int x = wrap(0, cx + dx, sx);
             if (x < 0 || x >= nc[0]) continue;
+            const int code = (sx + 1) + 3 * (sy + 1) + 9 * (sz + 1);
+            const Vec3 shift = periodic ? per.shift(code) : Vec3::Zero();
             const int c = (z * nc[1] + y) * nc[0] + x;
             for (int k = cell_start_[std::size_t(c)]; k < cell_start_[std::size_t(c) + 1]; ++k) {
               const int j = cell_items_[std::size_t(k)];
               if (j <= i) continue;
               const double cut = ri + p.r[std::size_t(j)] + skin;
-              if ((p.x[std::size_t(j)] - xi).squaredNorm() >= cut * cut) continue;
+              if ((p.x[std::size_t(j)] + shift - xi).squaredNorm() >= cut * cut) continue;
               if (bonded_end > row_start &&  // listed above as a bond (a row has a few at most)
                   std::find(out.partners.begin() + std::ptrdiff_t(row_start),
                             out.partners.begin() + std::ptrdiff_t(bonded_end), j) !=
                       out.partners.begin() + std::ptrdiff_t(bonded_end))
                 continue;
               out.partners.push_back(j);
+              if (periodic) out.image.push_back(static_cast<unsigned char>(code));
               Vec3 s = Vec3::Zero();
               if (!hist.empty()) {
                 const int tj = p.tag[std::size_t(j)];
@@ -222,12 +279,14 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
       shear.resize(total);
       touching.resize(total);
       bond_of.assign(with_bonds ? total : 0, -1);
+      image.assign(periodic ? total : 0, 13);
     }
     const std::size_t o = block_offset[std::size_t(t)];
     std::copy(blk.partners.begin(), blk.partners.end(), partners.begin() + std::ptrdiff_t(o));
     std::copy(blk.shear.begin(), blk.shear.end(), shear.begin() + std::ptrdiff_t(o));
     std::copy(blk.touching.begin(), blk.touching.end(), touching.begin() + std::ptrdiff_t(o));
     if (with_bonds) std::copy(blk.bond_of.begin(), blk.bond_of.end(), bond_of.begin() + std::ptrdiff_t(o));
+    if (periodic) std::copy(blk.image.begin(), blk.image.end(), image.begin() + std::ptrdiff_t(o));
     for (int i = row_lo; i < row_hi; ++i) offsets[std::size_t(i) + 1] = int(o) + blk.row_end[std::size_t(i - row_lo)];
   }
   ref_x = p.x;

@@ -83,6 +83,17 @@ Pack parse_pack_csv(const std::string& text, const std::string& source) {
           throw InputError(where(source, lineno) + "'# seed' needs a whole number in 0.." +
                            std::to_string(std::numeric_limits<std::int64_t>::max()));
         pack.seed = std::int64_t(v);
+      } else if (key == "periodic") {
+        std::string axis;
+        int count = 0;
+        while (hs >> axis) {
+          const int a = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+          if (a < 0 || pack.periodic[std::size_t(a)])
+            throw InputError(where(source, lineno) + "'# periodic' takes distinct axes x, y, z; got '" + axis + "'");
+          pack.periodic[std::size_t(a)] = true;
+          ++count;
+        }
+        if (count == 0) throw InputError(where(source, lineno) + "'# periodic' names no axis");
       }
       continue;
     }
@@ -135,6 +146,9 @@ Pack parse_pack_csv(const std::string& text, const std::string& source) {
   if (!header) throw InputError(source + ": no header line (empty or comment-only file)");
   if (pack.grains.empty()) throw InputError(source + ": no grains after the header");
   pack.dimension = (iz >= 0 && any_z) ? 3 : 2;
+  if ((pack.periodic[0] || pack.periodic[1] || pack.periodic[2]) && !pack.has_box)
+    throw InputError("pack '" + source + "': '# periodic' needs a '# box' line (the box is the period)");
+  if (pack.periodic[2] && pack.dimension == 2) throw InputError("pack '" + source + "': a 2D pack has no periodic z");
   if (!pack.has_box) pack.box = grain_bounds(pack);
   validate_pack(pack, source);
   return pack;
@@ -179,6 +193,12 @@ void write_pack_csv(const std::string& path, const Pack& pack, const std::string
   o << std::setprecision(17);
   o << "# box " << pack.box.lo[0] << ' ' << pack.box.hi[0] << ' ' << pack.box.lo[1] << ' '
     << pack.box.hi[1] << ' ' << pack.box.lo[2] << ' ' << pack.box.hi[2] << "\n";
+  if (pack.periodic[0] || pack.periodic[1] || pack.periodic[2]) {
+    o << "# periodic";
+    for (int a = 0; a < 3; ++a)
+      if (pack.periodic[std::size_t(a)]) o << ' ' << "xyz"[a];
+    o << "\n";
+  }
   o << (pack.dimension == 2 ? "id,x,y,r\n" : "id,x,y,z,r\n");
   for (const auto& g : pack.grains) {
     o << g.id << ',' << g.x << ',' << g.y << ',';

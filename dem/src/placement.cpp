@@ -67,18 +67,27 @@ Pack place_random(const std::vector<double>& radii_in, Box box, Random& rng, con
     bool ok = false;
     for (int t = 0; t < opt.max_attempts_per_grain && !ok; ++t) {
       double x[3] = {0, 0, 0};
-      for (int a = 0; a < dim; ++a) x[a] = rng.uniform(box.lo[std::size_t(a)] + r, box.hi[std::size_t(a)] - r);
+      for (int a = 0; a < dim; ++a)
+        x[a] = opt.periodic[std::size_t(a)] ? rng.uniform(box.lo[std::size_t(a)], box.hi[std::size_t(a)])
+                                            : rng.uniform(box.lo[std::size_t(a)] + r, box.hi[std::size_t(a)] - r);
       int c[3];
       cell(x, c);
       ok = true;
       for (int dz = (dim == 3 ? -1 : 0); dz <= (dim == 3 ? 1 : 0) && ok; ++dz)
         for (int dy = -1; dy <= 1 && ok; ++dy)
           for (int dx = -1; dx <= 1 && ok; ++dx) {
-            const int X = c[0] + dx, Y = c[1] + dy, Z = c[2] + dz;
+            int X = c[0] + dx, Y = c[1] + dy, Z = c[2] + dz;
+            // A periodic axis wraps the neighbour cell; the distance is then the minimum image.
+            if (opt.periodic[0]) X = (X + nc[0]) % nc[0];
+            if (opt.periodic[1]) Y = (Y + nc[1]) % nc[1];
+            if (opt.periodic[2]) Z = (Z + nc[2]) % nc[2];
             if (X < 0 || Y < 0 || Z < 0 || X >= nc[0] || Y >= nc[1] || Z >= nc[2]) continue;
             for (int j : cells[std::size_t((Z * nc[1] + Y) * nc[0] + X)]) {
               const Grain& g = pack.grains[std::size_t(j)];
-              const double ddx = g.x - x[0], ddy = g.y - x[1], ddz = g.z - x[2];
+              double dd[3] = {g.x - x[0], g.y - x[1], g.z - x[2]};
+              for (int a = 0; a < 3; ++a)
+                if (opt.periodic[std::size_t(a)]) dd[a] -= box.extent(a) * std::round(dd[a] / box.extent(a));
+              const double ddx = dd[0], ddy = dd[1], ddz = dd[2];
               const double rs = g.r + r;
               if (ddx * ddx + ddy * ddy + ddz * ddz < rs * rs) {
                 ok = false;

@@ -94,9 +94,17 @@ System make_sediment_system(const SedimentSetup& setup, const SystemConfig& conf
   PlacementOptions po;
   po.dimension = setup.dimension;
   po.max_solid_fraction = setup.max_placement_solid_fraction;
-  placed = place_random(radii, setup.box, rng, po);
   SystemConfig c = config;
   c.dimension = setup.dimension;
+  if (setup.periodic_sides)
+    for (int a = 0; a < up; ++a) {
+      po.periodic[std::size_t(a)] = true;
+      c.periodic[std::size_t(a)] = true;
+      c.period_lo_m[std::size_t(a)] = setup.box.lo[std::size_t(a)];
+      c.period_hi_m[std::size_t(a)] = setup.box.hi[std::size_t(a)];
+    }
+  placed = place_random(radii, setup.box, rng, po);
+  placed.periodic = po.periodic;
   System sys(c);
   sys.add_pack(placed);
   Box walls = placed.box;
@@ -111,6 +119,7 @@ namespace sedrock::dem {
 System drop_grains(const SedimentSetup& setup, const SystemConfig& config, const DropOptions& drop,
                    const RunHooks& hooks) {
   if (setup.n_grains < 1) throw InputError("'grains' must be >= 1");
+  if (setup.periodic_sides) throw InputError("'pack.periodic_sides': dropping grains needs walled sides (use random placement)");
   if (drop.interval_steps < 0) throw InputError("'drop.interval_steps' must be >= 0 (0: automatic)");
   if (!(drop.release_speed_m_s >= 0) || !std::isfinite(drop.release_speed_m_s))
     throw InputError("'drop.release_speed_m_s' must be finite and >= 0");

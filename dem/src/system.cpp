@@ -56,6 +56,27 @@ void System::validate_config(const SystemConfig& c) {
                      std::to_string(c.gravity_m_s2.z()) + ")");
   if (c.threads < 1 || c.threads > 256) throw InputError("'threads' must lie in 1..256, got " + std::to_string(c.threads));
   if (c.sort_every_builds < 0) throw InputError("'sort_every_builds' must be >= 0");
+  for (int a = 0; a < 3; ++a) {
+    if (!c.periodic[std::size_t(a)]) continue;
+    const char* axis = a == 0 ? "x" : a == 1 ? "y" : "z";
+    if (a == 2 && c.dimension == 2) throw InputError("'periodic': a 2D run has no periodic z axis");
+    if (!std::isfinite(c.period_lo_m[std::size_t(a)]) || !std::isfinite(c.period_hi_m[std::size_t(a)]) ||
+        !(c.period_hi_m[std::size_t(a)] > c.period_lo_m[std::size_t(a)]))
+      throw InputError(std::string("'period_m' along ") + axis + " must be a finite interval lo < hi");
+  }
+}
+
+Vec3 System::pair_vector(std::size_t i, int k) const {
+  const std::size_t j = std::size_t(nlist_.partners[std::size_t(k)]);
+  Vec3 d = p_.x[j] - p_.x[i];
+  if (!nlist_.image.empty()) d += per_.shift(nlist_.image[std::size_t(k)]);
+  return d;
+}
+
+Vec3 System::min_image(Vec3 d) const {
+  for (int a = 0; a < 3; ++a)
+    if (per_.on[std::size_t(a)]) d[a] -= per_.len[std::size_t(a)] * std::round(d[a] / per_.len[std::size_t(a)]);
+  return d;
 }
 
 int System::add_grain(const Vec3& x_m, double r_m, std::int64_t id) {
@@ -107,7 +128,10 @@ void System::add_box_walls(const Box& b, bool with_top, bool follow_specimen) {
   const int nd = config_.dimension;
   if (follow_specimen && !with_top) throw InputError("add_box_walls: a specimen-following box needs all its walls");
   const int first = wall_count();
+  if (follow_specimen && config_.any_periodic())
+    throw InputError("add_box_walls: a specimen-following box cannot have periodic axes");
   for (int a = 0; a < nd; ++a) {
+    if (config_.periodic[std::size_t(a)]) continue;  // no walls across a periodic axis
     const bool top = (a == nd - 1);
     Vec3 n = Vec3::Zero();
     n[a] = 1;
@@ -200,6 +224,16 @@ double System::critical_dt_s() const {
   return std::sqrt(mmin * M_ / config_.material.kn_N_m);
 }
 
+void System::set_periodicity() {
+  per_ = Periodicity{};
+  for (int a = 0; a < 3; ++a)
+    if (config_.periodic[std::size_t(a)]) {
+      per_.on[std::size_t(a)] = true;
+      per_.lo[std::size_t(a)] = config_.period_lo_m[std::size_t(a)] / L_;
+      per_.len[std::size_t(a)] = (config_.period_hi_m[std::size_t(a)] - config_.period_lo_m[std::size_t(a)]) / L_;
+    }
+}
+
 void System::initialize() {
   if (p_.size() == 0) throw InputError("no grains: the system is empty");
   const bool first_time = !initialized_;
@@ -254,6 +288,7 @@ void System::initialize() {
     }
     if (config_.skin_m == 0) nlist_.skin = 0.3 * rmax / L_;
     else nlist_.skin = config_.skin_m / L_;
+    set_periodicity();
     initialized_ = true;
   }
   const double crit = critical_dt_s();
@@ -269,7 +304,7 @@ void System::initialize() {
   if (first_time) {
     // First force evaluation. Later calls only re-check the time step: evaluating the forces
     // again would advance the tangential histories twice in one step.
-    nlist_.build(p_, config_.dimension, false, {}, &bonds_, config_.threads);
+    nlist_.build(p_, config_.dimension, false, {}, &bonds_, config_.threads, per_);
     build_wall_candidates(true);
     compute_forces(false);
   }
@@ -337,7 +372,7 @@ std::vector<int> System::contact_counts(bool include_walls) const {
     for (int k = nlist_.offsets[i]; k < nlist_.offsets[i + 1]; ++k) {
       const std::size_t j = std::size_t(nlist_.partners[std::size_t(k)]);
       const double rs = p_.r[i] + p_.r[j];
-      if (nlist_.touching[std::size_t(k)] == 2 || (p_.x[j] - p_.x[i]).squaredNorm() < rs * rs) {
+      if (nlist_.touching[std::size_t(k)] == 2 || pair_vector(i, k).squaredNorm() < rs * rs) {
         ++c[i];
         ++c[j];
       }
@@ -405,20 +440,19 @@ std::vector<std::pair<int, int>> System::pairs_within_gap(double gap_m) {
   if (gap < nlist_.skin) {
     // A fresh list (no reordering: the indices returned stay valid) holds every pair within
     // r_i + r_j + skin.
-    nlist_.build(p_, config_.dimension, false, {}, &bonds_);
+    nlist_.build(p_, config_.dimension, false, {}, &bonds_, config_.threads, per_);
     build_wall_candidates(true);
     for (int i = 0; i < n; ++i)
       for (int k = nlist_.offsets[std::size_t(i)]; k < nlist_.offsets[std::size_t(i) + 1]; ++k) {
         const int j = nlist_.partners[std::size_t(k)];
         const double cut = p_.r[std::size_t(i)] + p_.r[std::size_t(j)] + gap;
-        if ((p_.x[std::size_t(j)] - p_.x[std::size_t(i)]).squaredNorm() < cut * cut)
-          out.emplace_back(std::min(i, j), std::max(i, j));
+        if (pair_vector(std::size_t(i), k).squaredNorm() < cut * cut) out.emplace_back(std::min(i, j), std::max(i, j));
       }
   } else {
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) {
         const double cut = p_.r[std::size_t(i)] + p_.r[std::size_t(j)] + gap;
-        if ((p_.x[std::size_t(j)] - p_.x[std::size_t(i)]).squaredNorm() < cut * cut) out.emplace_back(i, j);
+        if (min_image(p_.x[std::size_t(j)] - p_.x[std::size_t(i)]).squaredNorm() < cut * cut) out.emplace_back(i, j);
       }
   }
   std::sort(out.begin(), out.end());
@@ -472,7 +506,7 @@ void System::rebuild_list() {
       for (std::size_t k = 0; k < perm.size(); ++k) b[k] = row_contacts_[std::size_t(perm[k])];
       row_contacts_.swap(b);
     }
-  }, &bonds_, config_.threads);
+  }, &bonds_, config_.threads, per_);
   build_wall_candidates(true);
   growth_since_build_ = 0;
 }
@@ -526,8 +560,13 @@ void System::compute_forces(bool second_kick) {
   prepare_force_pass(nt);
   const bool want = stats_wanted();
   with_contact_model(config_.contact_model, [&](auto model) {
+    if (per_.any()) {
 #pragma omp parallel num_threads(nt)
-    force_pass<decltype(model)>(omp_get_thread_num(), nt, second_kick, want);
+      force_pass<decltype(model), true>(omp_get_thread_num(), nt, second_kick, want);
+    } else {
+#pragma omp parallel num_threads(nt)
+      force_pass<decltype(model), false>(omp_get_thread_num(), nt, second_kick, want);
+    }
   });
   finish_force_pass(nt, want);
 }
@@ -536,7 +575,7 @@ bool System::stats_wanted() const {
   return stats_interval_ <= 1 || (step_ + 1) % stats_interval_ == 0 || !stats_valid_;
 }
 
-template <class Model>
+template <class Model, bool Periodic>
 void System::force_pass(int tid, int nt, bool second_kick, bool want) {
   // Called by every thread of a parallel region (the barriers below bind to it).
   const double dt = dt_;
@@ -576,6 +615,11 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
     const double* IMm = p_.inv_m.data();
     const int* bond_of = nlist_.bond_of.data();
     const int* TG = p_.tag.data();
+    // Periodic runs: the partner's image shift per pair (compiled out of walled runs).
+    [[maybe_unused]] const unsigned char* IMG = nlist_.image.data();
+    [[maybe_unused]] std::array<Vec3, 27> S{};
+    if constexpr (Periodic)
+      for (int c = 0; c < 27; ++c) S[std::size_t(c)] = per_.shift(c);
     for (int i = lo; i < hi; ++i) {
       const Vec3 xi = X[i];
       const double ri = R[i];
@@ -583,7 +627,8 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
       int contacts_i = 0;
       for (int k = off[i]; k < off[i + 1]; ++k) {
         const int j = part[k];
-        const Vec3 d = X[j] - xi;
+        Vec3 d = X[j] - xi;
+        if constexpr (Periodic) d += S[IMG[k]];
         const double rs = ri + R[j];
         const double d2 = d.squaredNorm();
         if (touch[k] == 2) {
@@ -845,10 +890,13 @@ void System::update_walls_before_drift() {
 
 void System::step() {
   if (!initialized_) initialize();
-  with_contact_model(config_.contact_model, [&](auto model) { step_with<decltype(model)>(); });
+  with_contact_model(config_.contact_model, [&](auto model) {
+    if (per_.any()) step_with<decltype(model), true>();
+    else step_with<decltype(model), false>();
+  });
 }
 
-template <class Model>
+template <class Model, bool Periodic>
 void System::step_with() {
   // One parallel region per step: the first half kick and drift, the Verlet decision (one
   // thread), then the forces and the closing half kick. Only a step that rebuilds the list leaves
@@ -919,7 +967,7 @@ void System::step_with() {
         if (!rebuild && wall_cand_.size() != walls_.size()) build_wall_candidates(false);
       }
     }  // implicit barrier: every thread sees `rebuild` and `nonfinite`
-    if (nonfinite == 0 && !rebuild) force_pass<Model>(tid, nt, /*second_kick=*/true, want);
+    if (nonfinite == 0 && !rebuild) force_pass<Model, Periodic>(tid, nt, /*second_kick=*/true, want);
   }
   if (nonfinite > 0)
     throw SimulationError("the state is no longer finite at step " + std::to_string(step_) + ": " +
@@ -930,7 +978,7 @@ void System::step_with() {
     rebuild_list();
     prepare_force_pass(nt);
 #pragma omp parallel num_threads(nt)
-    force_pass<Model>(omp_get_thread_num(), nt, /*second_kick=*/true, want);
+    force_pass<Model, Periodic>(omp_get_thread_num(), nt, /*second_kick=*/true, want);
   }
   finish_force_pass(nt, want);
   ++step_;
@@ -947,10 +995,18 @@ Pack System::to_pack(const Box& box) const {
   pk.dimension = config_.dimension;
   pk.box = box;
   pk.has_box = true;
+  pk.periodic = config_.periodic;
   pk.grains.resize(p_.size());
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const std::size_t k = std::size_t(p_.tag[i]);  // output in tag (input) order
-    const Vec3 x = p_.x[i] * L_;
+    Vec3 x = p_.x[i];
+    for (int a = 0; a < 3; ++a)  // a centre may have drifted past a periodic boundary since the last build
+      if (per_.on[std::size_t(a)]) {
+        const double lo = per_.lo[std::size_t(a)], len = per_.len[std::size_t(a)];
+        x[a] = lo + std::fmod(x[a] - lo, len);
+        if (x[a] < lo) x[a] += len;
+      }
+    x *= L_;
     pk.grains[k] = Grain{p_.id[i], x.x(), x.y(), x.z(), p_.r[i] * L_};
   }
   return pk;
@@ -968,7 +1024,7 @@ double System::elastic_energy_J() const {
   for (std::size_t i = 0; i < p_.size(); ++i)
     for (int k = nlist_.offsets[i]; k < nlist_.offsets[i + 1]; ++k) {
       const std::size_t j = std::size_t(nlist_.partners[std::size_t(k)]);
-      const double ov = p_.r[i] + p_.r[j] - (p_.x[j] - p_.x[i]).norm();
+      const double ov = p_.r[i] + p_.r[j] - pair_vector(i, k).norm();
       if (ov > 0 && nlist_.touching[std::size_t(k)])
         e += 0.5 * law_.kn * ov * ov + 0.5 * law_.kt * nlist_.shear[std::size_t(k)].squaredNorm();
     }
@@ -986,7 +1042,7 @@ std::vector<double> System::overlaps_m() const {
   for (std::size_t i = 0; i < p_.size(); ++i)
     for (int k = nlist_.offsets[i]; k < nlist_.offsets[i + 1]; ++k) {
       const std::size_t j = std::size_t(nlist_.partners[std::size_t(k)]);
-      const double ov = p_.r[i] + p_.r[j] - (p_.x[j] - p_.x[i]).norm();
+      const double ov = p_.r[i] + p_.r[j] - pair_vector(i, k).norm();
       if (ov > 0) out.push_back(ov * L_);
     }
   return out;

@@ -4,6 +4,7 @@
 // Every intact bond of a BondList is listed (at the front of its row, whatever the distance) and
 // marked `touching = 2` with its bond index in `bond_of`: a bond in tension is never dropped.
 #pragma once
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -11,6 +12,18 @@
 #include "sedrock/dem/particles.hpp"
 
 namespace sedrock::dem {
+
+/// Periodic axes of a list build, in the particles' units: an axis `on` wraps positions into
+/// [lo, lo + len) and lists pairs across the boundary with the image of the partner.
+struct Periodicity {
+  std::array<bool, 3> on{false, false, false};
+  std::array<double, 3> lo{0, 0, 0}, len{0, 0, 0};
+  bool any() const { return on[0] || on[1] || on[2]; }
+  /// Shift of image code c (0..26; 13 = none) added to the partner's position.
+  Vec3 shift(int c) const {
+    return Vec3((c % 3 - 1) * len[0], ((c / 3) % 3 - 1) * len[1], (c / 9 - 1) * len[2]);
+  }
+};
 
 class NeighborList {
  public:
@@ -23,6 +36,8 @@ class NeighborList {
   /// 2: an intact bond (index in `bond_of`; its history lives in the BondList).
   std::vector<unsigned char> touching;
   std::vector<int> bond_of;        ///< per pair: bond index if bonded, else -1 (empty without bonds)
+  /// Per pair, with periodic axes: the partner's image code (Periodicity::shift); empty otherwise.
+  std::vector<unsigned char> image;
   std::vector<Vec3> ref_x;         ///< positions at the last build (System rebuilds when a grain moved > skin/2)
   long builds = 0;
 
@@ -31,9 +46,11 @@ class NeighborList {
   /// that the owner can permute its own per-particle arrays (new index k = old index perm[k]).
   /// With `bonds`, every intact bond is listed and mapped (see above). The pair search runs on up
   /// to `threads` OpenMP threads; the list is the same for every thread count.
+  /// With `periodic`, positions are first wrapped into the period and pairs across the boundary
+  /// are listed with their image (throws InputError if a period holds fewer than three cells).
   void build(Particles& p, int dimension, bool reorder,
              const std::function<void(const std::vector<int>&)>& on_permute = {},
-             const BondList* bonds = nullptr, int threads = 1);
+             const BondList* bonds = nullptr, int threads = 1, const Periodicity& periodic = {});
   std::size_t pair_count() const { return partners.size(); }
 
  private:

@@ -28,6 +28,9 @@ struct Pack {
   bool has_box = false;  ///< true if the file gave `# box`
   int dimension = 3;  ///< 2 for disks (z column absent or all zero), 3 for spheres
   std::int64_t seed = -1;  ///< the seed that made the pack (`# seed N`), -1 if unknown
+  /// Periodic axes of the box (`# periodic x y`): the pack repeats across them, grains may
+  /// straddle the boundary.
+  std::array<bool, 3> periodic{false, false, false};
 };
 
 /// Bounds of the grains (centre ± r) as a box.

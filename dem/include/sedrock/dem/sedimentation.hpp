@@ -40,6 +40,9 @@ struct SedimentSetup {
   Box box;                      ///< footprint and the initial placement height (grown if needed)
   double max_placement_solid_fraction = 0.25;
   std::uint64_t seed = 1;
+  /// Periodic side axes (x, y in 3D; x in 2D): no side walls, the footprint repeats. Random
+  /// placement only (dropping grains is walled).
+  bool periodic_sides = false;
 };
 
 /// Dropping grains one by one (the paper's alternative to random placement).

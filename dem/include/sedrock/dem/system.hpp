@@ -1,6 +1,7 @@
 // The DEM system: particles, walls, one pair loop, the integrator of Eq. 13-14, statistics and
 // checkpoints. Public values are SI; the state is held in the paper's dimensionless units.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -45,6 +46,12 @@ struct SystemConfig {
   double disk_thickness_m = 1.0;          ///< 2D: disk thickness for mass and stress
   bool dimensionless = true;              ///< false runs the same solver in SI (verification)
   bool allow_large_dt = false;            ///< --force: allow dt above sqrt(m_min/Kn)
+  /// Periodic axes: a grain leaving [period_lo_m, period_hi_m) re-enters on the other side and
+  /// pairs interact across the boundary (minimum image). No walls are made on a periodic axis
+  /// (add_box_walls skips it); the period must hold at least three cells of 2 Rmax + skin.
+  std::array<bool, 3> periodic{false, false, false};
+  std::array<double, 3> period_lo_m{0, 0, 0}, period_hi_m{0, 0, 0};
+  bool any_periodic() const { return periodic[0] || periodic[1] || periodic[2]; }
 };
 
 /// Per-step statistics (SI).
@@ -208,7 +215,7 @@ class System {
   /// step(), fused into the same parallel region.
   void compute_forces(bool second_kick);
   /// One time step with the contact evaluator `Model` (one parallel region, see system.cpp).
-  template <class Model>
+  template <class Model, bool Periodic>
   void step_with();
   /// Threads of the pair loop: config threads, at most one per 64 grains.
   int thread_count() const;
@@ -217,7 +224,7 @@ class System {
   /// Per-thread buffers of a force pass, and the split.
   void prepare_force_pass(int nt);
   /// The force pass of thread `tid` of `nt`, called inside a parallel region of nt threads.
-  template <class Model>
+  template <class Model, bool Periodic>
   void force_pass(int tid, int nt, bool second_kick, bool want_stats);
   /// After the region: bond breaks, wall forces and statistics, combined in thread order.
   void finish_force_pass(int nt, bool want_stats);
@@ -227,6 +234,12 @@ class System {
   void rebuild_list();
   bool walls_moved_too_far() const;
   void build_wall_candidates(bool reset_reference);
+  /// The periodic axes in solver units (from config_), set at initialize() and after loading.
+  void set_periodicity();
+  /// Listed pair k of row i: x_j (through its periodic image) - x_i, solver units.
+  Vec3 pair_vector(std::size_t i, int k) const;
+  /// `d` reduced to its minimum image along the periodic axes.
+  Vec3 min_image(Vec3 d) const;
   void update_wall_areas();
   void validate_after_load(const std::string& path) const;
 
@@ -240,6 +253,7 @@ class System {
   Vec3 g_ = Vec3::Zero();                          // solver units
   Particles p_;
   NeighborList nlist_;
+  Periodicity per_;                                // periodic axes, solver units (none by default)
   std::vector<Wall> walls_;
   std::vector<std::vector<Vec3>> wall_shear_;      // [wall][particle]
   std::vector<bool> wall_friction_set_;            // wall friction given explicitly
