@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "sedrock/dem/errors.hpp"
+#include "sedrock/dem/pack_stats.hpp"
 #include "sedrock/dem/size_distribution.hpp"
 #include "sedrock/voxel/errors.hpp"
 #include "sedrock/voxel/measures.hpp"
@@ -15,7 +16,9 @@
 namespace sedrock::app {
 
 namespace {
-std::vector<voxel::Sphere> spheres_of(const dem::Pack& pack) {
+// The grains as spheres, with their periodic images (a window near a periodic face sees them).
+std::vector<voxel::Sphere> spheres_of(const dem::Pack& pack_in) {
+  const dem::Pack pack = dem::with_periodic_images(pack_in);
   std::vector<voxel::Sphere> s;
   s.reserve(pack.grains.size());
   for (const auto& g : pack.grains) s.push_back(voxel::Sphere{{g.x, g.y, g.z}, g.r});
@@ -69,8 +72,9 @@ Region paper_region(const dem::Box& b) {
   return {cx - 0.3e-3, cx + 0.3e-3, cy - 0.3e-3, cy + 0.3e-3, b.lo[2] + 2.2e-3, b.lo[2] + 2.8e-3};
 }
 
-Region paper_layer(const dem::Box& b) {
-  return {b.lo[0] + 0.5e-3, b.hi[0] - 0.5e-3, b.lo[1] + 0.5e-3, b.hi[1] - 0.5e-3, b.lo[2] + 2.2e-3, b.lo[2] + 2.8e-3};
+Region paper_layer(const dem::Box& b, const std::array<bool, 3>& periodic) {
+  const double ix = periodic[0] ? 0.0 : 0.5e-3, iy = periodic[1] ? 0.0 : 0.5e-3;
+  return {b.lo[0] + ix, b.hi[0] - ix, b.lo[1] + iy, b.hi[1] - iy, b.lo[2] + 2.2e-3, b.lo[2] + 2.8e-3};
 }
 
 Json region_json(const Region& r) { return Json::array({r[0], r[1], r[2], r[3], r[4], r[5]}); }

@@ -12,7 +12,8 @@ namespace sedrock::app {
 
 using Region = std::array<double, 6>;  ///< x0,x1,y0,y1,z0,z1 (m)
 
-/// @brief Voxel porosity of `region` at voxel size `voxel_m` (fraction in [0, 1]).
+/// @brief Voxel porosity of `region` at voxel size `voxel_m` (fraction in [0, 1]). A periodic
+/// pack's grains are seen with their images (dem::with_periodic_images).
 double voxel_porosity(const dem::Pack& pack, const Region& region, double voxel_m);
 
 /// @brief Check, before any work, that `voxel_m` voxelizes `region` (at least one voxel a side, at
@@ -33,8 +34,9 @@ std::vector<std::array<double, 2>> porosity_profile_z(const dem::Pack& pack, con
 
 /// The paper's fixed region x, y, z in [2.2, 2.8] mm, moved to the centre of the pack's footprint.
 Region paper_region(const dem::Box& box);
-/// The golden layer: z in [2.2, 2.8] mm, x and y from 0.5 mm inside the side walls.
-Region paper_layer(const dem::Box& box);
+/// The golden layer: z in [2.2, 2.8] mm, x and y from 0.5 mm inside the side walls; a periodic
+/// axis has no wall, and the layer spans the whole period along it.
+Region paper_layer(const dem::Box& box, const std::array<bool, 3>& periodic = {false, false, false});
 
 Json region_json(const Region& r);
 

@@ -168,7 +168,7 @@ int body(int argc, char** argv) {
   if (method == "wall") result.box = cres.final_box;
   const auto ov = dem::overlap_stats(result);
   const auto region = app::paper_region(box0);
-  const auto layer = app::paper_layer(box0);
+  const auto layer = app::paper_layer(box0, input.periodic);
   result.seed = input.seed;
   dem::write_pack_csv(out + "/pack.csv", result, "sedrock-compact method " + method);  // before the measures
   dem::write_vtp(out + "/final.vtp", result);

@@ -14,6 +14,7 @@
 #include "sedrock/dem/atomic_file.hpp"
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/dem/pack.hpp"
+#include "sedrock/dem/pack_stats.hpp"
 #include "sedrock/version.hpp"
 #include "sedrock/voxel/cement.hpp"
 #include "sedrock/voxel/clay.hpp"
@@ -59,9 +60,12 @@ int run(const diagenesis::Options& o) {
   }
   const dem::Pack pack = dem::read_pack_csv(o.pack);
   if (pack.dimension != 3) throw voxel::InputError("pack: diagenesis needs a 3D pack (found a 2D one)");
+  // A periodic pack brings the images of the grains that straddle its faces: the voxels and the
+  // power cells near a face see the grains across it.
+  const dem::Pack imaged = dem::with_periodic_images(pack);
   std::vector<voxel::Sphere> spheres;
-  spheres.reserve(pack.grains.size());
-  for (const auto& g : pack.grains) spheres.push_back({{g.x, g.y, g.z}, g.r});
+  spheres.reserve(imaged.grains.size());
+  for (const auto& g : imaged.grains) spheres.push_back({{g.x, g.y, g.z}, g.r});
   if (spheres.empty()) throw voxel::InputError("pack: no grains");
   voxel::Box3 domain{pack.box.lo, pack.box.hi};
   const voxel::Box3 region = o.region_m ? voxel::box_from_region(*o.region_m) : domain;
@@ -86,12 +90,24 @@ int run(const diagenesis::Options& o) {
   const auto before = grid.label_counts();
   const double n = static_cast<double>(lattice.count());
   const double porosity_before = static_cast<double>(before[0]) / n;
-  const double mean_radius = voxel::mean_radius_m(spheres);
+  std::vector<voxel::Sphere> originals;  // R̄ of Eq. 16 is over the pack's own grains, not the images
+  for (const auto& g : pack.grains) originals.push_back({{g.x, g.y, g.z}, g.r});
+  const double mean_radius = voxel::mean_radius_m(originals);
   voxel::CementParams cement = o.cement;
   std::size_t hidden = 0;
   const double clay_total = o.clay.lining_fraction + o.clay.filling_fraction;
   if (o.cement_enabled) {
-    voxel::CementGeometry geometry(spheres, domain, lattice.covered_box(), mean_radius);
+    // The power cells' box: the pack box, widened on a periodic axis to hold the images' centres
+    // (the period's faces are no walls).
+    voxel::Box3 cell_domain = domain;
+    double r_max = 0;
+    for (const auto& g : pack.grains) r_max = std::max(r_max, g.r);
+    for (int a = 0; a < 3; ++a)
+      if (pack.periodic[std::size_t(a)]) {
+        cell_domain.lo_m[std::size_t(a)] -= 2 * r_max;
+        cell_domain.hi_m[std::size_t(a)] += 2 * r_max;
+      }
+    voxel::CementGeometry geometry(spheres, cell_domain, lattice.covered_box(), mean_radius);
     hidden = geometry.hidden_count();
     if (o.target_porosity) {
       // Clay fills exactly clay_total of the bulk after cement: cement aims at target + clay.
@@ -139,7 +155,7 @@ int run(const diagenesis::Options& o) {
   summary["region_m"] = Json(std::vector<double>(covered.begin(), covered.end()));
   summary["voxel_size_m"] = lattice.voxel_m;
   summary["dims"] = {lattice.dims[0], lattice.dims[1], lattice.dims[2]};
-  summary["grains"] = spheres.size();
+  summary["grains"] = pack.grains.size();
   summary["seed"] = o.seed;
   summary["pack"] = o.pack;
   summary["config"] = o.config_source;

@@ -56,7 +56,7 @@ int body(int argc, char** argv) {
   long seed = -1, grains = -1, checkpoint_every_cli = -1;
   double checkpoint_wall_cli = -1;
   int threads = 0;
-  bool force = false;
+  bool force = false, periodic_cli = false;
   cli.add_option("--config", config_path, "TOML config file (keys: docs/config-reference.md)")->check(CLI::ExistingFile);
   cli.add_option("--out", out, "output folder");
   cli.add_option("--seed", seed, "random seed (overrides 'seed')")->check(CLI::NonNegativeNumber);
@@ -66,6 +66,7 @@ int body(int argc, char** argv) {
   cli.add_option("--resume", resume, "continue from a checkpoint written by an earlier run")->check(CLI::ExistingFile);
   app::add_checkpoint_options(cli, checkpoint_every_cli, checkpoint_wall_cli);
   cli.add_flag("--force", force, "run with a time step above sqrt(m_min/Kn)");
+  cli.add_flag("--periodic-sides", periodic_cli, "periodic x and y (no side walls; sets 'pack.periodic_sides')");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -93,7 +94,7 @@ int body(int argc, char** argv) {
     for (int a = 0; a < 2; ++a) setup.box.hi[std::size_t(a)] = setup.box.lo[std::size_t(a)] + s * setup.box.extent(a);
   }
   setup.max_placement_solid_fraction = cfg.number("pack.max_placement_solid_fraction", 0.25);
-  setup.periodic_sides = cfg.boolean("pack.periodic_sides", false);
+  setup.periodic_sides = cfg.boolean("pack.periodic_sides", false) || periodic_cli;
   const std::string placement = cfg.string("pack.placement", "random");
   if (placement != "random" && placement != "drop")
     throw dem::InputError(cfg.source() + ": 'pack.placement' must be random or drop");
@@ -205,7 +206,7 @@ int body(int argc, char** argv) {
   pack.seed = std::int64_t(setup.seed);
   const auto ov = dem::overlap_stats(pack);
   const auto region = app::paper_region(setup.box);
-  const auto layer = app::paper_layer(setup.box);
+  const auto layer = app::paper_layer(setup.box, pack.periodic);
   // The pack first: a failure in the measures below must not lose the run.
   dem::write_pack_csv(out + "/pack.csv", pack,
                       "sedrock-sediment seed " + std::to_string(setup.seed) + ", " + std::to_string(res.steps) + " steps");

@@ -1,6 +1,6 @@
 // sedrock-bench: DEM throughput on the shared benchmark jobs, the same work as the LAMMPS and
 // LIGGGHTS inputs beside it. Prints one JSON line with particle_steps_per_s.
-//   sedrock-bench --job sed3d|biax2d --threads N [--steps 20000] [--final FILE]
+//   sedrock-bench --job sed3d|biax2d --threads N [--steps 20000] [--final FILE] [--periodic]
 // sed3d:  14,000 spheres settling in a walled box (../shared/bench/sed3d).
 // biax2d: 12,130 disks (unit thickness) in a 40 x 60 mm box, the top wall moving down at 0.5 m/s,
 //         kn 8e10, kt 5.3e10 N/m (contact), e = 0.5 dashpot, no bonds (../shared/bench/biax2d).
@@ -25,6 +25,8 @@ int body(int argc, char** argv) {
   cli.add_option("--init", init, "initial state CSV");
   double skin_m = 5e-5;
   cli.add_option("--final", final_path, "write the final state as a pack CSV");
+  bool periodic = false;
+  cli.add_flag("--periodic", periodic, "sed3d: periodic x and y (no side walls) instead of the walled box");
   cli.add_option("--skin", skin_m, "Verlet skin (m); the peers' inputs use 5e-5")->check(CLI::PositiveNumber);
   try {
     cli.parse(argc, argv);
@@ -46,7 +48,17 @@ int body(int argc, char** argv) {
     c.material.friction = 0.6;
     c.dt_s = 1e-6;
     box.hi = {5e-3, 5e-3, 12e-3};
+    if (periodic)  // the same grains in a 5 x 5 mm period: no side walls, pairs across the faces
+      for (int a = 0; a < 2; ++a) {
+        c.periodic[std::size_t(a)] = true;
+        c.period_lo_m[std::size_t(a)] = box.lo[std::size_t(a)];
+        c.period_hi_m[std::size_t(a)] = box.hi[std::size_t(a)];
+      }
   } else {
+    if (periodic) {
+      std::cerr << "sedrock-bench: --periodic is for the sed3d job\n";
+      return 2;
+    }
     // biax2d, as biax2d_lammps.in: contact kn 8e10, kt 5.3e10 N/m, γn 8.22e6 1/s, μ 0.6, no gravity.
     c.dimension = 2;
     c.gravity_m_s2 = dem::Vec3::Zero();
@@ -78,6 +90,7 @@ int body(int argc, char** argv) {
               {"particles", sys.size()},
               {"steps", steps},
               {"threads", threads},
+              {"periodic", periodic},
               {"skin_m", skin_m},
               {"seconds", secs},
               {"particle_steps_per_s", double(sys.size()) * double(steps) / secs},

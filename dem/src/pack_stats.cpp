@@ -80,6 +80,33 @@ double pack_top_half_density(const Pack& pack, double bin_m) {
   return pack_top(pack);  // not reached: the median slab is at or above half
 }
 
+Pack with_periodic_images(const Pack& pack, std::vector<int>* original, double margin_m) {
+  Pack out = pack;
+  if (original) {
+    original->resize(pack.grains.size());
+    for (std::size_t i = 0; i < pack.grains.size(); ++i) (*original)[i] = int(i);
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (!pack.periodic[std::size_t(a)]) continue;
+    const double lo = pack.box.lo[std::size_t(a)], hi = pack.box.hi[std::size_t(a)], len = hi - lo;
+    // Images of the images already made on earlier axes too: that covers the corners.
+    const std::size_t n = out.grains.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Grain g = out.grains[i];
+      const double c = a == 0 ? g.x : a == 1 ? g.y : g.z;
+      double shift = 0;
+      if (c - g.r - margin_m < lo) shift = len;
+      else if (c + g.r + margin_m > hi) shift = -len;
+      if (shift == 0) continue;
+      Grain im = g;
+      (a == 0 ? im.x : a == 1 ? im.y : im.z) += shift;
+      out.grains.push_back(im);
+      if (original) original->push_back((*original)[i]);
+    }
+  }
+  return out;
+}
+
 std::vector<double> radii(const Pack& pack) {
   std::vector<double> r;
   r.reserve(pack.grains.size());
@@ -87,8 +114,16 @@ std::vector<double> radii(const Pack& pack) {
   return r;
 }
 
-OverlapStats overlap_stats(const Pack& pack, double tol) {
+OverlapStats overlap_stats(const Pack& pack_in, double tol) {
   OverlapStats s;
+  // A periodic pack: its images join the grid. A pair (i, j) is counted from an original grain i
+  // to an original j > i, or to an image of an original j > i, so that a pair across the boundary
+  // (seen as i-image(j) and j-image(i)) counts once; volumes are of the originals only.
+  double r_max = 0;
+  for (const auto& g : pack_in.grains) r_max = std::max(r_max, g.r);
+  std::vector<int> orig;
+  const Pack pack = with_periodic_images(pack_in, &orig, r_max + std::max(tol, 0.0));
+  const std::size_t n_orig = pack_in.grains.size();
   const auto& G = pack.grains;
   const int dim = pack.dimension;
   if (G.empty()) return s;
@@ -101,8 +136,9 @@ OverlapStats overlap_stats(const Pack& pack, double tol) {
       lo[a] = std::min(lo[a], c[a]);
       hi[a] = std::max(hi[a], c[a]);
     }
-    s.grain_volume_m3 += dim == 3 ? 4.0 / 3.0 * M_PI * g.r * g.r * g.r : M_PI * g.r * g.r;
   }
+  for (const auto& g : pack_in.grains)
+    s.grain_volume_m3 += dim == 3 ? 4.0 / 3.0 * M_PI * g.r * g.r * g.r : M_PI * g.r * g.r;
   double h = 2 * rmax + tol;
   int nc[3];
   auto dims = [&] {
@@ -125,7 +161,7 @@ OverlapStats overlap_stats(const Pack& pack, double tol) {
   }
   double sum_ov = 0;
   long n_ov = 0;
-  for (std::size_t i = 0; i < G.size(); ++i) {
+  for (std::size_t i = 0; i < n_orig; ++i) {
     int c[3];
     cidx(G[i], c);
     for (int dz = -1; dz <= 1; ++dz)
@@ -134,7 +170,7 @@ OverlapStats overlap_stats(const Pack& pack, double tol) {
           const int X = c[0] + dx, Y = c[1] + dy, Z = c[2] + dz;
           if (X < 0 || Y < 0 || Z < 0 || X >= nc[0] || Y >= nc[1] || Z >= nc[2]) continue;
           for (int j : cells[std::size_t((Z * nc[1] + Y) * nc[0] + X)]) {
-            if (std::size_t(j) <= i) continue;
+            if (orig[std::size_t(j)] <= int(i)) continue;
             const Grain& a = G[i];
             const Grain& b = G[std::size_t(j)];
             const double d = std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
@@ -150,7 +186,7 @@ OverlapStats overlap_stats(const Pack& pack, double tol) {
         }
   }
   s.mean_overlap_m = n_ov ? sum_ov / double(n_ov) : 0;
-  s.coordination = 2.0 * double(s.contacts) / double(G.size());
+  s.coordination = 2.0 * double(s.contacts) / double(n_orig);
   return s;
 }
 

@@ -70,3 +70,27 @@ TEST(PackIO, RoundTripAndAtomicWrite) {
   std::ifstream tmp(path + ".tmp");
   EXPECT_FALSE(tmp.good());
 }
+
+TEST(PackIO, PeriodicAxesRoundTripAndNeedABox) {
+  Pack p;
+  p.dimension = 3;
+  p.has_box = true;
+  p.box.hi = {1, 1, 1};
+  p.periodic = {true, true, false};
+  p.grains = {{0, 0.02, 0.5, 0.5, 0.1}, {1, 0.5, 0.99, 0.5, 0.1}};  // both straddle a periodic face
+  const std::string path = ::testing::TempDir() + "/periodic.csv";
+  write_pack_csv(path, p, "test");
+  const Pack q = read_pack_csv(path);
+  EXPECT_TRUE(q.periodic[0]);
+  EXPECT_TRUE(q.periodic[1]);
+  EXPECT_FALSE(q.periodic[2]);
+  // A pack without the line is not periodic.
+  EXPECT_FALSE(parse_pack_csv("# box 0 1 0 1 0 1\nx,y,z,r\n0.5,0.5,0.5,0.1\n", "t.csv").periodic[0]);
+  EXPECT_NE(error_of("# periodic x\nx,y,z,r\n0.5,0.5,0.5,0.1\n").find("needs a '# box'"), std::string::npos);
+  EXPECT_NE(error_of("# box 0 1 0 1 0 1\n# periodic x q\nx,y,z,r\n0.5,0.5,0.5,0.1\n").find("'q'"), std::string::npos);
+  EXPECT_NE(error_of("# box 0 1 0 1 0 1\n# periodic x x\nx,y,z,r\n0.5,0.5,0.5,0.1\n").find("distinct"),
+            std::string::npos);
+  EXPECT_NE(error_of("# box 0 1 0 1 0 1\n# periodic\nx,y,z,r\n0.5,0.5,0.5,0.1\n").find("names no axis"),
+            std::string::npos);
+  EXPECT_NE(error_of("# box 0 4 0 4 0 0\n# periodic z\nx,y,r\n1,1,0.5\n").find("no periodic z"), std::string::npos);
+}

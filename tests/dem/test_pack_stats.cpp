@@ -66,3 +66,44 @@ TEST(PackStats, HalfDensitySurfaceIgnoresTheLooseSkin) {
   EXPECT_NEAR(prof[5], M_PI * (F(-0.4) - F(-0.5)) / (4 * 0.1), 1e-9);
   EXPECT_THROW(pack_top_half_density(p, 0.0), InputError);
 }
+
+TEST(PackStats, PeriodicImagesCoverFacesAndCorners) {
+  Pack p;
+  p.has_box = true;
+  p.box.hi = {1, 1, 1};
+  p.periodic = {true, true, false};
+  p.grains = {{0, 0.05, 0.05, 0.5, 0.1},   // near the x = 0 and y = 0 faces: 3 images
+              {1, 0.5, 0.95, 0.5, 0.1},    // near y = 1: 1 image
+              {2, 0.5, 0.5, 0.05, 0.1}};   // near z = 0, which is not periodic: none
+  std::vector<int> orig;
+  const Pack q = with_periodic_images(p, &orig);
+  ASSERT_EQ(q.grains.size(), 3u + 3u + 1u);
+  ASSERT_EQ(orig.size(), q.grains.size());
+  int of0 = 0;
+  for (std::size_t k = 3; k < q.grains.size(); ++k) of0 += orig[k] == 0;
+  EXPECT_EQ(of0, 3);
+  bool corner = false;  // the image one period across both faces
+  for (const auto& g : q.grains) corner = corner || (std::abs(g.x - 1.05) < 1e-12 && std::abs(g.y - 1.05) < 1e-12);
+  EXPECT_TRUE(corner);
+  p.periodic = {false, false, false};
+  EXPECT_EQ(with_periodic_images(p).grains.size(), 3u);
+}
+
+TEST(PackStats, APairAcrossThePeriodicFaceCountsOnce) {
+  // Two grains of radius 0.1 at x = 0.02 and x = 0.9 in a period of 1: 0.12 apart through the
+  // face, an overlap of 0.08, exactly as the same pair moved inside the box.
+  Pack across, inside;
+  for (Pack* p : {&across, &inside}) {
+    p->has_box = true;
+    p->box.hi = {1, 1, 1};
+    p->periodic = {true, false, false};
+  }
+  across.grains = {{0, 0.02, 0.5, 0.5, 0.1}, {1, 0.9, 0.5, 0.5, 0.1}};
+  inside.grains = {{0, 0.52, 0.5, 0.5, 0.1}, {1, 0.4, 0.5, 0.5, 0.1}};
+  const auto a = overlap_stats(across), b = overlap_stats(inside);
+  EXPECT_EQ(a.contacts, 1);
+  EXPECT_NEAR(a.max_overlap_m, 0.08, 1e-12);  // round-off of the shifted coordinates
+  EXPECT_NEAR(a.lens_volume_m3, b.lens_volume_m3, 1e-15);
+  EXPECT_DOUBLE_EQ(a.grain_volume_m3, b.grain_volume_m3);  // the images add no volume
+  EXPECT_DOUBLE_EQ(a.coordination, 1.0);
+}

@@ -19,6 +19,7 @@ struct OverlapStats {
 
 /// @brief Overlap statistics over all grain pairs (cell grid, O(N)). `contact_tolerance_m`
 /// counts pairs closer than r_i + r_j + tolerance as contacts (overlap statistics use true overlaps).
+/// On a periodic pack, pairs across the boundary count once (through the grains' images).
 OverlapStats overlap_stats(const Pack& pack, double contact_tolerance_m = 0.0);
 
 /// Volume of the lens shared by spheres of radii a, b at centre distance d (m³); 0 if apart.
@@ -40,6 +41,15 @@ std::vector<double> solid_fraction_profile_z(const Pack& pack, double bin_m);
 /// isolated grains above it (and the top grain, which sets pack_top) is not counted.
 /// Throws InputError for a 2D pack, a pack lower than 10 slabs or `bin_m` <= 0.
 double pack_top_half_density(const Pack& pack, double bin_m);
+
+/// @brief The grains of a pack with periodic axes plus their images: every grain within its radius
+/// of a periodic face is repeated one period across it (and across the corner of two such faces),
+/// so that anything measured in a window of the box sees the grains that straddle the boundary.
+/// `original` (if given) receives, per returned grain, the index of the grain it copies. With
+/// `margin_m` > 0, grains within r + margin of a face are imaged (pair searches: a margin of the
+/// largest radius images both grains of every touching pair across a face). A pack with no
+/// periodic axis is returned as is.
+Pack with_periodic_images(const Pack& pack, std::vector<int>* original = nullptr, double margin_m = 0.0);
 
 /// Radii of a pack.
 std::vector<double> radii(const Pack& pack);
