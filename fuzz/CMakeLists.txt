@@ -13,15 +13,13 @@ foreach(h pack_csv cracks_csv stress_strain_csv checkpoint config_toml args biax
     list(APPEND src ${SEDROCK_FUZZ_COMMON} ${PROJECT_SOURCE_DIR}/apps/common/resources.cpp
          ${PROJECT_SOURCE_DIR}/apps/biaxial/options.cpp)
   elseif(h STREQUAL "diagenesis_options")
-    list(APPEND src ${SEDROCK_FUZZ_COMMON} ${PROJECT_SOURCE_DIR}/apps/diagenesis/options.cpp)
+    list(APPEND src ${SEDROCK_FUZZ_COMMON} ${PROJECT_SOURCE_DIR}/apps/common/diagenesis_options.cpp)
   endif()
   add_executable(fuzz_${h} ${src})
   target_include_directories(fuzz_${h} PRIVATE ${PROJECT_SOURCE_DIR}/apps/common)
   # Both apps have an options.hpp: each harness sees only its own app's folder.
   if(h STREQUAL "biaxial_config")
     target_include_directories(fuzz_${h} PRIVATE ${PROJECT_SOURCE_DIR}/apps/biaxial)
-  elseif(h STREQUAL "diagenesis_options")
-    target_include_directories(fuzz_${h} PRIVATE ${PROJECT_SOURCE_DIR}/apps/diagenesis)
   endif()
   target_link_libraries(fuzz_${h} PRIVATE sedrock::dem tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11)
   if(h STREQUAL "diagenesis_options")

@@ -1,8 +1,9 @@
-// libFuzzer harness: sedrock-diagenesis's own option readers (diagenesis::parse_options). An
+// libFuzzer harness: sedrock-diagenesis's option readers (app::parse_diagenesis_command_line, which
+// reads the config through app::Config as the DEM apps do). An
 // input whose first byte is even is a TOML config file (written to a file, as the app reads it by
 // path); an odd first byte means the rest is a command line, one argument a line (regions, numbers,
-// clay options, --help). Expected outcome: options, or an error naming the field — the app's
-// std::invalid_argument, or the shared checks' dem/voxel InputError (the app exits 2 on all three).
+// clay options, --help). Expected outcome: options, an exit code from CLI11 (help, a usage error),
+// or an error naming the field: dem::InputError or voxel::InputError (the app exits 2 on both).
 #include <unistd.h>
 
 #include <cstddef>
@@ -10,11 +11,10 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "options.hpp"
+#include "diagenesis_options.hpp"
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/voxel/errors.hpp"
 
@@ -39,9 +39,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::ostringstream sink;  // --help prints; keep the fuzzer's output clean
   auto* old = std::cout.rdbuf(sink.rdbuf());
   try {
-    (void)sedrock::diagenesis::parse_options(int(args.size()), argv.data());
-  } catch (const std::invalid_argument&) {  // the app's own parsers
-  } catch (const sedrock::dem::InputError&) {  // the shared checks (threads, numbers); exit 2 as well
+    (void)sedrock::app::parse_diagenesis_command_line(int(args.size()), argv.data());
+  } catch (const sedrock::dem::InputError&) {  // bad values, named
   } catch (const sedrock::voxel::InputError&) {
   }
   std::cout.rdbuf(old);

@@ -10,6 +10,7 @@
 #include "sedrock/dem/pack_stats.hpp"
 #include "sedrock/dem/size_distribution.hpp"
 #include "sedrock/voxel/errors.hpp"
+#include "sedrock/voxel/images.hpp"
 #include "sedrock/voxel/measures.hpp"
 #include "sedrock/voxel/rasterize.hpp"
 
@@ -75,6 +76,19 @@ Region paper_region(const dem::Box& b) {
 Region paper_layer(const dem::Box& b, const std::array<bool, 3>& periodic) {
   const double ix = periodic[0] ? 0.0 : 0.5e-3, iy = periodic[1] ? 0.0 : 0.5e-3;
   return {b.lo[0] + ix, b.hi[0] - ix, b.lo[1] + iy, b.hi[1] - iy, b.lo[2] + 2.2e-3, b.lo[2] + 2.8e-3};
+}
+
+void write_section_png(const dem::Pack& pack, const Region& region, int axis, double voxel_m, const std::string& path) {
+  Region slab = region;
+  const double mid = 0.5 * (region[std::size_t(2 * axis)] + region[std::size_t(2 * axis + 1)]);
+  slab[std::size_t(2 * axis)] = mid - 0.5 * voxel_m;
+  slab[std::size_t(2 * axis + 1)] = mid + 0.5 * voxel_m;
+  const auto lattice = voxel::make_lattice(voxel::box_from_region(slab), voxel_m);
+  const auto vol = voxel::rasterize_spheres(spheres_of(pack), lattice).to_volume();
+  std::int64_t smallest = 1 << 30;
+  for (int a = 0; a < 3; ++a)
+    if (a != axis) smallest = std::min(smallest, lattice.dims[std::size_t(a)]);
+  voxel::write_png(path, voxel::cross_section(vol, axis, 0, smallest < 200 ? 3 : smallest < 400 ? 2 : 1));
 }
 
 Json region_json(const Region& r) { return Json::array({r[0], r[1], r[2], r[3], r[4], r[5]}); }

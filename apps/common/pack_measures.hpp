@@ -40,6 +40,11 @@ Region paper_layer(const dem::Box& box, const std::array<bool, 3>& periodic = {f
 
 Json region_json(const Region& r);
 
+/// @brief A picture of the pack: the section through the middle of `region` normal to `axis`
+/// (0 x, 1 y, 2 z), rasterized at `voxel_m` (grains and their periodic images), written as a PNG
+/// (pore black, grain grey) to `path`, atomically.
+void write_section_png(const dem::Pack& pack, const Region& region, int axis, double voxel_m, const std::string& path);
+
 /// @brief The vertical strain the grains starting in `region` (centres inside it in `before`) saw:
 /// 1 - b, with b the least-squares slope of their final heights (`after`, matched by id) against
 /// their initial ones. Lateral walls are fixed, so it is their slab's volumetric strain too. The

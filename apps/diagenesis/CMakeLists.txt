@@ -1,6 +1,6 @@
 # sedrock-diagenesis (issue 3) and the Fig. 8 demonstration.
 find_package(CLI11 REQUIRED)
-add_executable(sedrock-diagenesis main.cpp options.cpp)
+add_executable(sedrock-diagenesis main.cpp)
 target_link_libraries(sedrock-diagenesis PRIVATE sedrock_appcommon sedrock::voxel sedrock::dem tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json CLI11::CLI11)
 install(TARGETS sedrock-diagenesis RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -22,3 +22,13 @@ target_compile_definitions(test_kill_resume PRIVATE
   SEDROCK_APPS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
 add_dependencies(test_kill_resume sedrock-sediment)
 gtest_discover_tests(test_kill_resume PROPERTIES LABELS verification TIMEOUT ${SEDROCK_T300} PROCESSORS 2)
+# sedrock-reconstruct: the chain killed during compaction and resumed, stages that disagree (verification),
+# and its input checks (unit).
+add_executable(test_reconstruct test_reconstruct.cpp)
+target_link_libraries(test_reconstruct PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_reconstruct PRIVATE
+  SEDROCK_RECONSTRUCT_EXE="$<TARGET_FILE:sedrock-reconstruct>"
+  SEDROCK_APPS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+add_dependencies(test_reconstruct sedrock-reconstruct)
+gtest_discover_tests(test_reconstruct TEST_FILTER "Reconstruct.*" PROPERTIES LABELS verification TIMEOUT ${SEDROCK_T600} PROCESSORS 2)
+gtest_discover_tests(test_reconstruct TEST_FILTER "ReconstructErrors.*" TEST_SUFFIX "" PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})

@@ -32,8 +32,8 @@ print("good run ok:", s["porosity_before"], "->", s["porosity_after"], "kappa", 
 PY
 
 # A config file with an unknown key, and a good one.
-printf 'pack = "pack.csv"\nvoxel = 10e-6\nregion = [0, %s, 0, %s, 0, %s]\nkapa = 0.4\n' "$L" "$L" "$L" > typo.toml
-printf 'pack = "pack.csv"\nvoxel = 10e-6\nregion = [0, %s, 0, %s, 0, %s]\nkappa = 0.4\n[outputs]\ntiff = false\nvdb = false\n' "$L" "$L" "$L" > ok.toml
+printf 'pack = "pack.csv"\nvoxel_m = 10e-6\nregion_m = [0, %s, 0, %s, 0, %s]\nkapa = 0.4\n' "$L" "$L" "$L" > typo.toml
+printf 'pack = "pack.csv"\nvoxel_m = 10e-6\nregion_m = [0, %s, 0, %s, 0, %s]\nkappa = 0.4\n[outputs]\ntiff = false\nvdb = false\n' "$L" "$L" "$L" > ok.toml
 "$app" --config ok.toml --out cfg 2> cfg.err || { echo "config run failed"; cat cfg.err; fail=1; }
 
 printf 'id,x,y,z,r\n1,0.001,0.001,0.001,abc\n' > bad.csv
@@ -57,4 +57,9 @@ expect_error no_pack pack --region "$R" --voxel 10e-6
 expect_error unknown_key kapa --config typo.toml
 expect_error clay_nan clay --pack pack.csv --region "$R" --voxel 10e-6 --clay-lining nan
 expect_error region_count region --pack pack.csv --region "0,1,2" --voxel 10e-6
+# A key renamed with its unit is refused with the new name.
+printf 'pack = "pack.csv"\nvoxel = 10e-6\n' > old_key.toml
+expect_error old_key voxel_m --config old_key.toml
+printf 'pack = "pack.csv"\nkappa = 0.4\ntarget_porosity = 0.2\n' > both.toml
+expect_error kappa_and_target target_porosity --config both.toml
 exit $fail

@@ -1,0 +1,3 @@
+add_executable(sedrock-reconstruct main.cpp)
+target_link_libraries(sedrock-reconstruct PRIVATE sedrock_appcommon)
+install(TARGETS sedrock-reconstruct RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

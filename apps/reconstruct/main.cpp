@@ -1,0 +1,377 @@
+// sedrock-reconstruct: the whole depositional chain in one process — sedimentation (Sec. III.A),
+// compaction (Sec. III.B), Eq. 16 cement and clay (Sec. III.C) — each stage through the same
+// code as its single-stage app (apps/common/stage_*.cpp), each in its own folder:
+//   DIR/1-sediment  pack.csv, initial.vtp, final.vtp, section_xz.png, summary.json
+//   DIR/2-compact   pack.csv, final.vtp, section_xz.png, summary.json
+//   DIR/3-cement    labels.tif, labels.vdb, section_*.png, profiles.csv, s2.csv, summary.json
+//   DIR/4-clay      the same, after clay (only when clay is asked for)
+//   DIR/summary.json  every stage's porosity in the diagenesis region, the last as porosity_final,
+//                     κ, connected porosity, specific surface and S2 of the final image, timings,
+//                     seed and version
+//   DIR/run.json      the config text and options of the run (what --resume continues)
+//
+//   sedrock-reconstruct --out DIR [--config FILE] [--grains N] [--seed N] [--threads N]
+//                       [--checkpoint-every STEPS] [--checkpoint-every-wall-s S] [--force]
+//   sedrock-reconstruct --out DIR --resume
+//
+// Without --config: the paper's Fontainebleau case at full scale (14,000 grains, 18.8% bulk volume
+// reduction, ξ = ζ = 1 with κ solved for a final porosity of 18% in the golden layer). Config keys:
+// docs/config-reference.md ("sedrock-reconstruct"). A stage is complete when its summary.json
+// exists (written last); --resume skips complete stages and continues the first incomplete one
+// from its checkpoint.bin if it left one.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "cli_options.hpp"
+#include "config.hpp"
+#include "diagenesis_options.hpp"
+#include "pack_measures.hpp"
+#include "sedrock/dem/atomic_file.hpp"
+#include "sedrock/dem/errors.hpp"
+#include "sedrock/dem/pack.hpp"
+#include "sedrock/dem/pack_stats.hpp"
+#include "stage_compact.hpp"
+#include "stage_diagenesis.hpp"
+#include "stage_sediment.hpp"
+#include "summary.hpp"
+
+using namespace sedrock;
+using app::Json;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The built-in default: the paper's Fontainebleau case (Figs. 4, 5, 9, 10), full scale.
+const char* const kDefaultConfig = R"(# sedrock-reconstruct built-in default: the paper's Fontainebleau case.
+seed = 1
+[diagenesis]
+xi = 1.0
+zeta = 1.0
+target_porosity = 0.18
+region = "layer"
+)";
+
+const char* const kStages[4] = {"1-sediment", "2-compact", "3-cement", "4-clay"};
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw dem::InputError("cannot read '" + path + "'");
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+Json read_json(const std::string& path) {
+  try {
+    return Json::parse(slurp(path));
+  } catch (const Json::exception& e) {
+    throw dem::InputError("'" + path + "' is not valid JSON (" + e.what() + ")");
+  }
+}
+
+bool complete(const std::string& dir) { return fs::is_regular_file(dir + "/summary.json"); }
+
+/// What the command line asked for, as run.json keeps it.
+struct RunRecord {
+  std::string config_text, config_file;
+  long grains = -1, seed = -1, checkpoint_every = -1;
+  int threads = 0;
+  double checkpoint_every_wall_s = -1;
+  bool force = false;
+
+  Json to_json() const {
+    return {{"config_file", config_file}, {"config_text", config_text}, {"grains", grains}, {"seed", seed},
+            {"threads", threads}, {"checkpoint_every", checkpoint_every},
+            {"checkpoint_every_wall_s", checkpoint_every_wall_s}, {"force", force}};
+  }
+  static RunRecord from_json(const Json& j, const std::string& path) {
+    RunRecord r;
+    try {
+      r.config_file = j.at("config_file").get<std::string>();
+      r.config_text = j.at("config_text").get<std::string>();
+      r.grains = j.at("grains").get<long>();
+      r.seed = j.at("seed").get<long>();
+      r.threads = j.at("threads").get<int>();
+      r.checkpoint_every = j.at("checkpoint_every").get<long>();
+      r.checkpoint_every_wall_s = j.at("checkpoint_every_wall_s").get<double>();
+      r.force = j.at("force").get<bool>();
+    } catch (const Json::exception& e) {
+      throw dem::InputError("'" + path + "' is not a sedrock-reconstruct run record (" + e.what() + ")");
+    }
+    return r;
+  }
+};
+
+/// The chain's plans, read from one config; unknown keys rejected before any stage runs.
+struct ChainPlan {
+  app::SedimentPlan sediment;
+  app::CompactPlan compact;
+  app::DiagenesisOptions diagenesis;
+  std::string region_rule = "layer";  ///< layer, paper_region, pack, or "region_m" (given)
+  double clay_total = 0;
+};
+
+ChainPlan read_chain(const RunRecord& rec) {
+  app::Config cfg = app::Config::parse(rec.config_text, rec.config_file.empty() ? "(built-in default)" : rec.config_file);
+  // Threads: the command line, then solver.threads, then every core of the machine.
+  int threads = rec.threads;
+  if (threads <= 0 && !cfg.has("solver.threads"))
+    threads = int(std::clamp<unsigned>(std::thread::hardware_concurrency(), 1u, unsigned(app::kMaxThreads)));
+  ChainPlan c;
+  app::SedimentOverrides so;
+  so.seed = rec.seed;
+  so.grains = rec.grains;
+  so.threads = threads;
+  so.force = rec.force;
+  so.checkpoint_every = rec.checkpoint_every;
+  so.checkpoint_every_wall_s = rec.checkpoint_every_wall_s;
+  c.sediment = app::read_sediment_plan(cfg, so);
+  app::CompactOverrides co;
+  co.threads = threads;
+  co.force = rec.force;
+  co.checkpoint_every = rec.checkpoint_every;
+  co.checkpoint_every_wall_s = rec.checkpoint_every_wall_s;
+  c.compact = app::read_compact_plan(cfg, co);
+  if (c.compact.method != "wall" && c.compact.method != "shift")
+    throw dem::InputError("'compact.method' must be wall or shift");
+  app::DiagenesisOptions& d = c.diagenesis;
+  d.target_porosity = 0.18;  // the built-in aim, unless the config gives κ or a target
+  d.cement.kappa = 0.435;
+  const bool kappa_given = cfg.has("diagenesis.kappa");
+  app::read_diagenesis_config(cfg, "diagenesis.", false, d);
+  if (kappa_given && !cfg.has("diagenesis.target_porosity")) d.target_porosity.reset();
+  d.seed = c.sediment.setup.seed;  // one seed for the chain
+  if (cfg.has("diagenesis.seed"))
+    throw dem::InputError("'diagenesis.seed': the chain has one seed, the top-level 'seed' (or --seed)");
+  c.region_rule = cfg.string("diagenesis.region", "layer");
+  if (cfg.has("diagenesis.region_m")) {
+    if (cfg.has("diagenesis.region")) throw dem::InputError("'diagenesis.region' and 'diagenesis.region_m' exclude each other");
+    c.region_rule = "region_m";
+  } else if (c.region_rule != "layer" && c.region_rule != "paper_region" && c.region_rule != "pack") {
+    throw dem::InputError("'diagenesis.region' must be layer, paper_region or pack, got '" + c.region_rule + "'");
+  }
+  if (d.threads == 0) d.threads = threads;
+  cfg.reject_unknown();
+  d.pack = "(the compacted pack)";  // set per stage below; the check needs a name
+  app::check_diagenesis_options(d);
+  c.clay_total = d.clay.lining_fraction + d.clay.filling_fraction;
+  if (c.clay_total >= 1)
+    throw dem::InputError("'diagenesis.clay': lining plus filling fractions " + std::to_string(c.clay_total) +
+                          " fill the whole bulk volume; they must fit in the pores");
+  if (d.target_porosity && *d.target_porosity + c.clay_total >= 1)
+    throw dem::InputError("'diagenesis.target_porosity' plus the clay fractions is " +
+                          std::to_string(*d.target_porosity + c.clay_total) + ", not a porosity below 1");
+  return c;
+}
+
+/// The diagenesis region for the compacted pack's box (and its periodic axes).
+app::Region diagenesis_region(const ChainPlan& c, const dem::Pack& compacted) {
+  if (c.region_rule == "region_m") {
+    const auto& r = *c.diagenesis.region_m;
+    return {r[0], r[1], r[2], r[3], r[4], r[5]};
+  }
+  if (c.region_rule == "paper_region") return app::paper_region(compacted.box);
+  if (c.region_rule == "pack")
+    return {compacted.box.lo[0], compacted.box.hi[0], compacted.box.lo[1], compacted.box.hi[1], compacted.box.lo[2],
+            compacted.box.hi[2]};
+  return app::paper_layer(compacted.box, compacted.periodic);
+}
+
+/// A stage's porosity in the chain's region, kept beside the stage's outputs (region.json) so that
+/// a resumed chain reports it without measuring again.
+double region_porosity(const std::string& dir, const dem::Pack& pack, const app::Region& region, double voxel_m) {
+  const std::string path = dir + "/region.json";
+  if (fs::is_regular_file(path)) {
+    const Json j = read_json(path);
+    if (j.value("region_m", Json()) == app::region_json(region) && j.value("voxel_m", 0.0) == voxel_m)
+      return j.at("porosity").get<double>();
+  }
+  const double phi = app::voxel_porosity(pack, region, voxel_m);
+  dem::write_file_atomic(path, Json{{"region_m", app::region_json(region)}, {"voxel_m", voxel_m}, {"porosity", phi}}.dump(2) + "\n");
+  return phi;
+}
+
+/// A complete stage's output that a later stage reads: its absence is a clear error.
+void require_output(const std::string& dir, const std::string& file) {
+  if (!fs::is_regular_file(dir + "/" + file))
+    throw dem::InputError("stage '" + fs::path(dir).filename().string() + "' is missing its output '" + dir + "/" +
+                          file + "', which the next stage reads; remove '" + dir +
+                          "/summary.json' to run that stage again with --resume");
+}
+
+void banner(int k, int n, const std::string& what, bool skipped) {
+  std::cerr << "[reconstruct] stage " << k << "/" << n << ": " << what << (skipped ? " (complete, skipped)" : "") << "\n";
+}
+
+int body(int argc, char** argv) {
+  CLI::App cli{"sedrock-reconstruct: grain sizes to a cemented rock image in one run (sediment, compact, cement, clay)"};
+  std::string out, config_path;
+  bool resume = false;
+  RunRecord rec;
+  cli.add_option("--out", out, "output folder (one sub-folder per stage)")->required();
+  cli.add_option("--config", config_path, "TOML config (keys: docs/config-reference.md); default: the paper's case")
+      ->check(CLI::ExistingFile);
+  cli.add_flag("--resume", resume, "continue the run in --out from its last complete stage");
+  cli.add_option("--grains", rec.grains, "number of grains (the footprint scales, the height stays)")
+      ->check(CLI::Range(2L, 100'000'000L));
+  cli.add_option("--seed", rec.seed, "random seed (overrides 'seed')")->check(CLI::NonNegativeNumber);
+  cli.add_option("--threads", rec.threads, "threads, 1..256 (default: 'solver.threads', else every core)")
+      ->check(CLI::Range(1, app::kMaxThreads));
+  app::add_checkpoint_options(cli, rec.checkpoint_every, rec.checkpoint_every_wall_s);
+  cli.add_flag("--force", rec.force, "run with a time step above sqrt(m_min/Kn)");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  }
+  app::Stopwatch clock;
+  const std::string record_path = out + "/run.json";
+  if (resume) {
+    for (const char* flag : {"--config", "--grains", "--seed", "--threads", "--checkpoint-every",
+                             "--checkpoint-every-wall-s", "--force"})
+      if (cli.count(flag))
+        throw dem::InputError(std::string("'") + flag + "': --resume continues with the run's own config and options (" +
+                              record_path + ")");
+    if (!fs::is_regular_file(record_path))
+      throw dem::InputError("'--resume': '" + record_path + "' is missing: '" + out + "' holds no sedrock-reconstruct run");
+    rec = RunRecord::from_json(read_json(record_path), record_path);
+  } else {
+    if (fs::exists(record_path))
+      throw dem::InputError("'--out': '" + out + "' already holds a run (" + record_path +
+                            "); continue it with --resume or choose another folder");
+    rec.config_file = config_path;
+    rec.config_text = config_path.empty() ? kDefaultConfig : slurp(config_path);
+  }
+  ChainPlan chain = read_chain(rec);  // every stage's keys checked before anything runs
+  app::make_output_dir(out);
+  if (!resume) dem::write_file_atomic(record_path, rec.to_json().dump(2) + "\n");
+  const bool with_clay = chain.clay_total > 0;
+  const int n_stages = with_clay ? 4 : 3;
+  const std::string d1 = out + "/" + kStages[0], d2 = out + "/" + kStages[1], d3 = out + "/" + kStages[2],
+                    d4 = out + "/" + kStages[3];
+
+  // 1. Sedimentation.
+  banner(1, n_stages, "sedimentation", complete(d1));
+  if (!complete(d1)) {
+    const std::string ck = d1 + "/checkpoint.bin";
+    app::run_sediment(chain.sediment, d1, resume && fs::is_regular_file(ck) ? ck : "");
+  }
+  require_output(d1, "pack.csv");
+  const dem::Pack settled = dem::read_pack_csv(d1 + "/pack.csv");
+  // 2. Compaction.
+  banner(2, n_stages, "compaction", complete(d2));
+  if (!complete(d2)) {
+    const std::string ck = d2 + "/checkpoint.bin";
+    app::run_compact(chain.compact, d1 + "/pack.csv", d2, resume && fs::is_regular_file(ck) ? ck : "");
+  }
+  require_output(d2, "pack.csv");
+  const dem::Pack compacted = dem::read_pack_csv(d2 + "/pack.csv");
+  const app::Region region = diagenesis_region(chain, compacted);
+  const double voxel_m = chain.diagenesis.voxel_m;
+  const double phi_sediment = region_porosity(d1, settled, region, voxel_m);
+  const double phi_compact = region_porosity(d2, compacted, region, voxel_m);
+  if (!fs::is_regular_file(d1 + "/section_xz.png")) {
+    const app::Region whole{settled.box.lo[0], settled.box.hi[0], settled.box.lo[1], settled.box.hi[1],
+                            settled.box.lo[2], dem::pack_top(settled)};
+    app::write_section_png(settled, whole, 1, 10e-6, d1 + "/section_xz.png");
+  }
+  if (!fs::is_regular_file(d2 + "/section_xz.png")) {
+    const app::Region whole{compacted.box.lo[0], compacted.box.hi[0], compacted.box.lo[1], compacted.box.hi[1],
+                            compacted.box.lo[2], compacted.box.hi[2]};
+    app::write_section_png(compacted, whole, 1, 10e-6, d2 + "/section_xz.png");
+  }
+  // The stages must agree: cement only fills pore space, and clay needs room after it.
+  const app::DiagenesisOptions& d = chain.diagenesis;
+  if (d.target_porosity && *d.target_porosity + chain.clay_total >= phi_compact)
+    throw dem::InputError("'diagenesis.target_porosity' " + std::to_string(*d.target_porosity) +
+                          (with_clay ? " plus the clay fractions " + std::to_string(chain.clay_total) : std::string()) +
+                          " is not below the compacted porosity " + std::to_string(phi_compact) +
+                          " of the diagenesis region: cement only fills pore space (stages 1-2 are kept in '" + out + "')");
+  if (!d.target_porosity && chain.clay_total >= phi_compact)
+    throw dem::InputError("'diagenesis.clay': lining plus filling fractions " + std::to_string(chain.clay_total) +
+                          " do not fit in the compacted porosity " + std::to_string(phi_compact) + " of the region");
+
+  // 3. Cement (κ given, or solved so that cement then clay end at the target).
+  banner(3, n_stages, "cementation (Eq. 16)", complete(d3));
+  app::DiagenesisOptions cement = d;
+  cement.pack = d2 + "/pack.csv";
+  cement.out = d3;
+  cement.region_m = std::array<double, 6>{region[0], region[1], region[2], region[3], region[4], region[5]};
+  cement.clay.lining_fraction = cement.clay.filling_fraction = 0;
+  if (d.target_porosity) cement.target_porosity = *d.target_porosity + chain.clay_total;
+  cement.write_vdb = cement.write_vdb || with_clay;  // the clay stage starts from it
+  if (!complete(d3)) app::run_diagenesis(cement);
+  if (with_clay) require_output(d3, "labels.vdb");
+  // 4. Clay, on the cemented image.
+  if (with_clay) {
+    banner(4, n_stages, "clay", complete(d4));
+    app::DiagenesisOptions clay = d;
+    clay.pack = cement.pack;
+    clay.out = d4;
+    clay.region_m = cement.region_m;
+    clay.cement_enabled = false;
+    clay.target_porosity.reset();
+    clay.start_image = d3 + "/labels.vdb";
+    if (!complete(d4)) app::run_diagenesis(clay);
+  }
+
+  // The chain's summary, assembled from the stages' own summaries on disk.
+  const Json s1 = read_json(d1 + "/summary.json"), s2 = read_json(d2 + "/summary.json"),
+             s3 = read_json(d3 + "/summary.json");
+  const Json last = with_clay ? read_json(d4 + "/summary.json") : s3;
+  Json stages = Json::array();
+  auto stage_json = [](const char* name, const std::string& folder, const Json& s, double phi) {
+    return Json{{"stage", name}, {"folder", folder}, {"porosity", phi}, {"wall_seconds", s.value("wall_seconds", 0.0)}};
+  };
+  stages.push_back(stage_json("sediment", kStages[0], s1, phi_sediment));
+  stages.push_back(stage_json("compact", kStages[1], s2, phi_compact));
+  stages.push_back(stage_json("cement", kStages[2], s3, s3.at("porosity_after").get<double>()));
+  if (with_clay) stages.push_back(stage_json("clay", kStages[3], last, last.at("porosity_after").get<double>()));
+  double total = 0;
+  for (const auto& st : stages) total += st["wall_seconds"].get<double>();
+  Json summary{{"app", "sedrock-reconstruct"},
+               {"seed", chain.sediment.setup.seed},
+               {"n_grains", s1.at("n_grains")},
+               {"config_file", rec.config_file.empty() ? Json("(built-in default)") : Json(rec.config_file)},
+               {"region_rule", chain.region_rule},
+               {"region_m", app::region_json(region)},
+               {"voxel_size_m", voxel_m},
+               {"porosity_sediment", phi_sediment},
+               {"porosity_compact", phi_compact},
+               {"porosity_cement", s3.at("porosity_after")}};
+  if (with_clay) summary["porosity_clay"] = last.at("porosity_after");
+  summary["porosity_final"] = last.at("porosity_after");
+  summary["target_porosity"] = d.target_porosity ? Json(*d.target_porosity) : Json(nullptr);
+  summary["kappa"] = s3.at("kappa");
+  summary["kappa_unit"] = s3.at("kappa_unit");
+  summary["kappa_solved"] = s3.at("kappa_solved");
+  summary["xi"] = s3.at("xi");
+  summary["zeta"] = s3.at("zeta");
+  summary["bulk_volume_reduction"] = s2.at("bulk_volume_reduction");
+  summary["pack_surface_height_m"] = s1.at("pack_surface_height_m");
+  summary["connected_porosity"] = last.at("connected_porosity");
+  summary["specific_surface_per_m"] = last.at("specific_surface_per_m");
+  summary["s2"] = last.value("s2", Json(nullptr));
+  summary["cement_fraction"] = last.at("cement_fraction");
+  summary["clay_fraction"] = last.at("clay_fraction");
+  summary["stages"] = stages;
+  summary["wall_seconds_stages"] = total;
+  summary["wall_seconds_this_process"] = clock.seconds();
+  summary["final_image"] = std::string(with_clay ? kStages[3] : kStages[2]) + "/labels.tif";
+  app::write_summary(out, summary);
+  std::cerr << "[reconstruct] porosity: sediment " << phi_sediment << ", compact " << phi_compact << ", cement "
+            << s3.at("porosity_after").get<double>();
+  if (with_clay) std::cerr << ", clay " << last.at("porosity_after").get<double>();
+  std::cerr << " (final), kappa " << s3.at("kappa").get<double>() << "; outputs in " << out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return app::run_app("sedrock-reconstruct", argc, argv, body); }
