@@ -29,7 +29,8 @@ void read_diagenesis_config(Config& cfg, const std::string& p, bool with_paths, 
         {"clay.flake_length", "clay.flake_length_m"}, {"clay.flake_width", "clay.flake_width_m"},
         {"clay.flake_thickness", "clay.flake_thickness_m"}, {"clay.aggregate_radius", "clay.aggregate_radius_m"},
         {"clay.contact_exclusion", "clay.contact_exclusion_m"}})
-    if (cfg.has(p + old_key))
+    // (In a chain, `diagenesis.region` is the chain's own rule: layer, paper_region or pack.)
+    if (cfg.has(p + old_key) && (with_paths || std::string(old_key) != "region"))
       throw dem::InputError(cfg.source() + ": config key '" + p + old_key + "' is now '" + p + new_key +
                             "' (metres)");
   if (with_paths) {

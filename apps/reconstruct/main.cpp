@@ -13,6 +13,7 @@
 //   sedrock-reconstruct --out DIR [--config FILE] [--grains N] [--seed N] [--threads N]
 //                       [--checkpoint-every STEPS] [--checkpoint-every-wall-s S] [--force]
 //   sedrock-reconstruct --out DIR --resume
+//   sedrock-reconstruct --out DIR [--config FILE] --dry-run   (check the config, write nothing)
 //
 // Without --config: the paper's Fontainebleau case at full scale (14,000 grains, 18.8% bulk volume
 // reduction, ξ = ζ = 1 with κ solved for a final porosity of 18% in the golden layer). Config keys:
@@ -212,12 +213,13 @@ void banner(int k, int n, const std::string& what, bool skipped) {
 int body(int argc, char** argv) {
   CLI::App cli{"sedrock-reconstruct: grain sizes to a cemented rock image in one run (sediment, compact, cement, clay)"};
   std::string out, config_path;
-  bool resume = false;
+  bool resume = false, dry_run = false;
   RunRecord rec;
   cli.add_option("--out", out, "output folder (one sub-folder per stage)")->required();
   cli.add_option("--config", config_path, "TOML config (keys: docs/config-reference.md); default: the paper's case")
       ->check(CLI::ExistingFile);
   cli.add_flag("--resume", resume, "continue the run in --out from its last complete stage");
+  cli.add_flag("--dry-run", dry_run, "read and check the config and options, print the stages, write nothing");
   cli.add_option("--grains", rec.grains, "number of grains (the footprint scales, the height stays)")
       ->check(CLI::Range(2L, 100'000'000L));
   cli.add_option("--seed", rec.seed, "random seed (overrides 'seed')")->check(CLI::NonNegativeNumber);
@@ -249,6 +251,21 @@ int body(int argc, char** argv) {
     rec.config_text = config_path.empty() ? kDefaultConfig : slurp(config_path);
   }
   ChainPlan chain = read_chain(rec);  // every stage's keys checked before anything runs
+  if (dry_run) {
+    const auto& st = chain.sediment.setup;
+    std::cout << "sedrock-reconstruct: config " << (rec.config_file.empty() ? "(built-in default)" : rec.config_file)
+              << " is valid\n  1-sediment: " << st.n_grains << " grains, seed " << st.seed << ", box "
+              << st.box.extent(0) * 1e3 << " x " << st.box.extent(1) * 1e3 << " mm"
+              << (st.periodic_sides ? " (periodic sides)" : "") << "\n  2-compact: " << chain.compact.method
+              << ", reduction " << chain.compact.plan.target_reduction << "\n  3-cement: xi " << chain.diagenesis.cement.xi
+              << ", zeta " << chain.diagenesis.cement.zeta << ", "
+              << (chain.diagenesis.target_porosity ? "kappa solved for a final porosity of " +
+                                                         std::to_string(*chain.diagenesis.target_porosity)
+                                                   : "kappa " + std::to_string(chain.diagenesis.cement.kappa))
+              << ", region " << chain.region_rule << ", voxel " << chain.diagenesis.voxel_m * 1e6 << " um\n";
+    if (chain.clay_total > 0) std::cout << "  4-clay: " << chain.clay_total << " of the bulk volume\n";
+    return 0;
+  }
   app::make_output_dir(out);
   if (!resume) dem::write_file_atomic(record_path, rec.to_json().dump(2) + "\n");
   const bool with_clay = chain.clay_total > 0;

@@ -144,9 +144,14 @@ TEST(ReconstructErrors, BadConfigsAndFoldersAreRefusedBeforeAnythingRuns) {
   expect_refused("unknown_diagenesis_key", "[diagenesis]\nkapa = 0.4\n", {}, "'diagenesis.kapa'");
   expect_refused("old_unit_free_key", "[diagenesis]\nvoxel = 5e-6\n", {}, "'diagenesis.voxel_m'");
   expect_refused("clay_fills_all", "[diagenesis.clay]\nlining_fraction = 0.6\nfilling_fraction = 0.5\n", {}, "clay");
-  expect_refused("bad_region", "[diagenesis]\nregion = \"middle\"\n", {}, "'diagenesis.region'");
+  expect_refused("bad_region", "[diagenesis]\nregion = \"middle\"\n", {}, "must be layer, paper_region or pack");
   expect_refused("negative_radius", "[sizes]\nr_min_m = -1e-4\n", {}, "r_min");
   expect_refused("two_seeds", "[diagenesis]\nseed = 4\n", {}, "'diagenesis.seed'");
+
+  // The built-in default (the paper's case at full scale) is a valid config; a dry run writes nothing.
+  const std::string dry = base + "/dry";
+  EXPECT_EQ(wait_exit(spawn({kReconstruct, "--out", dry, "--dry-run"}, base + "/dry.log")), 0) << slurp(base + "/dry.log");
+  EXPECT_FALSE(fs::exists(dry));
 
   // --resume needs a run, and takes no new options.
   const std::string empty = base + "/empty";

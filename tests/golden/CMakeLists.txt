@@ -2,7 +2,7 @@
 # checked. The sedimentation suite leaves its pack for the compaction suite (ctest fixture).
 find_package(nlohmann_json REQUIRED)
 set(SEDROCK_GOLDEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/runs)
-foreach(t sediment compaction periodic app_errors probe_findings)
+foreach(t sediment compaction periodic chain app_errors probe_findings)
   if(t STREQUAL app_errors)
     set(src test_app_errors.cpp)
   elseif(t STREQUAL probe_findings)
@@ -16,12 +16,14 @@ foreach(t sediment compaction periodic app_errors probe_findings)
     SEDROCK_SEDIMENT_EXE="$<TARGET_FILE:sedrock-sediment>"
     SEDROCK_COMPACT_EXE="$<TARGET_FILE:sedrock-compact>"
     SEDROCK_DIAGENESIS_EXE="$<TARGET_FILE:sedrock-diagenesis>"
+    SEDROCK_RECONSTRUCT_EXE="$<TARGET_FILE:sedrock-reconstruct>"
     SEDROCK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
     SEDROCK_GOLDEN_DIR="${SEDROCK_GOLDEN_DIR}")
-  add_dependencies(test_golden_${t} sedrock-sediment sedrock-compact sedrock-diagenesis)
+  add_dependencies(test_golden_${t} sedrock-sediment sedrock-compact sedrock-diagenesis sedrock-reconstruct)
 endforeach()
 gtest_discover_tests(test_golden_sediment PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900} FIXTURES_SETUP golden_poly_pack)
 gtest_discover_tests(test_golden_compaction PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900} FIXTURES_REQUIRED golden_poly_pack)
+gtest_discover_tests(test_golden_chain PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900} FIXTURES_REQUIRED golden_poly_pack)
 gtest_discover_tests(test_golden_periodic PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900})
 gtest_discover_tests(test_golden_app_errors PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})
 # Input checks are unit tier; the two that run sedrock-sediment and compare packs byte for byte
