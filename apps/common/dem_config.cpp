@@ -84,3 +84,20 @@ dem::SystemConfig read_system_config(Config& c, int threads_override, bool force
 }
 
 }  // namespace sedrock::app
+
+namespace sedrock::app {
+
+dem::RunHooks stage_hooks(const std::string& stage, const std::string& figure, long progress_every,
+                          long checkpoint_every, double checkpoint_wall_s, const std::string& checkpoint_path) {
+  dem::RunHooks hooks;
+  hooks.progress_every = progress_every;
+  hooks.progress = [stage, figure](const dem::Progress& p) {
+    print_progress(stage, p.step, figure, p.figure, p.target, p.elapsed_s, p.eta_s);
+  };
+  hooks.periodic_every = checkpoint_every;
+  hooks.periodic_every_wall_s = checkpoint_wall_s;
+  hooks.periodic = [checkpoint_path](dem::System& s) { s.save_checkpoint(checkpoint_path); };
+  return hooks;
+}
+
+}  // namespace sedrock::app

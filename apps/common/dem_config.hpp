@@ -2,6 +2,7 @@
 // docs/config-reference.md for every key and its unit).
 #pragma once
 #include "config.hpp"
+#include "sedrock/dem/run_hooks.hpp"
 #include "sedrock/dem/size_distribution.hpp"
 #include "sedrock/dem/system.hpp"
 #include "summary.hpp"
@@ -25,5 +26,11 @@ dem::MaterialSI depositional_material_defaults();
 /// @brief [material], [solver] and `gravity_m_s2` of a depositional app, dt = 1e-6 s by default;
 /// `threads_override` > 0 and `force` are the command line's --threads and --force.
 dem::SystemConfig read_system_config(Config& c, int threads_override, bool force);
+
+/// @brief The hooks of a long DEM stage: a progress line every `progress_every` steps named
+/// `stage` with its figure of merit `figure`, and a checkpoint to `checkpoint_path` every
+/// `checkpoint_every` steps and every `checkpoint_wall_s` seconds (0: never).
+dem::RunHooks stage_hooks(const std::string& stage, const std::string& figure, long progress_every,
+                          long checkpoint_every, double checkpoint_wall_s, const std::string& checkpoint_path);
 
 }  // namespace sedrock::app

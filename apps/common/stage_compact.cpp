@@ -129,14 +129,8 @@ Json run_compact(const CompactPlan& p, const std::string& pack_path, const std::
       std::cerr << "resuming from " << resume << " at step " << sys.step_count() << "\n";
     }
     sys.set_producer("sedrock-compact");
-    dem::RunHooks hooks;
-    hooks.progress_every = progress_every;
-    hooks.progress = [](const dem::Progress& p) {
-      print_progress("compact", p.step, "reduction", p.figure, p.target, p.elapsed_s, p.eta_s);
-    };
-    hooks.periodic_every = checkpoint_every;
-    hooks.periodic_every_wall_s = checkpoint_wall_s;
-    hooks.periodic = [&](dem::System& s) { s.save_checkpoint(out + "/checkpoint.bin"); };
+    const dem::RunHooks hooks =
+        stage_hooks("compact", "reduction", progress_every, checkpoint_every, checkpoint_wall_s, out + "/checkpoint.bin");
     cres = dem::compact(sys, plan, geom, hooks);
     if (!cres.reached_target)
       std::cerr << "warning: 'compact.max_steps' = " << plan.max_steps << " ended the compaction at a reduction of "

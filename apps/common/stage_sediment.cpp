@@ -166,16 +166,11 @@ Json run_sediment(SedimentPlan plan, const std::string& out, const std::string& 
             << sys.gravity_number() << ", alpha_bar = " << sys.alpha_bar() << ", dt/sqrt(m_min/Kn) = "
             << sc.dt_s / sys.critical_dt_s() << "\n";
 
-  dem::RunHooks hooks;
-  hooks.progress_every = progress_every;
-  hooks.progress = [](const dem::Progress& p) {
-    print_progress("settle", p.step, "Fu/Fc", p.figure, p.target, p.elapsed_s, p.eta_s);
-  };
-  hooks.periodic_every = checkpoint_every;
-  hooks.periodic_every_wall_s = checkpoint_wall_s;
+  dem::RunHooks hooks =
+      stage_hooks("settle", "Fu/Fc", progress_every, checkpoint_every, checkpoint_wall_s, out + "/checkpoint.bin");
   dem::Box out_box = setup.box;
-  hooks.periodic = [&](dem::System& s) {
-    s.save_checkpoint(out + "/checkpoint.bin");
+  hooks.periodic = [&, checkpoint = hooks.periodic](dem::System& s) {
+    checkpoint(s);
     if (snapshot_every > 0 && s.step_count() % snapshot_every == 0)
       dem::write_vtp(out + "/snapshot_" + std::to_string(s.step_count()) + ".vtp", s.to_pack(out_box));
   };

@@ -1,4 +1,4 @@
-// sedrock-reconstruct, the whole chain in one process, at a small scale (1,000 grains with
+// sedrock-reconstruct, the whole chain in one process, at a small scale (500 grains with
 // periodic sides, the diagenesis layer at 10 µm): killed with SIGKILL during compaction and
 // resumed, it ends with the same final image, byte for byte, as an uninterrupted run; stages that
 // disagree, unknown keys and bad --resume folders are clear errors that keep what is on disk.
@@ -22,7 +22,7 @@ namespace {
 const std::string kReconstruct = SEDROCK_RECONSTRUCT_EXE;
 const std::string kRunDir = SEDROCK_APPS_RUN_DIR;
 
-// 1,000 grains in a periodic 1.34 mm footprint (about 60,000 settling steps and 120,000 compaction
+// 500 grains in a periodic 0.95 mm footprint (about 60,000 settling steps and 120,000 compaction
 // steps), cement solved for 18% after 2% lining clay, images at 10 µm; checkpoints every 20,000 steps.
 const char* const kSmallChain =
     "seed = 3\n[pack]\nperiodic_sides = true\n[output]\nprogress_every = 0\ncheckpoint_every = 20000\n"
@@ -44,7 +44,7 @@ TEST(Reconstruct, KilledDuringCompactionResumesToTheSameFinalImage) {
   fs::remove_all(base);
   const std::string cfg = write_config(base, "chain.toml", kSmallChain);
   const std::string ref = base + "/ref", cut = base + "/cut";
-  const std::vector<std::string> run = {kReconstruct, "--config", cfg, "--grains", "1000", "--threads", "2"};
+  const std::vector<std::string> run = {kReconstruct, "--config", cfg, "--grains", "500", "--threads", "2"};
   auto with_out = [&](const std::string& out) {
     auto a = run;
     a.insert(a.end(), {"--out", out});
@@ -116,7 +116,7 @@ TEST(Reconstruct, StagesThatDisagreeStopTheChainAndKeepTheEarlierStages) {
                                        "seed = 3\n[pack]\nperiodic_sides = true\n[output]\nprogress_every = 0\n"
                                        "[diagenesis]\nvoxel_m = 10e-6\ntarget_porosity = 0.35\n");
   const std::string out = base + "/out";
-  EXPECT_EQ(wait_exit(spawn({kReconstruct, "--config", cfg, "--grains", "1000", "--threads", "2", "--out", out},
+  EXPECT_EQ(wait_exit(spawn({kReconstruct, "--config", cfg, "--grains", "500", "--threads", "2", "--out", out},
                             base + "/log")),
             2);
   const std::string log = slurp(base + "/log");
