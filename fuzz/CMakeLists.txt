@@ -4,7 +4,8 @@
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
-set(SEDROCK_FUZZ_COMMON ${PROJECT_SOURCE_DIR}/apps/common/config.cpp ${PROJECT_SOURCE_DIR}/apps/common/dem_config.cpp)
+set(SEDROCK_FUZZ_COMMON ${PROJECT_SOURCE_DIR}/apps/common/config.cpp ${PROJECT_SOURCE_DIR}/apps/common/dem_config.cpp
+    ${PROJECT_SOURCE_DIR}/apps/common/summary.cpp)
 foreach(h pack_csv cracks_csv stress_strain_csv checkpoint config_toml args biaxial_config diagenesis_options)
   set(src fuzz_${h}.cpp)
   if(h STREQUAL "config_toml" OR h STREQUAL "args")
