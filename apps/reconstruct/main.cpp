@@ -118,12 +118,14 @@ struct ChainPlan {
   double clay_total = 0;
 };
 
-ChainPlan read_chain(const RunRecord& rec) {
+/// Reads the plans of `rec`; a fresh run's thread count, when neither the command line nor
+/// solver.threads gives one, is every core of this machine, and goes into `rec` (a resumed run
+/// keeps it, so that it continues the same trajectory on any machine).
+ChainPlan read_chain(RunRecord& rec) {
   app::Config cfg = app::Config::parse(rec.config_text, rec.config_file.empty() ? "(built-in default)" : rec.config_file);
-  // Threads: the command line, then solver.threads, then every core of the machine.
-  int threads = rec.threads;
-  if (threads <= 0 && !cfg.has("solver.threads"))
-    threads = int(std::clamp<unsigned>(std::thread::hardware_concurrency(), 1u, unsigned(app::kMaxThreads)));
+  if (rec.threads <= 0 && !cfg.has("solver.threads"))
+    rec.threads = int(std::clamp<unsigned>(std::thread::hardware_concurrency(), 1u, unsigned(app::kMaxThreads)));
+  const int threads = rec.threads;
   ChainPlan c;
   app::SedimentOverrides so;
   so.seed = rec.seed;
@@ -146,7 +148,8 @@ ChainPlan read_chain(const RunRecord& rec) {
   d.cement.kappa = 0.435;
   const bool kappa_given = cfg.has("diagenesis.kappa");
   app::read_diagenesis_config(cfg, "diagenesis.", false, d);
-  if (kappa_given && !cfg.has("diagenesis.target_porosity")) d.target_porosity.reset();
+  const bool cement_off = cfg.has("diagenesis.cement") && !d.cement_enabled;
+  if ((kappa_given || cement_off) && !cfg.has("diagenesis.target_porosity")) d.target_porosity.reset();
   d.seed = c.sediment.setup.seed;  // one seed for the chain
   if (cfg.has("diagenesis.seed"))
     throw dem::InputError("'diagenesis.seed': the chain has one seed, the top-level 'seed' (or --seed)");
@@ -157,7 +160,7 @@ ChainPlan read_chain(const RunRecord& rec) {
   } else if (c.region_rule != "layer" && c.region_rule != "paper_region" && c.region_rule != "pack") {
     throw dem::InputError("'diagenesis.region' must be layer, paper_region or pack, got '" + c.region_rule + "'");
   }
-  if (d.threads == 0) d.threads = threads;
+  if (d.threads == 0) d.threads = c.sediment.system.threads;  // the DEM stages' count
   cfg.reject_unknown();
   d.pack = "(the compacted pack)";  // set per stage below; the check needs a name
   app::check_diagenesis_options(d);
