@@ -24,7 +24,10 @@ TEST(QuadraticFit, RecoversAnExactParabola) {
   EXPECT_NEAR(f.b, -0.5, 1e-12);
   EXPECT_NEAR(f.c, 3, 1e-12);
   EXPECT_NEAR(f.r_squared, 1, 1e-12);
-  EXPECT_NEAR(f.a_stderr, 0, 1e-6);  // TODO(tolerance): reason unknown (zero residuals, so ~round-off)
+  // Loose: GSL forms the residual directly, ‖y − U Uᵀy‖ ≈ few·ε·‖y‖ ≈ 1e-14 (‖y‖ = 16), and
+  // a_stderr = ‖r‖/√(n−3) · √((XᵀX)⁻¹₂₂) with √((XᵀX)⁻¹₂₂) = 0.28: ~2e-15. Even a χ² formed by
+  // cancellation (‖y‖² − ‖Uᵀy‖² ≈ ε‖y‖²) would give only ~5e-8. 1e-6 just asserts "no scatter".
+  EXPECT_NEAR(f.a_stderr, 0, 1e-6);  // exact data: zero residuals
   EXPECT_NEAR(f(2.0), 1.25 * 4 - 1 + 3, 1e-12);
 }
 

@@ -113,7 +113,10 @@ TEST(PlotCanvas, AntialiasedLineBlendsEdges) {
   c.line(0, 4.5, 19, 4.5, colours::black, 1.0);  // between two rows: both half covered
   const Colour a = c.pixel(10, 4), b = c.pixel(10, 5);
   EXPECT_EQ(a, b);
-  // Half covered: about 128 of 255. TODO(tolerance): reason unknown (the 100..160 window).
+  // Half covered: about 128 of 255, in fact exactly: the pixel centres of rows 4 and 5 lie 0.5 px
+  // from the axis, so the coverage is 0.5 − (d − r) = 0.5 and lround(255 · 0.5) = 128. The window
+  // 100..160 (coverage ≈ 0.37..0.61) is loose: it asserts "partly inked, about half" and leaves
+  // room for another ramp; a hard edge (0 or 255) or a gamma-correct blend (≈ 188) fails it.
   EXPECT_GT(a[0], 100);
   EXPECT_LT(a[0], 160);
   EXPECT_TRUE(is_white(c, 10, 3));

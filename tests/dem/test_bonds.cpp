@@ -125,7 +125,11 @@ TEST(BondedPair, PulledApartBreaksAtTheStretchOfItsStrengthAndIsRecorded) {
   ASSERT_EQ(ev.size(), 1u);
   EXPECT_EQ(ev[0].mode, BondBreak::Tension);
   EXPECT_NEAR(std::abs(ev[0].normal.x()), 1.0, 1e-12);  // a unit vector along x: round-off only
-  // TODO(tolerance): reason unknown (1e-6 m = 0.5% of R; the symmetric pair keeps its midpoint).
+  // Loose: the event point is x_i + (r_i − overlap/2) n = x_i + (dist/2) n, for equal radii the
+  // midpoint itself, from the same positions (the break is found in the force pass after the last
+  // drift; the closing kick moves no grain), so the difference is round-off, ~1e-19 m (ulps of
+  // 4e-4 m). 1e-6 m (0.5% of R) only rejects a point off by ~R (a grain centre); it could not tell
+  // the midpoint from a grain surface (stretch/2 = 5e-9 m).
   EXPECT_NEAR(ev[0].point_m.x(), 0.5 * (s.position_m(0).x() + s.position_m(1).x()), 1e-6);
   EXPECT_NEAR(s.bond_area_m2(0), 2 * r * 1.0, 1e-15);  // 2 min(R) t of 4e-4 m²: round-off only
   EXPECT_EQ(s.bond_grain_id(0, 0), 10);

@@ -70,11 +70,17 @@ TEST(Verification, ObliqueImpactSlidesAtCoulombLimit) {
   }
   ASSERT_TRUE(touched);
   EXPECT_LE(max_excess, 1e-12);  // |Ft| <= μ Fn at every step (Eq. 8)
-  // TODO(tolerance): reason unknown (2e-4 = 2% of v_n; Verlet's error at dt = T/200 is far smaller).
+  // Loose. The tangential spring saturates from the first contact step (kt·v_t·dt ≈ 1.7e-7 N per
+  // step against μ·kn·v_n·dt ≈ 1.6e-8 N) and the slip never reverses (0.05 → 0.029 m/s), so every
+  // step's Ft is exactly μ·Fn and Δv_x = μ·Δv_z to round-off. A 1-D replay of this velocity-Verlet
+  // contact (≈628 steps at dt = √(m/kn)/200) lands 2e-9 m/s (v_z) and 6e-10 m/s (v_x) off the
+  // closed forms. 2e-4 (2% of v_n, 3% of Δv_x = 0.006) only rejects a wrong law (e.g. Δv_t = μ v_n).
   EXPECT_NEAR(s.velocity_m_s(0).z(), 0.01, 2e-4);  // elastic rebound
   EXPECT_NEAR(s.velocity_m_s(0).x(), 0.05 - 0.3 * 0.02, 2e-4);
   // The friction impulse spins the sphere: I Δω = r J_t, I = 2/5 m r^2.
-  // TODO(tolerance): reason unknown (2% of the closed-form spin).
+  // Loose: the torque's lever arm is r exactly (not r − overlap) and Ft = μ·Fn at every step, so
+  // I Δω = r Σ Ft dt holds to round-off; the replay is 1e-7 (relative) off 2.5·μ·2v_n/r = 150 rad/s.
+  // 2% (3 rad/s) only guards against a wrong law (a disc's I = m r²/2 would read 20% low).
   EXPECT_NEAR(s.angular_velocity_rad_s(0).y(), 0.3 * 0.02 * 2.5 / kR, 0.02 * 0.3 * 0.02 * 2.5 / kR);
 }
 

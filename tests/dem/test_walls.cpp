@@ -37,7 +37,11 @@ TEST(Walls, ServoReachesTargetStress) {
   const double gain = 2 * area / c.material.kn_N_m / (200 * c.dt_s);
   s.set_wall_servo(lid, target, gain, 0.05);
   s.run(60000);
-  // TODO(tolerance): reason unknown (60,000 steps are ~300 of the servo's ~200-step time constants).
+  // Loose: a proportional servo with no drifting load has no steady-state offset. The lid closes its
+  // 2e-7 m gap at 2e-4 m/s (~1,000 steps), then the error decays as e^(−t/200 steps): e^(−295) by
+  // 60,000. A 1-D replay of this grain and servo is 2e-9 off at 5,000 steps and sits at a round-off
+  // floor of ~7e-11 from 10,000 (the lid's step gain·error·dt falls below an ulp of its position).
+  // No gravity: the floor carries the lid's force. 1e-3 only rejects a wrong law (area, sign, gain).
   EXPECT_NEAR(s.wall_stress_pa(lid), target, 1e-3 * target);
   EXPECT_NEAR(s.wall_normal_force_N(0), target * area, 1e-3 * target * area);
 }

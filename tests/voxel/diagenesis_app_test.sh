@@ -21,7 +21,11 @@ assert not missing, missing
 assert len(s["region_m"]) == 6 and set(s["connected_porosity"]) == {"x", "y", "z"}
 for k in ["porosity_before", "porosity_after", "cement_fraction", "clay_fraction"]:
     assert 0 <= s[k] <= 1, k
-# TODO(tolerance): reason unknown (0.002, as in CementUnit.SolvedKappaHitsTargetAndUnreachableTargetsAreErrors).
+# Loose. 0.002 is borrowed from CementUnit.SolvedKappaHitsTargetAndUnreachableTargetsAreErrors, where
+# it is ~2.7x the largest tie step (266 voxels) of two spheres centred on voxel corners. Here, a random
+# pack (side ~0.73 mm, ~3.8e5 voxels of 10 um, one voxel 2.6e-6) rarely has equal kappa_c, so cement
+# overshoots by ~1 voxel, the ceil() of the count adds <= 1 and each clay amount is rounded to a voxel:
+# |error| <~ 3 voxels ~ 1e-5. 0.002 (~770 voxels) only catches a wrong target, e.g. clay not added.
 assert abs(s["porosity_after"] - 0.18) < 0.002, s["porosity_after"]
 # Clay amounts are exact to a voxel (ClayUnit.ExactAmountsOnlyInPoreAndSeeded): 0.001 is loose.
 assert abs(s["clay_fraction"] - 0.015) < 0.001, s["clay_fraction"]

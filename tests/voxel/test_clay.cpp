@@ -114,6 +114,11 @@ TEST(ClayUnit, NormalFlakesStandOutParallelFlakesLieFlat) {
   std::printf("mean distance from the surface: normal %.2f um, parallel %.2f um\n", mean_gap[0] * 1e6,
               mean_gap[1] * 1e6);
   EXPECT_GT(mean_gap[0], 2 * mean_gap[1]);
-  // About half the 20 µm flake (11.4 µm measured, docs/voxel.md). TODO(tolerance): reason unknown (±4 µm).
+  // About half the 20 µm flake (11.4 µm measured, docs/voxel.md). 10 µm is the continuum mean of
+  // s0 over [0, 20 µm]; the lattice (h = 5 µm) adds offsets of order h/2: the base is the first
+  // pore voxel outward (0 to ~h past the surface) and ~4 voxel rows sample the flake's length. This
+  // puts the mean 1.4 µm high; ±4 µm ≈ 0.8 h allows for such offsets. Scatter is negligible: 3,600
+  // clay voxels in ~330 flakes give an SE ≈ 0.1 µm. The lower edge, 6 µm, stays above the parallel
+  // flakes' 3.6 µm.
   EXPECT_NEAR(mean_gap[0], 10e-6, 4e-6);
 }

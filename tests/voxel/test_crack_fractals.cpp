@@ -135,7 +135,12 @@ TEST(CrackFractals, KochCurve) {
   const auto fine = voxel::box_count_segments_2(k, box, sizes({1.0 / 19683, 1.0 / 59049}));
   const double tail = std::log(fine[1].count / fine[0].count) / std::log(3.0);
   std::cout << "Koch curve below its smallest segment: local slope " << tail << std::endl;
-  EXPECT_NEAR(tail, 1.0, 0.1);  // TODO(tolerance): reason unknown (a two-size local slope, not a fit)
+  // Two sizes, no fit. At a = L/3 and L/9 (L = 1/6561) a piece crosses only c ≈ 3.7 and 11 boxes
+  // (|cos|+|sin| averages 1.24: a third of the pieces horizontal, the rest at ±60° or ±120°), so an
+  // end/joint term of e boxes per piece gives the slope log((3c + e)/(c + e))/log 3. ±0.1 admits
+  // e ≈ −0.55..+0.69 box per piece (−15%..+18% of the coarse count); docs/cracks.md measures 1.03,
+  // i.e. e ≈ −0.18 (boxes shared at the joints).
+  EXPECT_NEAR(tail, 1.0, 0.1);
 }
 
 TEST(CrackFractals, DenseHatchFillsASquare) {

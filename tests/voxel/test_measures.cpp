@@ -99,7 +99,9 @@ TEST(BoxCountVerification, LineAndPlane) {
   line.dims = {128, 128, 1};
   line.occupied.assign(128 * 128, 0);
   for (int i = 0; i < 128; ++i) line.occupied[37 * 128 + i] = 1;
-  // TODO(tolerance): reason unknown (a straight line and a plane on grid rows are counted exactly).
+  // Loose: counted exactly. At offset 0 the row gives N(s) = 128/s (s = 1..32) and the plane
+  // (64/s)² (s = 1..16); other offsets only add boxes, so the minimum is these and D = 1 and 2 up
+  // to log round-off (a replay gives 1 + 4e-16, 2 − 7e-16). 0.02 only flags a broken count or fit.
   EXPECT_NEAR(box_counting_dimension(line).dimension, 1.0, 0.02);
   BinaryImage plane;
   plane.dims = {64, 64, 64};

@@ -197,7 +197,12 @@ TEST(CementUnit, SolvedKappaHitsTargetAndUnreachableTargetsAreErrors) {
   // Porosity is a step function of κ (voxels at equal distance switch together): the solved κ is
   // the smallest reaching the target, so just below it the porosity is above the target.
   EXPECT_LE(st.porosity_after, target + 1e-12);
-  EXPECT_GT(st.porosity_after, target - 0.002);  // TODO(tolerance): reason unknown (bounds one step of φ(κ))
+  // One step of φ(κ) is one set of equal-κc voxels: ζ = 0 gives κc = gap/f, and both centres sit on
+  // voxel corners, so whole shells of lattice points share a gap. Recomputed for this geometry
+  // (100×60×60 voxels, one voxel 2.8e-6): the largest such set is 266 voxels (7.4e-4); the solved
+  // κ's set has 85 and overshoots the target by 49 voxels (1.4e-4). 0.002 = 720 voxels is ~2.7×
+  // the largest step: a bound on one step with margin, not on the (smaller) actual overshoot.
+  EXPECT_GT(st.porosity_after, target - 0.002);
   LabelGrid below = grid;
   EXPECT_GT(apply_cement(below, geo, {1, 0, kappa * (1 - 1e-12)}).porosity_after, target);
   EXPECT_THROW(solve_kappa_for_porosity(grid, geo, {1, 0, 0}, phi0 + 0.01), InputError);

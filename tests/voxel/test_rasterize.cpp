@@ -111,7 +111,11 @@ TEST(MeasuresUnit, ProfilesAndSpecificSurfaceOfASphere) {
   const auto prof = porosity_profile(vol, 2);
   ASSERT_EQ(prof.size(), 150u);
   EXPECT_DOUBLE_EQ(prof.front(), 1.0);
-  // Central slice: π R² / (3 mm)². TODO(tolerance): reason unknown (the 0.01 slack over the continuum value).
+  // Central slice: π R² / (3 mm)². Its voxel centres (0.5 h off the sphere's centre, h = 20 µm)
+  // inside a 50-voxel circle number 7860 against π·50² = 7854: porosity 0.65067, 2.7e-4 below the
+  // continuum 0.65093. Even all 2π·50 ≈ 314 voxels of the rim band wrong would move it 0.014, so
+  // 0.01 is ~0.7 of that bound and ~37× the actual lattice error: loose, a one-sided guard against
+  // a central slice left (partly) unfilled, not an accuracy check.
   EXPECT_LT(prof[75], 1.0 - kPi / 9 + 0.01);
   EXPECT_EQ(connected_porosity(vol, 0), porosity(vol));
 }
