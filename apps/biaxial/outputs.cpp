@@ -44,16 +44,11 @@ void write_bonds_csv(const std::string& path, const dem::System& sys) {
   // Strengths back in Pa: force limit / area, both in solver units → the ratio is a stress in
   // solver units; convert with the force and length scales.
   const double stress_unit = sys.scales().force_N() / (sys.scales().length_m * sys.scales().length_m);
-  std::vector<double> rmin_by_tag(sys.size(), 0);
-  for (std::size_t i = 0; i < sys.size(); ++i) rmin_by_tag[std::size_t(sys.particles().tag[i])] = sys.particles().r[i];
   std::vector<std::int64_t> id_by_tag(sys.size(), 0);
   for (std::size_t i = 0; i < sys.size(); ++i) id_by_tag[std::size_t(sys.particles().tag[i])] = sys.particles().id[i];
-  const int nd = sys.config().dimension;
-  const double t = sys.config().disk_thickness_m / sys.scales().length_m;
   for (std::size_t k = 0; k < b.size(); ++k) {
-    const double r = std::min(rmin_by_tag[std::size_t(b.tag_a[k])], rmin_by_tag[std::size_t(b.tag_b[k])]);
-    const double area = nd == 2 ? 2 * r * t : M_PI * r * r;  // solver units
-    const double area_m2 = area * sys.scales().length_m * sys.scales().length_m;
+    const double area = b.constants[k].area;  // solver units
+    const double area_m2 = sys.bond_area_m2(int(k));
     const char* st = b.state[k] == 0 ? "intact" : b.state[k] == 1 ? "tension" : "shear";
     o << k << ',' << id_by_tag[std::size_t(b.tag_a[k])] << ',' << id_by_tag[std::size_t(b.tag_b[k])] << ','
       << b.constants[k].normal_strength_force / area * stress_unit << ','

@@ -1,14 +1,15 @@
 // Binary checkpoints: the complete solver state, so that a resumed run is bitwise identical to the
 // uninterrupted one at the same thread count (same binary).
 //
-// Format 3: magic "SDRKCKP3", the format number (uint32), then every field written on its own
+// Format 4: magic "SDRKCKP4" (the last byte the format digit), the format number (uint32), then every field written on its own
 // (scalars as their bytes, arrays as a uint64 count followed by the elements; a struct is never
 // written as a block, so a change of a struct cannot be misread silently: it changes the format
 // number), the producer string (app and stage), and last a 64-bit FNV-1a checksum of everything
 // before it. The reader checks the magic, the format, the checksum, the producer if asked, and
 // every index against its array before the state is used. Written atomically. Format 3 added the
 // thread split (drawn at each list build), the periodic axes and the pairs' periodic images;
-// format 2 files are still read (the split is redrawn, nothing is periodic).
+// format 2 files are still read (the split is redrawn, nothing is periodic). Format 4 added each
+// bond's area and own springs (cement bonds); older files get the contact bond's area.
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -21,8 +22,8 @@
 namespace sedrock::dem {
 
 namespace {
-constexpr char kMagic[8] = {'S', 'D', 'R', 'K', 'C', 'K', 'P', '3'};
-constexpr std::uint32_t kFormat = 3;
+constexpr char kMagic[8] = {'S', 'D', 'R', 'K', 'C', 'K', 'P', '4'};  // the last byte: the format's digit
+constexpr std::uint32_t kFormat = 4;
 constexpr std::uint32_t kOldestFormat = 2;
 
 std::uint64_t fnv1a(const char* data, std::size_t n) {
@@ -181,9 +182,11 @@ struct CheckpointIO {
     io.count(b.constants);
     for (auto& k : b.constants) {
       io.f(k.normal_strength_force); io.f(k.shear_strength_force); io.f(k.overlap_ref);
+      if (io.format >= 4) { io.f(k.area); io.f(k.kn); io.f(k.kt); }
     }
     each(io, b.shear); each(io, b.state); each(io, b.break_step);
     io.f(s.bonds_unbreakable_);
+    if (io.format >= 4) io.f(s.forces_stale_);
     io.f(s.step_);
     io.f(s.time_);
     auto& st = s.stats_;
@@ -261,8 +264,8 @@ void System::validate_after_load(const std::string& path) const {
         const int j = nl.partners[std::size_t(k)];
         if (j <= int(i) || std::size_t(j) >= n) bad("neighbour index out of range");
         const unsigned char tk = nl.touching[std::size_t(k)];
-        if (tk > 2) bad("neighbour contact flag");
-        if (tk == 2) {
+        if (tk > 3) bad("neighbour contact flag");
+        if (tk >= 2) {
           if (nl.bond_of.empty()) bad("bonded pair without a bond map");
           const int b = nl.bond_of[std::size_t(k)];
           if (b < 0 || std::size_t(b) >= bonds_.size()) bad("bond index out of range");
@@ -337,6 +340,7 @@ System System::parse_checkpoint(const std::string& data, const std::string& path
   if (r.pos != r.end) throw InputError("checkpoint '" + path + "': trailing bytes");
   s.validate_after_load(path);
   if (s.initialized_) s.set_periodicity();
+  if (fmt < 4) s.set_contact_bond_areas();  // older formats: every bond is the paper's contact bond
   if (!expected_producer.empty() && s.producer_ != expected_producer)
     throw InputError("checkpoint '" + path + "' was written by '" + (s.producer_.empty() ? "(unknown)" : s.producer_) +
                      "', not by '" + expected_producer + "'");

@@ -139,7 +139,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
     bin();
   }
 
-  // 4. Intact bonds by the lower particle index of their pair (after any reordering).
+  // 4. Intact (and broken force-free) bonds by the lower particle index of their pair (after any reordering).
   const bool with_bonds = bonds && bonds->size() > 0;
   std::vector<int> bond_start, bond_items, index_of_tag;
   if (with_bonds) {
@@ -150,12 +150,12 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
       return std::min(index_of_tag[std::size_t(bonds->tag_a[b])], index_of_tag[std::size_t(bonds->tag_b[b])]);
     };
     for (std::size_t b = 0; b < bonds->size(); ++b)
-      if (bonds->intact(b)) ++bond_start[std::size_t(low_index(b)) + 1];
+      if (bonds->listed(b)) ++bond_start[std::size_t(low_index(b)) + 1];
     for (int i = 0; i < n; ++i) bond_start[std::size_t(i) + 1] += bond_start[std::size_t(i)];
     bond_items.resize(std::size_t(bond_start[std::size_t(n)]));
     std::vector<int> fill(bond_start.begin(), bond_start.end() - 1);
     for (std::size_t b = 0; b < bonds->size(); ++b)
-      if (bonds->intact(b)) bond_items[std::size_t(fill[std::size_t(low_index(b))]++)] = int(b);
+      if (bonds->listed(b)) bond_items[std::size_t(fill[std::size_t(low_index(b))]++)] = int(b);
   }
 
   // 5. Pairs j > i within ri + rj + skin, and their carried-over histories. The rows are split
@@ -201,7 +201,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
           const int jb = index_of_tag[std::size_t(ta == ti ? tb : ta)];  // the partner, j > i
           out.partners.push_back(jb);
           if (periodic) out.image.push_back(static_cast<unsigned char>(min_image(xi, p.x[std::size_t(jb)])));
-          out.touching.push_back(2);
+          out.touching.push_back(bonds->intact(b) ? 2 : 3);  // 3: a broken force-free bond's contact
           out.shear.push_back(Vec3::Zero());
           out.bond_of.push_back(int(b));
         }

@@ -372,7 +372,9 @@ std::vector<int> System::contact_counts(bool include_walls) const {
     for (int k = nlist_.offsets[i]; k < nlist_.offsets[i + 1]; ++k) {
       const std::size_t j = std::size_t(nlist_.partners[std::size_t(k)]);
       const double rs = p_.r[i] + p_.r[j];
-      if (nlist_.touching[std::size_t(k)] == 2 || pair_vector(i, k).squaredNorm() < rs * rs) {
+      const unsigned char tk = nlist_.touching[std::size_t(k)];
+      const double ref = tk == 3 ? bonds_.constants[std::size_t(nlist_.bond_of[std::size_t(k)])].overlap_ref : 0.0;
+      if (tk == 2 || pair_vector(i, k).norm() < rs - ref) {
         ++c[i];
         ++c[j];
       }
@@ -385,11 +387,18 @@ std::vector<int> System::contact_counts(bool include_walls) const {
 }
 
 double System::bond_area_m2(int b) const {
-  const int ta = bonds_.tag_a.at(std::size_t(b)), tb = bonds_.tag_b.at(std::size_t(b));
-  double rmin = 1e300;
-  for (std::size_t i = 0; i < p_.size(); ++i)
-    if (p_.tag[i] == ta || p_.tag[i] == tb) rmin = std::min(rmin, p_.r[i] * L_);
-  return config_.dimension == 2 ? 2 * rmin * config_.disk_thickness_m : M_PI * rmin * rmin;
+  const double a = bonds_.constants.at(std::size_t(b)).area;  // solver units: L² (3D) or L·(t/L) (2D)
+  return a * L_ * L_;
+}
+
+void System::set_contact_bond_areas() {
+  std::vector<double> r_by_tag(p_.size(), 0);
+  for (std::size_t i = 0; i < p_.size(); ++i) r_by_tag[std::size_t(p_.tag[i])] = p_.r[i];
+  const double t = config_.disk_thickness_m / L_;
+  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+    const double rmin = std::min(r_by_tag[std::size_t(bonds_.tag_a[b])], r_by_tag[std::size_t(bonds_.tag_b[b])]);
+    bonds_.constants[b].area = config_.dimension == 2 ? 2 * rmin * t : M_PI * rmin * rmin;
+  }
 }
 
 std::int64_t System::bond_grain_id(int b, int which) const {
@@ -400,12 +409,22 @@ std::int64_t System::bond_grain_id(int b, int which) const {
 }
 
 int System::add_bond(int i, int j, double sc_pa, double ss_pa) {
+  BondSpec b;
+  b.normal_strength_pa = sc_pa;
+  b.shear_strength_pa = ss_pa;
+  return add_bond(i, j, b);
+}
+
+int System::add_bond(int i, int j, const BondSpec& spec) {
   if (!initialized_) initialize();
   const int n = int(p_.size());
   if (i < 0 || j < 0 || i >= n || j >= n || i == j)
     throw InputError("add_bond: grain indices " + std::to_string(i) + ", " + std::to_string(j) + " are not a pair");
-  require_finite_positive(sc_pa, "normal_strength_pa");
-  require_finite_positive(ss_pa, "shear_strength_pa");
+  require_finite_positive(spec.normal_strength_pa, "normal_strength_pa");
+  require_finite_positive(spec.shear_strength_pa, "shear_strength_pa");
+  require_finite_nonneg(spec.area_m2, "bond area_m2");
+  require_finite_nonneg(spec.kn_N_m, "bond kn_N_m");
+  require_finite_nonneg(spec.kt_N_m, "bond kt_N_m");
   int ta = p_.tag[std::size_t(i)], tb = p_.tag[std::size_t(j)];
   if (ta > tb) std::swap(ta, tb);
   for (std::size_t b = 0; b < bonds_.size(); ++b)
@@ -413,14 +432,19 @@ int System::add_bond(int i, int j, double sc_pa, double ss_pa) {
       throw InputError("add_bond: grains " + std::to_string(p_.id[std::size_t(i)]) + " and " +
                        std::to_string(p_.id[std::size_t(j)]) + " are bonded already");
   const double ri = p_.r[std::size_t(i)], rj = p_.r[std::size_t(j)];
-  const double overlap = ri + rj - (p_.x[std::size_t(j)] - p_.x[std::size_t(i)]).norm();
+  const double overlap = ri + rj - min_image(p_.x[std::size_t(j)] - p_.x[std::size_t(i)]).norm();
   const double rmin = std::min(ri, rj);  // solver units
-  const double area = config_.dimension == 2 ? 2 * rmin * (config_.disk_thickness_m / L_) : M_PI * rmin * rmin;
+  const double area = spec.area_m2 > 0 ? spec.area_m2 / (L_ * L_)
+                      : config_.dimension == 2 ? 2 * rmin * (config_.disk_thickness_m / L_) : M_PI * rmin * rmin;
   const double stress_unit = F_ / (L_ * L_);
   BondConstants k;
-  k.normal_strength_force = sc_pa / stress_unit * area;
-  k.shear_strength_force = ss_pa / stress_unit * area;
-  k.overlap_ref = std::min(overlap, 0.0);
+  k.normal_strength_force = spec.normal_strength_pa / stress_unit * area;
+  k.shear_strength_force = spec.shear_strength_pa / stress_unit * area;
+  k.overlap_ref = spec.force_free ? overlap : std::min(overlap, 0.0);
+  if (spec.force_free && overlap > 0) forces_stale_ = true;  // its contact force of the last pass is gone
+  k.area = area;
+  k.kn = spec.kn_N_m / scales_.stiffness_N_m;
+  k.kt = spec.kt_N_m / scales_.stiffness_N_m;
   bonds_.tag_a.push_back(ta);
   bonds_.tag_b.push_back(tb);
   bonds_.constants.push_back(k);
@@ -651,10 +675,15 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
             bonds_.state[std::size_t(b)] = static_cast<unsigned char>(
                 bf.broke == BondBreak::Tension ? BondState::BrokenTension : BondState::BrokenShear);
             bonds_.break_step[std::size_t(b)] = step_ + 1;
-            // The pair goes on as an ordinary contact, from the capped shear after a shear break.
-            const bool touching_now = bf.broke == BondBreak::Shear && overlap > 0;
-            touch[k] = touching_now ? 1 : 0;
-            sh[k] = touching_now ? sb : Vec3::Zero();
+            // The pair goes on as an ordinary contact, from the capped shear after a shear break;
+            // a force-free bond's pair keeps its listing and its reference overlap (touch 3).
+            if (bonds_.constants[std::size_t(b)].overlap_ref > 0) {
+              touch[k] = 3;
+            } else {
+              const bool touching_now = bf.broke == BondBreak::Shear && overlap > 0;
+              touch[k] = touching_now ? 1 : 0;
+              sh[k] = touching_now ? sb : Vec3::Zero();
+            }
             broke.push_back(BondBreakEvent{b, step_ + 1, xi + ai * nrm, sgn * nrm, bf.broke});
           }
           const Vec3& F = bf.force_on_b;
@@ -667,6 +696,43 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
             defer.push_back(Deferred{j, F, aj * (-nrm.cross(F))});
           }
           ++contacts_i;
+          if (want) {
+            const double fm = F.norm();
+            a.sum_c += fm;
+            a.max_c = std::max(a.max_c, fm);
+            a.max_ov = std::max(a.max_ov, overlap);
+            ++a.nc;
+          }
+          continue;
+        }
+        if (touch[k] == 3) {
+          // A broken force-free bond: an ordinary contact on the overlap beyond the reference, its
+          // shear history kept in the bond's slot (in the frame from the lower tag).
+          const int b = bond_of[k];
+          const double dist = std::sqrt(d2);
+          const double overlap = rs - dist - bonds_.constants[std::size_t(b)].overlap_ref;
+          if (overlap <= 0) {
+            bonds_.shear[std::size_t(b)].setZero();
+            continue;
+          }
+          ++contacts_i;
+          const Vec3 nrm = d * (1.0 / dist);
+          const double ai = ri - 0.5 * (rs - dist), aj = R[j] - 0.5 * (rs - dist);
+          const Vec3 vrel = Vv[j] - Vv[i] - (ai * W[i] + aj * W[j]).cross(nrm);
+          const double meff = law.gamma_n != 0 ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
+          const double sgn = TG[i] < TG[j] ? 1.0 : -1.0;
+          Vec3 sb = sgn * bonds_.shear[std::size_t(b)];
+          const ContactForce cf = Model::eval(nrm, overlap, ri * R[j] / rs, vrel, sb, meff, dt, law);
+          bonds_.shear[std::size_t(b)] = sgn * sb;
+          const Vec3& F = cf.force_on_b;
+          fi -= F;
+          ti += ai * (-nrm.cross(F));
+          if (j >= lo && j < hi) {
+            Fo[j] += F;
+            To[j] += aj * (-nrm.cross(F));
+          } else {
+            defer.push_back(Deferred{j, F, aj * (-nrm.cross(F))});
+          }
           if (want) {
             const double fm = F.norm();
             a.sum_c += fm;
@@ -888,8 +954,23 @@ void System::update_walls_before_drift() {
   }
 }
 
+void System::refresh_forces() {
+  if (!initialized_) {
+    initialize();  // a first evaluation, with the bonds
+  } else {
+    const double keep = dt_;
+    dt_ = 0;  // no history advances: shear += v_t · 0
+    nlist_.build(p_, config_.dimension, false, {}, &bonds_, config_.threads, per_);
+    build_wall_candidates(true);
+    compute_forces(false);
+    dt_ = keep;
+  }
+  forces_stale_ = false;
+}
+
 void System::step() {
   if (!initialized_) initialize();
+  if (forces_stale_) refresh_forces();
   with_contact_model(config_.contact_model, [&](auto model) {
     if (per_.any()) step_with<decltype(model), true>();
     else step_with<decltype(model), false>();

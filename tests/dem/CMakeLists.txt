@@ -5,7 +5,7 @@ sedrock_add_test(NAME test_dem_unit LABEL unit
 # list in these files are single pieces on hand-made input: unit tier.
 sedrock_add_test(NAME test_dem_verification LABEL verification
   SOURCES test_collisions.cpp test_rest_and_fall.cpp test_scaling_restart.cpp test_walls.cpp test_protocols.cpp
-          test_bonds.cpp test_lattice.cpp test_two_d.cpp test_periodic.cpp
+          test_bonds.cpp test_cement_bonds.cpp test_lattice.cpp test_two_d.cpp test_periodic.cpp
   LIBS sedrock::dem
   SPLIT_LABEL unit
   SPLIT_FILTER "Verification.CheckpointRejectsGarbage:Walls.TimeStepLimitIsEnforced:Protocols.SedimentSetupRejectsImpossibleRequests:BondStrengths.DrawsHaveTheStatedMeanAndDeviationAndRepeat:CompressionTest.BadPlansAreRefused:System2D.GravityOutOfThePlaneIsAnError:TwoD.NeighbourListOfDisksMatchesBruteForceAndKeepsBonds")

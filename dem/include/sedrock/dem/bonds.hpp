@@ -24,6 +24,9 @@ struct BondList {
 
   std::size_t size() const { return tag_a.size(); }
   bool intact(std::size_t b) const { return state[b] == static_cast<unsigned char>(BondState::Intact); }
+  /// Evaluated through its own listed pair: intact, or broken with a force-free overlap that the
+  /// ordinary contact after the break keeps (its shear history then lives in `shear`).
+  bool listed(std::size_t b) const { return intact(b) || constants[b].overlap_ref > 0; }
   long count(BondState s) const {
     long c = 0;
     for (unsigned char v : state) c += v == static_cast<unsigned char>(s);

@@ -33,7 +33,8 @@ class NeighborList {
   std::vector<Vec3> shear;         ///< tangential history per pair, in the i -> j frame
   /// 1 while the pair touches: `shear` is valid only then (a new contact starts from zero). A byte
   /// per pair keeps the loop over apart pairs from streaming through the history array.
-  /// 2: an intact bond (index in `bond_of`; its history lives in the BondList).
+  /// 2: an intact bond (index in `bond_of`; its history lives in the BondList); 3: a broken force-free
+  /// bond, an ordinary contact on the overlap beyond its reference (history in the BondList too).
   std::vector<unsigned char> touching;
   std::vector<int> bond_of;        ///< per pair: bond index if bonded, else -1 (empty without bonds)
   /// Per pair, with periodic axes: the partner's image code (Periodicity::shift); empty otherwise.

@@ -133,6 +133,20 @@ class System {
   /// (its gap is stored), a pair in contact keeps its force. Initializes the system if needed.
   /// Returns the bond index. Throws InputError for a repeated pair or bad strengths.
   int add_bond(int i, int j, double normal_strength_pa, double shear_strength_pa);
+  /// A bond of given geometry (SI): a cement bond of the reconstructed rock (docs/physics-choices.md).
+  struct BondSpec {
+    double normal_strength_pa = 0, shear_strength_pa = 0;
+    double area_m2 = 0;            ///< 0: the contact bond's 2 min(R) t (2D) or π min(R)² (3D)
+    double kn_N_m = 0, kt_N_m = 0; ///< the bond's own springs; 0: the contact's
+    /// The pair's present overlap carries no force: as a bond, and after a break as an ordinary
+    /// contact on the overlap beyond it (a pair apart starts at zero force either way).
+    bool force_free = false;
+  };
+  int add_bond(int i, int j, const BondSpec& spec);
+  /// Forces evaluated again at the present state without advancing any history (a zero-length
+  /// step): after force-free bonds were added to a system whose forces were already evaluated, so
+  /// that the first step does not kick with the old contact forces. step() calls it when needed.
+  void refresh_forces();
   /// Grain index pairs (i < j) closer than `gap_m` surface to surface (overlapping included).
   std::vector<std::pair<int, int>> pairs_within_gap(double gap_m);
   std::size_t bond_count() const { return bonds_.size(); }
@@ -141,6 +155,9 @@ class System {
   const BondList& bonds() const { return bonds_; }
   /// Bond area (m²) and the grain ids of bond `b`.
   double bond_area_m2(int b) const;
+  /// The contact bond's area (2 min(R) t in 2D, π min(R)² in 3D) into every bond: checkpoints of
+  /// formats before 4 did not store it.
+  void set_contact_bond_areas();
   std::int64_t bond_grain_id(int b, int which) const;
   /// Bonds never break (the elastic check, `--no-break`).
   void set_bonds_unbreakable(bool v) { bonds_unbreakable_ = v; }
@@ -285,6 +302,7 @@ class System {
   std::vector<ForcePartial> acc_;  // [thread]
   BondList bonds_;
   bool bonds_unbreakable_ = false;
+  bool forces_stale_ = false;  // force-free bonds added after the last force evaluation
   std::vector<std::vector<BondBreakEvent>> break_partial_;  // [thread]: breaks of this step (solver units)
   std::vector<BondBreakEvent> breaks_;                      // since the last take_bond_breaks() (SI)
   std::string producer_;                                     // app/stage that wrote a checkpoint
