@@ -38,7 +38,7 @@ void write_stress_strain_csv(const std::string& path, const std::vector<dem::Str
 void write_bonds_csv(const std::string& path, const dem::System& sys) {
   std::ostringstream o;
   o << std::setprecision(10);
-  o << "# contact bonds: strengths in Pa (force limit = strength x area), state intact|tension|shear\n"
+  o << "# contact bonds: strengths in Pa (force limit = strength x area), state intact|tension|shear|pending\n"
     << "bond,grain_a,grain_b,normal_strength_pa,shear_strength_pa,area_m2,state,break_step\n";
   const auto& b = sys.bonds();
   // Strengths back in Pa: force limit / area, both in solver units → the ratio is a stress in
@@ -49,7 +49,7 @@ void write_bonds_csv(const std::string& path, const dem::System& sys) {
   for (std::size_t k = 0; k < b.size(); ++k) {
     const double area = b.constants[k].area;  // solver units
     const double area_m2 = sys.bond_area_m2(int(k));
-    const char* st = b.state[k] == 0 ? "intact" : b.state[k] == 1 ? "tension" : "shear";
+    const char* st = b.state[k] == 0 ? "intact" : b.state[k] == 1 ? "tension" : b.state[k] == 2 ? "shear" : "pending";
     o << k << ',' << id_by_tag[std::size_t(b.tag_a[k])] << ',' << id_by_tag[std::size_t(b.tag_b[k])] << ','
       << b.constants[k].normal_strength_force / area * stress_unit << ','
       << b.constants[k].shear_strength_force / area * stress_unit << ',' << area_m2 << ',' << st << ','

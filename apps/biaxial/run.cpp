@@ -266,6 +266,7 @@ Json run_compression(const RunSpec& spec) {
       {nd == 2 ? "porosity_2d" : "porosity_3d", porosity},
       {"n_bonds_at_loading", test.bonds_at_loading_start()},
       {"bonds_broken_confining", test.bonds_broken_confining()},
+      {"bonds_cemented_after_confining", test.bonds_cemented_after_confining()},
       {"confining_stress_pa", spec.test.confining_stress_pa},
       {"confining_stress_max_deviation", test.confining_max_deviation()},
       {"youngs_modulus_pa", m.youngs_modulus_pa},

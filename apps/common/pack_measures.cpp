@@ -16,8 +16,6 @@
 
 namespace sedrock::app {
 
-namespace {
-// The grains as spheres, with their periodic images (a window near a periodic face sees them).
 std::vector<voxel::Sphere> spheres_of(const dem::Pack& pack_in) {
   const dem::Pack pack = dem::with_periodic_images(pack_in);
   std::vector<voxel::Sphere> s;
@@ -25,7 +23,18 @@ std::vector<voxel::Sphere> spheres_of(const dem::Pack& pack_in) {
   for (const auto& g : pack.grains) s.push_back(voxel::Sphere{{g.x, g.y, g.z}, g.r});
   return s;
 }
-}  // namespace
+
+voxel::Box3 power_cell_domain(const dem::Pack& pack) {
+  voxel::Box3 d{pack.box.lo, pack.box.hi};
+  double r_max = 0;
+  for (const auto& g : pack.grains) r_max = std::max(r_max, g.r);
+  for (std::size_t a = 0; a < 3; ++a)
+    if (pack.periodic[a]) {
+      d.lo_m[a] -= 2 * r_max;
+      d.hi_m[a] += 2 * r_max;
+    }
+  return d;
+}
 
 double voxel_porosity(const dem::Pack& pack, const Region& region, double voxel_m) {
   const auto lattice = voxel::make_lattice(voxel::box_from_region(region), voxel_m);

@@ -6,11 +6,18 @@
 #include <vector>
 
 #include "sedrock/dem/pack.hpp"
+#include "sedrock/voxel/geometry.hpp"
 #include "summary.hpp"
 
 namespace sedrock::app {
 
 using Region = std::array<double, 6>;  ///< x0,x1,y0,y1,z0,z1 (m)
+
+/// The pack's grains as voxel spheres, with their periodic images (dem::with_periodic_images).
+std::vector<voxel::Sphere> spheres_of(const dem::Pack& pack);
+/// The box that clips the grains' power cells: the pack box, widened by 2 Rmax along a periodic
+/// axis to hold the images' centres (the period's faces are no walls).
+voxel::Box3 power_cell_domain(const dem::Pack& pack);
 
 /// @brief Voxel porosity of `region` at voxel size `voxel_m` (fraction in [0, 1]). A periodic
 /// pack's grains are seen with their images (dem::with_periodic_images).

@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "pack_measures.hpp"
 #include "sedrock/dem/atomic_file.hpp"
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/dem/pack.hpp"
@@ -108,16 +109,7 @@ Json run_diagenesis(const DiagenesisOptions& o) {
   std::size_t hidden = 0;
   const double clay_total = o.clay.lining_fraction + o.clay.filling_fraction;
   if (o.cement_enabled) {
-    // The power cells' box: the pack box, widened on a periodic axis to hold the images' centres
-    // (the period's faces are no walls).
-    voxel::Box3 cell_domain = domain;
-    double r_max = 0;
-    for (const auto& g : pack.grains) r_max = std::max(r_max, g.r);
-    for (int a = 0; a < 3; ++a)
-      if (pack.periodic[std::size_t(a)]) {
-        cell_domain.lo_m[std::size_t(a)] -= 2 * r_max;
-        cell_domain.hi_m[std::size_t(a)] += 2 * r_max;
-      }
+    const voxel::Box3 cell_domain = power_cell_domain(pack);
     voxel::CementGeometry geometry(spheres, cell_domain, lattice.covered_box(), mean_radius);
     hidden = geometry.hidden_count();
     if (o.target_porosity) {

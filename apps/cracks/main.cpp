@@ -4,7 +4,7 @@
 // cracks meet over a geometric series of box sizes, fits D, and reports DP = nf/n, D(ε), D(σ̄)
 // and the paper's quadratic fits. Method and choices: docs/cracks.md.
 //
-//   sedrock-cracks --cracks FILE [--stress-strain FILE] [--bonds N] [--out DIR]
+//   sedrock-cracks --cracks FILE [--config FILE] [--stress-strain FILE] [--bonds N] [--out DIR]
 //                  [--strains LIST | --all] [--box-min M] [--box-max M] [--box-factor F]
 //                  [--offsets M] [--offset-stat min|mean] [--count segments|centres] [--keep-saturated]
 #include <CLI/CLI.hpp>
@@ -73,10 +73,41 @@ int body(int argc, char** argv) {
   cli.add_option("--offset-stat", stat_cli, "min (default) or mean of N over the offsets");
   cli.add_option("--count", count_cli, "segments (default: boxes the cracks meet) or centres (boxes holding a centre)");
   cli.add_flag("--keep-saturated", keep_saturated, "also fit sizes at which more than half of the boxes are occupied");
+  std::string config_path;
+  cli.add_option("--config", config_path, "TOML config: the options above as keys (docs/config-reference.md); the command line wins")
+      ->check(CLI::ExistingFile);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return cli.exit(e);
+  }
+  bool have_box_min = cli.count("--box-min") > 0, have_box_max = cli.count("--box-max") > 0;
+  if (!config_path.empty()) {
+    // Keys of the same meaning as the options; an option given on the command line wins.
+    app::Config c = app::Config::load(config_path);
+    if (!cli.count("--stress-strain")) ss_path = c.string("stress_strain", ss_path);
+    if (!cli.count("--out")) out = c.string("out", out);
+    if (!cli.count("--strains") && c.has("strains")) {
+      std::ostringstream o;
+      o.precision(17);
+      for (double e : c.numbers("strains", {})) o << (o.tellp() > 0 ? "," : "") << e;
+      strains_cli = o.str();
+    }
+    if (!cli.count("--all")) all = c.boolean("all", all);
+    if (!have_box_min && c.has("box_min_m")) {
+      box_min = c.number("box_min_m", 0);
+      have_box_min = true;
+    }
+    if (!have_box_max && c.has("box_max_m")) {
+      box_max = c.number("box_max_m", 0);
+      have_box_max = true;
+    }
+    if (!cli.count("--box-factor")) box_factor = c.number("box_factor", box_factor);
+    if (!cli.count("--offsets")) offsets = int(c.integer("offsets", offsets));
+    if (!cli.count("--offset-stat")) stat_cli = c.string("offset_stat", stat_cli);
+    if (!cli.count("--count")) count_cli = c.string("count", count_cli);
+    if (!cli.count("--keep-saturated")) keep_saturated = c.boolean("keep_saturated", keep_saturated);
+    c.reject_unknown();
   }
   app::Stopwatch clock;
   cracks::BoxOptions bo;
@@ -86,8 +117,8 @@ int body(int argc, char** argv) {
   if (stat_cli == "min") bo.statistic = voxel::OffsetStatistic::Minimum;
   else if (stat_cli == "mean") bo.statistic = voxel::OffsetStatistic::Mean;
   else throw dem::InputError("'--offset-stat' must be min or mean, not '" + stat_cli + "'");
-  if (cli.count("--box-min")) bo.box_min_m = box_min;
-  if (cli.count("--box-max")) bo.box_max_m = box_max;
+  if (have_box_min) bo.box_min_m = box_min;
+  if (have_box_max) bo.box_max_m = box_max;
   bo.factor = box_factor;
   bo.offsets = offsets;
   bo.keep_saturated = keep_saturated;

@@ -5,6 +5,9 @@
 //   DIR/2-compact   pack.csv, final.vtp, section_xz.png, summary.json
 //   DIR/3-cement    labels.tif, labels.vdb, section_*.png, profiles.csv, s2.csv, summary.json
 //   DIR/4-clay      the same, after clay (only when clay is asked for)
+//   DIR/5-triaxial  with --test triaxial: the cemented rock's own compression test on a central
+//                   sub-volume (genesis.json, bonds_geometry.csv, specimen_labels.tif,
+//                   stress_strain.csv, cracks.csv, pictures, summary.json; stage_triaxial.hpp)
 //   DIR/summary.json  every stage's porosity in the diagenesis region, the last as porosity_final,
 //                     κ, connected porosity, specific surface and S2 of the final image, timings,
 //                     seed and version
@@ -12,6 +15,7 @@
 //
 //   sedrock-reconstruct --out DIR [--config FILE] [--grains N] [--seed N] [--threads N]
 //                       [--checkpoint-every STEPS] [--checkpoint-every-wall-s S] [--force]
+//                       [--test none|triaxial]
 //   sedrock-reconstruct --out DIR --resume
 //   sedrock-reconstruct --out DIR [--config FILE] --dry-run   (check the config, write nothing)
 //
@@ -40,6 +44,7 @@
 #include "stage_compact.hpp"
 #include "stage_diagenesis.hpp"
 #include "stage_sediment.hpp"
+#include "stage_triaxial.hpp"
 #include "summary.hpp"
 
 using namespace sedrock;
@@ -58,7 +63,7 @@ target_porosity = 0.18
 region = "layer"
 )";
 
-const char* const kStages[4] = {"1-sediment", "2-compact", "3-cement", "4-clay"};
+const char* const kStages[5] = {"1-sediment", "2-compact", "3-cement", "4-clay", "5-triaxial"};
 
 std::string slurp(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
@@ -85,11 +90,12 @@ struct RunRecord {
   int threads = 0;
   double checkpoint_every_wall_s = -1;
   bool force = false;
+  std::string test;  ///< --test: "none", "triaxial", or empty (the config's 'test', else none)
 
   Json to_json() const {
     return {{"config_file", config_file}, {"config_text", config_text}, {"grains", grains}, {"seed", seed},
             {"threads", threads}, {"checkpoint_every", checkpoint_every},
-            {"checkpoint_every_wall_s", checkpoint_every_wall_s}, {"force", force}};
+            {"checkpoint_every_wall_s", checkpoint_every_wall_s}, {"force", force}, {"test", test}};
   }
   static RunRecord from_json(const Json& j, const std::string& path) {
     RunRecord r;
@@ -102,6 +108,7 @@ struct RunRecord {
       r.checkpoint_every = j.at("checkpoint_every").get<long>();
       r.checkpoint_every_wall_s = j.at("checkpoint_every_wall_s").get<double>();
       r.force = j.at("force").get<bool>();
+      r.test = j.value("test", std::string());  // records of runs before --test existed
     } catch (const Json::exception& e) {
       throw dem::InputError("'" + path + "' is not a sedrock-reconstruct run record (" + e.what() + ")");
     }
@@ -116,6 +123,8 @@ struct ChainPlan {
   app::DiagenesisOptions diagenesis;
   std::string region_rule = "layer";  ///< layer, paper_region, pack, or "region_m" (given)
   double clay_total = 0;
+  bool triaxial = false;              ///< --test triaxial (or test = "triaxial")
+  app::TriaxialPlan test;
 };
 
 /// Reads the plans of `rec`; a fresh run's thread count, when neither the command line nor
@@ -161,6 +170,11 @@ ChainPlan read_chain(RunRecord& rec) {
     throw dem::InputError("'diagenesis.region' must be layer, paper_region or pack, got '" + c.region_rule + "'");
   }
   if (d.threads == 0) d.threads = c.sediment.system.threads;  // the DEM stages' count
+  const std::string test = rec.test.empty() ? cfg.string("test", "none") : rec.test;
+  if (test != "none" && test != "triaxial") throw dem::InputError("'test' must be none or triaxial, got '" + test + "'");
+  c.triaxial = test == "triaxial";
+  c.test = app::read_triaxial_plan(cfg, threads, c.sediment.setup.seed, rec.checkpoint_every, rec.checkpoint_every_wall_s,
+                                   rec.force, d.voxel_m);
   cfg.reject_unknown();
   d.pack = "(the compacted pack)";  // set per stage below; the check needs a name
   app::check_diagenesis_options(d);
@@ -230,6 +244,8 @@ int body(int argc, char** argv) {
       ->check(CLI::Range(1, app::kMaxThreads));
   app::add_checkpoint_options(cli, rec.checkpoint_every, rec.checkpoint_every_wall_s);
   cli.add_flag("--force", rec.force, "run with a time step above sqrt(m_min/Kn)");
+  cli.add_option("--test", rec.test, "the rock's own compression test after diagenesis (default: 'test', else none)")
+      ->check(CLI::IsMember({"none", "triaxial"}));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -239,7 +255,7 @@ int body(int argc, char** argv) {
   const std::string record_path = out + "/run.json";
   if (resume) {
     for (const char* flag : {"--config", "--grains", "--seed", "--threads", "--checkpoint-every",
-                             "--checkpoint-every-wall-s", "--force"})
+                             "--checkpoint-every-wall-s", "--force", "--test"})
       if (cli.count(flag))
         throw dem::InputError(std::string("'") + flag + "': --resume continues with the run's own config and options (" +
                               record_path + ")");
@@ -267,14 +283,17 @@ int body(int argc, char** argv) {
                                                    : "kappa " + std::to_string(chain.diagenesis.cement.kappa))
               << ", region " << chain.region_rule << ", voxel " << chain.diagenesis.voxel_m * 1e6 << " um\n";
     if (chain.clay_total > 0) std::cout << "  4-clay: " << chain.clay_total << " of the bulk volume\n";
+    if (chain.triaxial)
+      std::cout << "  5-triaxial: P3 " << chain.test.test.confining_stress_pa << " Pa, rate "
+                << chain.test.test.strain_rate_per_s << " 1/s, cement bonds from the stage-3 image\n";
     return 0;
   }
   app::make_output_dir(out);
   if (!resume) dem::write_file_atomic(record_path, rec.to_json().dump(2) + "\n");
   const bool with_clay = chain.clay_total > 0;
-  const int n_stages = with_clay ? 4 : 3;
+  const int n_stages = 3 + int(with_clay) + int(chain.triaxial);
   const std::string d1 = out + "/" + kStages[0], d2 = out + "/" + kStages[1], d3 = out + "/" + kStages[2],
-                    d4 = out + "/" + kStages[3];
+                    d4 = out + "/" + kStages[3], d5 = out + "/" + kStages[4];
 
   // 1. Sedimentation.
   banner(1, n_stages, "sedimentation", complete(d1));
@@ -341,9 +360,23 @@ int body(int argc, char** argv) {
     if (!complete(d4)) app::run_diagenesis(clay);
   }
 
+  const Json s3 = read_json(d3 + "/summary.json");
+  // 5. The rock's own compression test, its bonds from stage 3's cement (clay carries no load).
+  Json s5;
+  if (chain.triaxial) {
+    banner(n_stages, n_stages, "triaxial test of the cemented rock", complete(d5));
+    if (!complete(d5)) {
+      voxel::CementParams cp;
+      cp.xi = s3.at("xi").get<double>();
+      cp.zeta = s3.at("zeta").get<double>();
+      cp.kappa = s3.at("kappa").is_null() ? 0.0 : s3.at("kappa").get<double>();
+      app::run_triaxial(chain.test, compacted, cp, d5);
+    }
+    s5 = read_json(d5 + "/summary.json");
+  }
+
   // The chain's summary, assembled from the stages' own summaries on disk.
-  const Json s1 = read_json(d1 + "/summary.json"), s2 = read_json(d2 + "/summary.json"),
-             s3 = read_json(d3 + "/summary.json");
+  const Json s1 = read_json(d1 + "/summary.json"), s2 = read_json(d2 + "/summary.json");
   const Json last = with_clay ? read_json(d4 + "/summary.json") : s3;
   Json stages = Json::array();
   auto stage_json = [](const char* name, const std::string& folder, const Json& s, double phi) {
@@ -353,6 +386,11 @@ int body(int argc, char** argv) {
   stages.push_back(stage_json("compact", kStages[1], s2, phi_compact));
   stages.push_back(stage_json("cement", kStages[2], s3, s3.at("porosity_after").get<double>()));
   if (with_clay) stages.push_back(stage_json("clay", kStages[3], last, last.at("porosity_after").get<double>()));
+  if (chain.triaxial) {
+    Json st = stage_json("triaxial", kStages[4], s5, s5.value("porosity_3d", 0.0));
+    st.erase("porosity");
+    stages.push_back(st);
+  }
   double total = 0;
   for (const auto& st : stages) total += st["wall_seconds"].get<double>();
   Json summary{{"app", "sedrock-reconstruct"},
@@ -384,6 +422,16 @@ int body(int argc, char** argv) {
   summary["wall_seconds_stages"] = total;
   summary["wall_seconds_this_process"] = clock.seconds();
   summary["final_image"] = std::string(with_clay ? kStages[3] : kStages[2]) + "/labels.tif";
+  summary["test"] = chain.triaxial ? "triaxial" : "none";
+  if (chain.triaxial) {
+    Json t{{"folder", kStages[4]}};
+    for (const char* k : {"n_grains", "n_bonds", "bonds_per_grain", "youngs_modulus_pa", "poisson_ratio", "peak_stress_pa",
+                          "peak_deviator_pa", "strain_at_peak", "peak_found", "broken_bonds_at_peak", "broken_fraction_at_peak",
+                          "broken_fraction_final", "confining_stress_pa", "confining_stress_max_deviation",
+                          "strain_rate_per_s", "steps", "wall_seconds"})
+      if (s5.contains(k)) t[k] = s5.at(k);
+    summary["triaxial"] = t;
+  }
   app::write_summary(out, summary);
   std::cerr << "[reconstruct] porosity: sediment " << phi_sediment << ", compact " << phi_compact << ", cement "
             << s3.at("porosity_after").get<double>();

@@ -9,7 +9,8 @@
 // every index against its array before the state is used. Written atomically. Format 3 added the
 // thread split (drawn at each list build), the periodic axes and the pairs' periodic images;
 // format 2 files are still read (the split is redrawn, nothing is periodic). Format 4 added each
-// bond's area and own springs (cement bonds); older files get the contact bond's area.
+// bond's area, own springs, force-free contact overlap and contact history (cement bonds) and the
+// pending state; older files get the contact bond's area.
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -182,9 +183,11 @@ struct CheckpointIO {
     io.count(b.constants);
     for (auto& k : b.constants) {
       io.f(k.normal_strength_force); io.f(k.shear_strength_force); io.f(k.overlap_ref);
-      if (io.format >= 4) { io.f(k.area); io.f(k.kn); io.f(k.kt); }
+      if (io.format >= 4) { io.f(k.area); io.f(k.kn); io.f(k.kt); io.f(k.contact_ref); }
     }
     each(io, b.shear); each(io, b.state); each(io, b.break_step);
+    if (io.format >= 4) each(io, b.contact_shear);
+    else b.contact_shear.assign(b.shear.size(), Vec3::Zero());
     io.f(s.bonds_unbreakable_);
     if (io.format >= 4) io.f(s.forces_stale_);
     io.f(s.step_);
@@ -295,12 +298,13 @@ void System::validate_after_load(const std::string& path) const {
   }
   const std::size_t nb = bonds_.size();
   if (bonds_.tag_b.size() != nb || bonds_.constants.size() != nb || bonds_.shear.size() != nb ||
+      bonds_.contact_shear.size() != nb ||
       bonds_.state.size() != nb || bonds_.break_step.size() != nb)
     bad("bond arrays of different lengths");
   for (std::size_t b = 0; b < nb; ++b) {
     if (bonds_.tag_a[b] < 0 || bonds_.tag_b[b] <= bonds_.tag_a[b] || std::size_t(bonds_.tag_b[b]) >= n)
       bad("bond grain tags");
-    if (bonds_.state[b] > 2) bad("bond state");
+    if (bonds_.state[b] > 3) bad("bond state");
   }
   if (static_cast<int>(config_.contact_model) != 0) bad("contact model");
 }

@@ -128,6 +128,7 @@ bool CompressionTest::confine(const RunHooks& hooks) {
       break;
     }
   }
+  cemented_ = sys_.cement_pending_bonds();
   // Zero the strains and start the platens.
   for (int a = 0; a < nd_; ++a) size0_[std::size_t(a)] = extent(a);
   time0_s_ = sys_.time_s();
@@ -238,9 +239,9 @@ struct Tokens {
 
 void CompressionTest::store_state() {
   std::ostringstream o;
-  o << "compression-test 1\n" << int(phase_) << ' ' << hx(time0_s_) << ' ' << bonds_at_start_ << ' ' << broken_confining_
+  o << "compression-test 2\n" << int(phase_) << ' ' << hx(time0_s_) << ' ' << bonds_at_start_ << ' ' << broken_confining_
     << ' ' << confine_steps_ << ' ' << hx(q_max_) << ' ' << q_max_index_ << ' ' << peak_index_ << ' ' << broken_t_ << ' '
-    << broken_s_ << ' ' << hx(sum_s1_) << ' ' << hx(sum_s3_) << ' ' << sum_n_ << '\n';
+    << broken_s_ << ' ' << hx(sum_s1_) << ' ' << hx(sum_s3_) << ' ' << sum_n_ << ' ' << cemented_ << '\n';
   for (double v : size0_) o << hx(v) << ' ';
   o << '\n' << samples_.size() << '\n';
   for (const auto& s : samples_)
@@ -259,8 +260,9 @@ void CompressionTest::store_state() {
 
 void CompressionTest::restore_state() {
   Tokens t{std::istringstream(sys_.protocol_state()), "checkpoint"};
-  if (t.next() != "compression-test" || t.l() != 1)
-    throw InputError("checkpoint: it holds no compression test state (another app or stage wrote it)");
+  if (t.next() != "compression-test") throw InputError("checkpoint: it holds no compression test state (another app or stage wrote it)");
+  const long version = t.l();  // 2 added the count of bonds cemented after confining
+  if (version != 1 && version != 2) throw InputError("checkpoint: compression test state version " + std::to_string(version) + " is not supported");
   const long ph = t.l();
   if (ph < 0 || ph > 2) throw InputError("checkpoint: bad compression test phase");
   phase_ = TestPhase(ph);
@@ -276,6 +278,7 @@ void CompressionTest::restore_state() {
   sum_s1_ = t.d();
   sum_s3_ = t.d();
   sum_n_ = t.l();
+  cemented_ = version >= 2 ? t.l() : 0;
   for (double& v : size0_) v = t.d();
   const long ns = t.l();
   if (ns < 0 || ns > 100'000'000) throw InputError("checkpoint: bad sample count");

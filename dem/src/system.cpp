@@ -373,7 +373,7 @@ std::vector<int> System::contact_counts(bool include_walls) const {
       const std::size_t j = std::size_t(nlist_.partners[std::size_t(k)]);
       const double rs = p_.r[i] + p_.r[j];
       const unsigned char tk = nlist_.touching[std::size_t(k)];
-      const double ref = tk == 3 ? bonds_.constants[std::size_t(nlist_.bond_of[std::size_t(k)])].overlap_ref : 0.0;
+      const double ref = tk == 3 ? bonds_.constants[std::size_t(nlist_.bond_of[std::size_t(k)])].contact_ref : 0.0;
       if (tk == 2 || pair_vector(i, k).norm() < rs - ref) {
         ++c[i];
         ++c[j];
@@ -440,7 +440,12 @@ int System::add_bond(int i, int j, const BondSpec& spec) {
   BondConstants k;
   k.normal_strength_force = spec.normal_strength_pa / stress_unit * area;
   k.shear_strength_force = spec.shear_strength_pa / stress_unit * area;
+  if (spec.pending && !(spec.kn_N_m > 0))
+    throw InputError("add_bond: only a cement bond (its own kn_N_m > 0) can be pending");
+  if ((spec.force_free || spec.pending) && !(spec.kn_N_m > 0))
+    throw InputError("add_bond: a force-free bond must be a cement bond (its own kn_N_m > 0)");
   k.overlap_ref = spec.force_free ? overlap : std::min(overlap, 0.0);
+  k.contact_ref = spec.force_free ? std::max(overlap, 0.0) : 0.0;
   if (spec.force_free && overlap > 0) forces_stale_ = true;  // its contact force of the last pass is gone
   k.area = area;
   k.kn = spec.kn_N_m / scales_.stiffness_N_m;
@@ -449,10 +454,28 @@ int System::add_bond(int i, int j, const BondSpec& spec) {
   bonds_.tag_b.push_back(tb);
   bonds_.constants.push_back(k);
   bonds_.shear.push_back(Vec3::Zero());
-  bonds_.state.push_back(static_cast<unsigned char>(BondState::Intact));
+  bonds_.contact_shear.push_back(Vec3::Zero());
+  bonds_.state.push_back(static_cast<unsigned char>(spec.pending ? BondState::Pending : BondState::Intact));
   bonds_.break_step.push_back(-1);
   nlist_.ref_x.clear();  // rebuild: the new bond must be mapped to its pair
   return int(bonds_.size()) - 1;
+}
+
+long System::cement_pending_bonds() {
+  std::vector<int> index_of_tag(p_.size(), -1);
+  for (std::size_t i = 0; i < p_.size(); ++i) index_of_tag[std::size_t(p_.tag[i])] = int(i);
+  long n = 0;
+  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+    if (bonds_.state[b] != static_cast<unsigned char>(BondState::Pending)) continue;
+    const std::size_t i = std::size_t(index_of_tag[std::size_t(bonds_.tag_a[b])]);
+    const std::size_t j = std::size_t(index_of_tag[std::size_t(bonds_.tag_b[b])]);
+    bonds_.constants[b].overlap_ref = p_.r[i] + p_.r[j] - min_image(p_.x[j] - p_.x[i]).norm();
+    bonds_.shear[b].setZero();  // the bond's springs start unloaded; the contact keeps its history
+    bonds_.state[b] = static_cast<unsigned char>(BondState::Intact);
+    ++n;
+  }
+  if (n) nlist_.ref_x.clear();  // rebuild: the bonds are evaluated as intact from the next step
+  return n;
 }
 
 std::vector<std::pair<int, int>> System::pairs_within_gap(double gap_m) {
@@ -667,19 +690,37 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
           const Vec3 vrel = Vv[j] - Vv[i] - (ai * W[i] + aj * W[j]).cross(nrm);
           const double meff = law.gamma_n != 0 ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
           const double sgn = TG[i] < TG[j] ? 1.0 : -1.0;  // the bond's frame runs from the lower tag
+          const BondConstants& bc = bonds_.constants[std::size_t(b)];
           Vec3 sb = sgn * bonds_.shear[std::size_t(b)];
-          const BondForce bf = contact_bond(nrm, overlap, vrel, sb, meff, dt, law,
-                                            bonds_.constants[std::size_t(b)], bonds_unbreakable_);
+          BondForce bf;
+          Vec3 contact_f = Vec3::Zero(), sc = Vec3::Zero();
+          double ov_contact = 0;
+          if (bc.kn > 0) {
+            // A cement bond: the pair's frictional contact beyond its force-free overlap, and the
+            // bond's parallel springs beside it.
+            ov_contact = overlap - bc.contact_ref;
+            if (ov_contact > 0) {
+              sc = sgn * bonds_.contact_shear[std::size_t(b)];
+              contact_f = Model::eval(nrm, ov_contact, ri * R[j] / rs, vrel, sc, meff, dt, law).force_on_b;
+            }
+            bonds_.contact_shear[std::size_t(b)] = sgn * sc;
+            bf = cement_bond(nrm, overlap, vrel, sb, dt, law, bc, bonds_unbreakable_);
+            bf.force_on_b += contact_f;
+          } else {
+            bf = contact_bond(nrm, overlap, vrel, sb, meff, dt, law, bc, bonds_unbreakable_);
+          }
           bonds_.shear[std::size_t(b)] = sgn * sb;
           if (bf.broke != BondBreak::None) {
             bonds_.state[std::size_t(b)] = static_cast<unsigned char>(
                 bf.broke == BondBreak::Tension ? BondState::BrokenTension : BondState::BrokenShear);
             bonds_.break_step[std::size_t(b)] = step_ + 1;
-            // The pair goes on as an ordinary contact, from the capped shear after a shear break;
-            // a force-free bond's pair keeps its listing and its reference overlap (touch 3).
-            if (bonds_.constants[std::size_t(b)].overlap_ref > 0) {
-              touch[k] = 3;
+            if (bc.contact_ref > 0) {
+              touch[k] = 3;  // a cement bond's contact keeps its listing and force-free overlap
+            } else if (bc.kn > 0) {
+              touch[k] = ov_contact > 0 ? 1 : 0;  // its contact goes on as an ordinary one
+              sh[k] = ov_contact > 0 ? sc : Vec3::Zero();
             } else {
+              // The pair goes on as an ordinary contact, from the capped shear after a shear break.
               const bool touching_now = bf.broke == BondBreak::Shear && overlap > 0;
               touch[k] = touching_now ? 1 : 0;
               sh[k] = touching_now ? sb : Vec3::Zero();
@@ -706,13 +747,13 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
           continue;
         }
         if (touch[k] == 3) {
-          // A broken force-free bond: an ordinary contact on the overlap beyond the reference, its
-          // shear history kept in the bond's slot (in the frame from the lower tag).
+          // A broken (or pending) cement bond's contact: an ordinary contact on the overlap beyond
+          // its force-free one, its history in the bond's contact slot (frame from the lower tag).
           const int b = bond_of[k];
           const double dist = std::sqrt(d2);
-          const double overlap = rs - dist - bonds_.constants[std::size_t(b)].overlap_ref;
+          const double overlap = rs - dist - bonds_.constants[std::size_t(b)].contact_ref;
           if (overlap <= 0) {
-            bonds_.shear[std::size_t(b)].setZero();
+            bonds_.contact_shear[std::size_t(b)].setZero();
             continue;
           }
           ++contacts_i;
@@ -721,9 +762,9 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
           const Vec3 vrel = Vv[j] - Vv[i] - (ai * W[i] + aj * W[j]).cross(nrm);
           const double meff = law.gamma_n != 0 ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
           const double sgn = TG[i] < TG[j] ? 1.0 : -1.0;
-          Vec3 sb = sgn * bonds_.shear[std::size_t(b)];
+          Vec3 sb = sgn * bonds_.contact_shear[std::size_t(b)];
           const ContactForce cf = Model::eval(nrm, overlap, ri * R[j] / rs, vrel, sb, meff, dt, law);
-          bonds_.shear[std::size_t(b)] = sgn * sb;
+          bonds_.contact_shear[std::size_t(b)] = sgn * sb;
           const Vec3& F = cf.force_on_b;
           fi -= F;
           ti += ai * (-nrm.cross(F));

@@ -1,6 +1,6 @@
 // Verification of the cement bonds of the reconstructed rock (sedrock-reconstruct --test triaxial):
 // a bond with its own area and springs, bonded "force-free" at the overlap a softened compaction
-// left. Closed forms: zero force at the overlap at bonding, the bond's own kn·δ beyond it, a tensile
+// left. Closed forms: zero force at the overlap at bonding, (kn_b + kn)·δ beyond it, a tensile
 // break at the stretch Sc·A/kn_b, then an ordinary contact that pushes only beyond the reference
 // overlap (the contact's kn); and a checkpoint in the middle that carries all of it bitwise.
 #include <gtest/gtest.h>
@@ -49,11 +49,10 @@ System bonded_pair(double kn_b, double area, double sc_pa, double ss_pa) {
 
 }  // namespace
 
-TEST(CementBondLaw, ForceFreeReferenceAndOwnSpring) {
+TEST(CementBondLaw, SpringsFromTheStateAtCementationBreakAtTheirStrength) {
   ContactParams p;
   p.kn = 6e6;
   p.kt = 4e6;
-  p.friction = 0.6;
   BondConstants b;
   b.overlap_ref = 8.5e-6;
   b.kn = 2e6;
@@ -61,15 +60,25 @@ TEST(CementBondLaw, ForceFreeReferenceAndOwnSpring) {
   b.normal_strength_force = 1e3;
   b.shear_strength_force = 1e3;
   Vec3 shear = Vec3::Zero();
-  // At the overlap at bonding: no force.
-  BondForce f = contact_bond(Vec3::UnitX(), 8.5e-6, Vec3::Zero(), shear, 0, 1e-9, p, b, false);
+  // At the overlap at cementation: no force.
+  BondForce f = cement_bond(Vec3::UnitX(), 8.5e-6, Vec3::Zero(), shear, 1e-9, p, b, false);
   EXPECT_EQ(f.normal, 0.0);
-  // 1 µm beyond it: the bond's own kn_b · δ (2 N), not the contact's (6 N).
-  f = contact_bond(Vec3::UnitX(), 9.5e-6, Vec3::Zero(), shear, 0, 1e-9, p, b, false);
+  // 1 µm beyond it: the bond's own kn_b · δ = 2 N (the contact beside it is the pair loop's).
+  f = cement_bond(Vec3::UnitX(), 9.5e-6, Vec3::Zero(), shear, 1e-9, p, b, false);
   EXPECT_NEAR(f.normal, 2e6 * 1e-6, 1e-12);  // round-off of 2 N
-  // Stretched by Sc·A/kn_b beyond the reference: a tensile break, the forces zeroed.
-  f = contact_bond(Vec3::UnitX(), 8.5e-6 - 1e3 / 2e6, Vec3::Zero(), shear, 0, 1e-9, p, b, false);
+  // Sheared by 1 µm: −kt_b · s, never capped.
+  shear = Vec3(0, 1e-6, 0);
+  f = cement_bond(Vec3::UnitX(), 9.5e-6, Vec3::Zero(), shear, 1e-9, p, b, false);
+  EXPECT_NEAR(f.force_on_b.y(), -1.3e6 * 1e-6, 1e-12);
+  // Stretched by Sc·A/kn_b beyond the reference: a tensile break, no force.
+  shear.setZero();
+  f = cement_bond(Vec3::UnitX(), 8.5e-6 - 1e3 / 2e6, Vec3::Zero(), shear, 1e-9, p, b, false);
   EXPECT_EQ(f.broke, BondBreak::Tension);
+  EXPECT_TRUE(f.force_on_b.isZero());
+  // Sheared to Ss·A / kt_b: a shear break.
+  shear = Vec3(0, 1e3 / 1.3e6, 0);
+  f = cement_bond(Vec3::UnitX(), 8.5e-6, Vec3::Zero(), shear, 1e-9, p, b, false);
+  EXPECT_EQ(f.broke, BondBreak::Shear);
   EXPECT_TRUE(f.force_on_b.isZero());
 }
 
@@ -110,11 +119,65 @@ TEST(CementBond, RestsAtItsOverlapThenBreaksAtItsStretchAndRecontactsBeyondTheRe
   s.step();
   // One velocity-Verlet step from rest after a move: the opening half kick uses the force of the
   // last pass (zero: the pair was short of the reference), the drift moves nothing, and the closing
-  // half kick gives v = (F/m) dt/2 with F the contact's kn · 1 µm = 6 N along +x. The bond's own
-  // spring (2 N) or a contact on the full overlap (57 N) would give a third or ten times the speed.
+  // half kick gives v = (F/m) dt/2 with F the contact's kn · 1 µm = 6 N along +x. The intact bond
+  // and contact in parallel (8 N) or a contact on the full overlap (57 N) would give more.
   const double m = 2650 * 4.0 / 3.0 * M_PI * kR * kR * kR;
   const double v_expected = 0.5 * 6e6 * 1e-6 / m * 2e-9;
   EXPECT_NEAR(s.velocity_m_s(1).x(), v_expected, 1e-6 * v_expected);  // the overlap 1 µm is exact to ~1e-9 of it
+}
+
+TEST(CementBond, IntactBondAndContactActInParallel) {
+  System s = bonded_pair(2e6, M_PI * 30e-6 * 30e-6, 110e6, 130e6);
+  s.step();  // rest: no force
+  s.set_position(1, s.position_m(0) + Vec3(2 * kR - kOverlap - 1e-6, 0, 0));  // 1 µm beyond the overlap
+  s.step();
+  // The closing half kick (as above): (kn + kn_b) · 1 µm = 8 N.
+  const double m = 2650 * 4.0 / 3.0 * M_PI * kR * kR * kR;
+  const double v_expected = 0.5 * (6e6 + 2e6) * 1e-6 / m * 2e-9;
+  EXPECT_NEAR(s.velocity_m_s(1).x(), v_expected, 1e-6 * v_expected);
+}
+
+TEST(CementBond, PendingBondIsAContactUntilCementedThenHoldsFromThatState) {
+  System s(sphere_config());
+  s.add_grain(Vec3(0, 0, 0), kR, 1);
+  s.add_grain(Vec3(2 * kR - kOverlap, 0, 0), kR, 2);
+  System::BondSpec b;
+  b.normal_strength_pa = 5e6;
+  b.shear_strength_pa = 130e6;
+  b.area_m2 = M_PI * 30e-6 * 30e-6;
+  b.kn_N_m = 2e6;
+  b.kt_N_m = 1.3e6;
+  b.force_free = true;
+  b.pending = true;
+  s.add_bond(0, 1, b);
+  EXPECT_EQ(s.intact_bond_count(), 0);
+  // Pending: pressed 1 µm beyond the force-free overlap, only the contact (6 N) pushes.
+  s.step();
+  s.set_position(1, s.position_m(0) + Vec3(2 * kR - kOverlap - 1e-6, 0, 0));
+  s.step();
+  const double m = 2650 * 4.0 / 3.0 * M_PI * kR * kR * kR;
+  EXPECT_NEAR(s.velocity_m_s(1).x(), 0.5 * 6e6 * 1e-6 / m * 2e-9, 1e-6 * 0.5 * 6e6 * 1e-6 / m * 2e-9);
+  // Cemented 0.5 µm short of the force-free overlap (the contact unloaded), at rest: the bond's
+  // springs start from this state.
+  s.set_position(1, s.position_m(0) + Vec3(2 * kR - kOverlap + 0.5e-6, 0, 0));
+  s.set_velocity(0, Vec3::Zero());
+  s.set_velocity(1, Vec3::Zero());
+  s.refresh_forces();  // the forces of the new state (none), not of the pressed one, for the next kick
+  const double d_cemented = (s.position_m(1) - s.position_m(0)).norm();
+  EXPECT_EQ(s.cement_pending_bonds(), 1);
+  EXPECT_EQ(s.intact_bond_count(), 1);
+  // Pulled apart, it breaks at Sc·A/kn_b beyond the cemented separation (not the force-free one).
+  s.set_velocity(0, Vec3(-0.2, 0, 0));
+  s.set_velocity(1, Vec3(0.2, 0, 0));
+  double stretch = 0;
+  for (int k = 0; k < 1000000 && s.intact_bond_count() == 1; ++k) {
+    stretch = (s.position_m(1) - s.position_m(0)).norm() - d_cemented;
+    s.step();
+  }
+  ASSERT_EQ(s.broken_bond_count(BondState::BrokenTension), 1);
+  const double at_break = 5e6 * b.area_m2 / b.kn_N_m;
+  EXPECT_LE(stretch, at_break);
+  EXPECT_GE(stretch, at_break - 0.4 * 2e-9 * 1.0001);  // within one step's relative displacement
 }
 
 TEST(CementBond, RestartAfterABreakEqualsTheUninterruptedRun) {
@@ -153,5 +216,11 @@ TEST(CementBond, BadGeometryIsRefused) {
   EXPECT_THROW(s.add_bond(0, 1, b), InputError);
   b.area_m2 = 1e-9;
   b.kn_N_m = std::nan("");
+  EXPECT_THROW(s.add_bond(0, 1, b), InputError);
+  b.kn_N_m = 0;
+  b.force_free = true;  // force-free needs the bond's own springs
+  EXPECT_THROW(s.add_bond(0, 1, b), InputError);
+  b.force_free = false;
+  b.pending = true;
   EXPECT_THROW(s.add_bond(0, 1, b), InputError);
 }

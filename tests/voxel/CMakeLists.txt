@@ -31,3 +31,5 @@ sedrock_add_test(NAME voxel_vdb_transform_test LABEL unit SOURCES test_vdb_trans
 sedrock_add_test(NAME voxel_crack_box_count_test LABEL unit SOURCES test_crack_box_count.cpp LIBS sedrock::voxel)
 sedrock_add_test(NAME voxel_crack_fractals_test LABEL verification SOURCES test_crack_fractals.cpp
                  LIBS sedrock::voxel sedrock::analysis)
+sedrock_add_test(NAME voxel_necks_test LABEL verification SOURCES test_necks.cpp LIBS sedrock::voxel
+                 SPLIT_LABEL unit SPLIT_FILTER "*Unit.*")

@@ -11,22 +11,25 @@
 
 namespace sedrock::dem {
 
-enum class BondState : unsigned char { Intact = 0, BrokenTension = 1, BrokenShear = 2 };
+/// Pending: a cement bond not yet cemented (its pair an ordinary contact on the overlap beyond its
+/// force-free one) until System::cement_pending_bonds() makes it Intact at the present state.
+enum class BondState : unsigned char { Intact = 0, BrokenTension = 1, BrokenShear = 2, Pending = 3 };
 
 /// Structure of arrays, one entry per bond (solver units). tag_a < tag_b; `shear` is in the
 /// frame from tag_a's grain to tag_b's.
 struct BondList {
   std::vector<int> tag_a, tag_b;
   std::vector<BondConstants> constants;
-  std::vector<Vec3> shear;
+  std::vector<Vec3> shear;           ///< the bond's spring displacement
+  std::vector<Vec3> contact_shear;   ///< a cement bond's contact history (in the same frame)
   std::vector<unsigned char> state;  ///< BondState
   std::vector<long> break_step;      ///< step of the break, -1 while intact
 
   std::size_t size() const { return tag_a.size(); }
   bool intact(std::size_t b) const { return state[b] == static_cast<unsigned char>(BondState::Intact); }
-  /// Evaluated through its own listed pair: intact, or broken with a force-free overlap that the
-  /// ordinary contact after the break keeps (its shear history then lives in `shear`).
-  bool listed(std::size_t b) const { return intact(b) || constants[b].overlap_ref > 0; }
+  /// Evaluated through its own listed pair: intact, or (broken or pending) with a force-free
+  /// contact overlap that its contact keeps (history in `contact_shear`).
+  bool listed(std::size_t b) const { return intact(b) || constants[b].contact_ref > 0; }
   long count(BondState s) const {
     long c = 0;
     for (unsigned char v : state) c += v == static_cast<unsigned char>(s);

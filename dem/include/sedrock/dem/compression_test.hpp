@@ -63,6 +63,8 @@ class CompressionTest {
 
   /// Servo every wall to P3 until it holds (confine_tolerance for confine_hold_steps). Returns false
   /// if confine_max_steps passed first. Bonds broken here are counted, not recorded as cracks.
+  /// Pending cement bonds are cemented then, before the strains are zeroed (the cement formed in
+  /// the loaded rock; sedrock-reconstruct --test triaxial).
   bool confine(const RunHooks& hooks = {});
   /// Load to the end strain. Callable again after a restore (continues where it stopped).
   void load(const RunHooks& hooks = {});
@@ -72,6 +74,7 @@ class CompressionTest {
   const std::vector<CrackEvent>& cracks() const { return cracks_; }
   long bonds_at_loading_start() const { return bonds_at_start_; }
   long bonds_broken_confining() const { return broken_confining_; }
+  long bonds_cemented_after_confining() const { return cemented_; }
   /// Reference sizes at the start of loading (m): extent along each axis.
   const std::array<double, 3>& reference_size_m() const { return size0_; }
   bool peak_seen() const { return peak_index_ >= 0; }
@@ -99,7 +102,7 @@ class CompressionTest {
   TestPhase phase_ = TestPhase::Confining;
   std::array<double, 3> size0_{0, 0, 0};
   double time0_s_ = 0;
-  long bonds_at_start_ = 0, broken_confining_ = 0, confine_steps_ = 0;
+  long bonds_at_start_ = 0, broken_confining_ = 0, confine_steps_ = 0, cemented_ = 0;
   std::vector<StressStrainSample> samples_;
   std::vector<CrackEvent> cracks_;
   double q_max_ = -1e300;

@@ -138,15 +138,20 @@ class System {
     double normal_strength_pa = 0, shear_strength_pa = 0;
     double area_m2 = 0;            ///< 0: the contact bond's 2 min(R) t (2D) or π min(R)² (3D)
     double kn_N_m = 0, kt_N_m = 0; ///< the bond's own springs; 0: the contact's
-    /// The pair's present overlap carries no force: as a bond, and after a break as an ordinary
-    /// contact on the overlap beyond it (a pair apart starts at zero force either way).
+    /// The pair's present overlap carries no force: as a bond, and its contact (before and after
+    /// the bond) pushes only beyond it (a pair apart starts at zero force either way). Needs kn_N_m.
     bool force_free = false;
+    /// Not cemented yet: the pair is an ordinary contact (beyond its force-free overlap) until
+    /// cement_pending_bonds() (the cement forms in the loaded rock). Needs kn_N_m.
+    bool pending = false;
   };
   int add_bond(int i, int j, const BondSpec& spec);
   /// Forces evaluated again at the present state without advancing any history (a zero-length
   /// step): after force-free bonds were added to a system whose forces were already evaluated, so
   /// that the first step does not kick with the old contact forces. step() calls it when needed.
   void refresh_forces();
+  /// Pending bonds become intact at the present state (their springs unloaded); returns how many.
+  long cement_pending_bonds();
   /// Grain index pairs (i < j) closer than `gap_m` surface to surface (overlapping included).
   std::vector<std::pair<int, int>> pairs_within_gap(double gap_m);
   std::size_t bond_count() const { return bonds_.size(); }
