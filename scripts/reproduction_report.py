@@ -97,6 +97,16 @@ for fig, run, zeta, kappa, unit in [("Fig. 10d", "fig10d", 0, 7.9e-3, "mm"), ("F
     row(fig, f"κ that brings the layer to 18.0% (ξ = 1, ζ = {zeta})", f"{kappa:g} {unit}", f"{k:.3g} {unit} "
         f"(porosity {pct(s['porosity_after'])})", "factor of 2", yesno(0.5 <= ratio <= 2),
         f"ratio {ratio:.2f}; the paper tuned κ by hand on its own pack")
+# Sec. III.C text on ζ: pore surface-to-volume ratio and connectivity fall as ζ goes from 1 to -1.
+zs = [(1, S["fig9"]), (0, S["fig10d"]), (-1, S["fig10e"])]
+if all(z[1] for z in zs):
+    sv = [z[1]["specific_surface_per_m"] / z[1]["porosity_after"] for z in zs]
+    row("Figs. 8d-f, 10c-e text", "pore surface / pore volume at ζ = 1, 0, −1", "falls as ζ decreases",
+        ", ".join(f"{v / 1e3:.0f}" for v in sv) + " /mm", "monotone", yesno(sv[0] > sv[1] > sv[2]))
+    cf = [min(z[1]["connected_porosity"].values()) / z[1]["porosity_after"] for z in zs]
+    row("Figs. 10c-e, 11 text", "connected share of the pore space at ζ = 1, 0, −1", "less connected as ζ decreases",
+        ", ".join(f"{100 * v:.2f}%" for v in cf), "monotone", yesno(cf[0] > cf[1] > cf[2]),
+        "6-connected pore voxels reaching both faces, the smallest over x, y, z")
 s = S["fig12"]
 if s:
     row("Fig. 12", "porosity with 3% lining and 2% filling clay (κ solved for 18%)", "(no number: a 2D picture)",
@@ -150,15 +160,18 @@ if c:
         d = r.get("D_at_paper_strain")
         dp = r.get("D_at_same_fraction_of_peak")
         if d is None:
-            row("Figs. 18-19", f"D at ε = {100 * r['paper_strain']:.3f}%", f"{r['paper_D']:.2f}", "(beyond the record)",
-                "±0.2", "**no**")
+            row("Figs. 18-19", f"D at ε = {100 * r['paper_strain']:.3f}%", f"{r['paper_D']:.2f}",
+                "(no D: beyond the record or too few box sizes)", "±0.2", "**no**")
             continue
         row("Figs. 18-19", f"D at ε = {100 * r['paper_strain']:.3f}%", f"{r['paper_D']:.2f}", f"{d:.2f}", "±0.2",
             yesno(abs(d - r["paper_D"]) <= 0.2),
             f"at the same fraction of this run's peak strain: {dp:.2f}" if dp is not None else "")
     cr = c.get("D_crosses_1")
-    row("Figs. 18-20", "D crosses 1", "near the peak (0.557-0.585%)",
-        f"at {100 * cr['strain']:.3f}% ({cr['relative_to_peak']} the peak)" if cr else "never", "near the peak", "—")
+    peak = (S["biaxial"] or {}).get("strain_at_peak")
+    near = bool(cr and peak and 0.8 * peak <= cr["strain"] <= 1.2 * peak)
+    row("Figs. 18-20", "D crosses 1", "near the peak (0.557-0.585%, 0.91-0.95 ε_peak)",
+        f"at {100 * cr['strain']:.3f}% ({cr['strain'] / peak:.2f} ε_peak)" if cr and peak else "never",
+        "0.8-1.2 ε_peak (ours)", yesno(near))
     rho = c.get("spearman_D_strain")
     if rho:
         row("Fig. 20", "D increases with strain (Spearman ρ over the states)", "always increases", f"ρ = {rho['rho']:.2f}",
@@ -177,6 +190,10 @@ else:
     missing("Figs. 18-22", "fractal dimension", "", "cracks")
 
 # ---- pictures ----
+LAYER_NOTE = ("What differs: sedrock shows the section through the middle of the golden layer (4 × 0.6 mm, "
+              "5 µm voxels; grain grey, cement black, pore white, as Fig. 8), where the paper shows its 0.6 mm "
+              "cube in 3D (Fig. 10) and its central section (Fig. 11); open the run's labels.vdb in ParaView for "
+              "the 3D view.")
 pictures = [
     ("fig10a", "section_xz.png", "Fig. 10a / 11a — after sedimentation",
      "The paper: grains barely interpenetrate after sedimentation, φ = 40.0%."),
@@ -197,6 +214,29 @@ pictures = [
     ("cracks", "D_vs_stress.png", "Fig. 21 — D against axial stress", "The paper: D rises to the peak and beyond it."),
     ("cracks", "DP_vs_strain.png", "Fig. 22 — damage DP against axial strain", "The paper: about 7.5% at 0.714%."),
 ]
+b = S["biaxial"] or {}
+c = S["cracks"] or {}
+DIFFERS = {
+    ("biaxial", "stress_strain.png"):
+        (f"What differs: the peak comes at {100 * b['strain_at_peak']:.3f}% (paper 0.614%) at σ1 = "
+         f"{b['peak_stress_pa'] / 1e6:.0f} MPa; the paper prints no stress, only the curve's shape, fitted "
+         "to a lab test." if b else ""),
+    ("biaxial", "shear_band.png"):
+        "What differs: the paper shows a photograph of a lab specimen beside its simulation; sedrock shows "
+        "the non-affine displacement after the peak, where the band is the zone of large relative motion.",
+    ("biaxial", "cracks_0.714pct.png"):
+        (f"What differs: {100 * b.get('broken_fraction_at_0.714pct', 0):.1f}% of the bonds are broken here "
+         "(paper ≈ 7.5%)." if b else ""),
+    ("cracks", "D_vs_strain.png"):
+        "What differs: sedrock's box sizes run from the mean crack length up (docs/cracks.md); the paper "
+        "does not give its range, which sets the level of D.",
+}
+_dd = [r["D_at_paper_strain"] - r["paper_D"] for r in c.get("paper_comparison", []) if r.get("D_at_paper_strain") is not None]
+if _dd:
+    DIFFERS[("cracks", "D_vs_strain.png")] = (
+        f"What differs: D rises like the paper's but lies {min(_dd):+.2f} to {max(_dd):+.2f} from it over the "
+        "ten states; sedrock's box sizes run from the mean crack length up to 5 mm (docs/cracks.md), and the "
+        "paper does not give its range, which sets the level of D.")
 os.makedirs(FIG_DIR, exist_ok=True)
 pic_lines = []
 for run, name, title, paper_says in pictures:
@@ -206,8 +246,9 @@ for run, name, title, paper_says in pictures:
         continue
     dst_name = f"{run}-{name}"
     shutil.copyfile(src, os.path.join(FIG_DIR, dst_name))
-    pic_lines.append(f"### {title}\n{paper_says} The paper's image itself is not in this repository (only its "
-                     f"text), so the comparison is with its caption and text.\n\n![{title}](figures/reproduction/{dst_name})\n")
+    differs = LAYER_NOTE if name.startswith("section") else DIFFERS.get((run, name), "")
+    pic_lines.append(f"### {title}\n{paper_says} {differs} (The paper's images are not in this repository, only "
+                     f"its text: the comparison is with its captions.)\n\n![{title}](figures/reproduction/{dst_name})\n")
 
 held = sum(1 for r in rows if r[5] == "yes")
 failed = [r for r in rows if r[5] in ("**no**", "**not run**")]
@@ -223,9 +264,18 @@ with open(DOC + ".tmp", "w") as f:
         f.write("| " + " | ".join(str(x).replace("|", "/") for x in r) + " |\n")
     f.write("\n## Pictures\n\n")
     f.write("\n".join(pic_lines))
-    f.write("\n## Runs\n\n| run | wall time (s) | threads |\n|---|---|---|\n")
+    f.write("\n## Runs\n\nEach run's command is in `scripts/reproduce-paper`; its log beside its folder.\n\n"
+            "| run | config | wall time (s) | threads | version |\n|---|---|---|---|---|\n")
+    configs = {"fig4": "fig4-sedimentation", "mono": "monodisperse-sedimentation", "fig5": "fig5-compaction",
+               "fig5-shift": "fig5-shift", "fig10a": "fig10a-sediment-image", "fig10b": "fig10b-compaction-image",
+               "fig9": "fig9-cementation1", "fig10d": "fig10d-cementation2", "fig10e": "fig10e-cementation3",
+               "fig12": "fig12-clay", "biaxial": "fig13-17-biaxial", "cracks": "fig18-22-cracks"}
     for k, s in S.items():
         if s:
-            f.write(f"| {k} | {s.get('wall_seconds', 0):.0f} | {s.get('threads', s.get('config', {}).get('threads', '')) if isinstance(s.get('config'), dict) else s.get('threads', '')} |\n")
+            threads = s.get("threads")
+            if threads is None and isinstance(s.get("config"), dict):
+                threads = s["config"].get("threads", "")
+            f.write(f"| {k} | `configs/paper/{configs[k]}.toml` | {s.get('wall_seconds', 0):.0f} | "
+                    f"{'' if threads is None else threads} | {s.get('version', '')} |\n")
 os.replace(DOC + ".tmp", DOC)
 print(f"{DOC}: {held}/{len(rows)} rows hold")

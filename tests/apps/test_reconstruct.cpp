@@ -147,6 +147,13 @@ TEST(ReconstructErrors, BadConfigsAndFoldersAreRefusedBeforeAnythingRuns) {
   expect_refused("bad_region", "[diagenesis]\nregion = \"middle\"\n", {}, "must be layer, paper_region or pack");
   expect_refused("negative_radius", "[sizes]\nr_min_m = -1e-4\n", {}, "r_min");
   expect_refused("two_seeds", "[diagenesis]\nseed = 4\n", {}, "'diagenesis.seed'");
+  // The rock's own test: its keys are checked with the others, whether or not it runs.
+  expect_refused("triaxial_size", "[triaxial]\nsize_m = [1e-3, 2e-3]\n", {}, "'triaxial.size_m'");
+  expect_refused("triaxial_cement_at", "[triaxial]\ncement_at = \"later\"\n", {"--test", "triaxial"}, "'triaxial.cement_at'");
+  expect_refused("triaxial_unknown", "[triaxial]\nconfining_pa = 1e6\n", {}, "'triaxial.confining_pa'");
+  expect_refused("triaxial_p3", "[triaxial]\nconfining_stress_pa = -1\n", {}, "'triaxial.confining_stress_pa'");
+  expect_refused("test_value", "test = \"uniaxial\"\n", {}, "'test'");
+  expect_refused("test_flag", "", {"--test", "uniaxial"}, "--test");
 
   // The built-in default (the paper's case at full scale) is a valid config; a dry run writes nothing.
   const std::string dry = base + "/dry";
@@ -163,6 +170,8 @@ TEST(ReconstructErrors, BadConfigsAndFoldersAreRefusedBeforeAnythingRuns) {
   std::ofstream(held + "/run.json") << "{}";
   EXPECT_EQ(wait_exit(spawn({kReconstruct, "--out", held, "--resume", "--seed", "4"}, base + "/r2.log")), 2);
   EXPECT_NE(slurp(base + "/r2.log").find("'--seed'"), std::string::npos);
+  EXPECT_EQ(wait_exit(spawn({kReconstruct, "--out", held, "--resume", "--test", "triaxial"}, base + "/r2t.log")), 2);
+  EXPECT_NE(slurp(base + "/r2t.log").find("'--test'"), std::string::npos);
   EXPECT_EQ(wait_exit(spawn({kReconstruct, "--out", held, "--resume"}, base + "/r3.log")), 2);
   EXPECT_NE(slurp(base + "/r3.log").find("not a sedrock-reconstruct run record"), std::string::npos);
   // A fresh run into a folder that holds one is refused; the folder is untouched.

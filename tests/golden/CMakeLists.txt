@@ -2,7 +2,7 @@
 # checked. The sedimentation suite leaves its pack for the compaction suite (ctest fixture).
 find_package(nlohmann_json REQUIRED)
 set(SEDROCK_GOLDEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/runs)
-foreach(t sediment compaction periodic chain app_errors probe_findings)
+foreach(t sediment compaction periodic chain rock app_errors probe_findings)
   if(t STREQUAL app_errors)
     set(src test_app_errors.cpp)
   elseif(t STREQUAL probe_findings)
@@ -25,6 +25,8 @@ gtest_discover_tests(test_golden_sediment PROPERTIES LABELS golden TIMEOUT ${SED
 gtest_discover_tests(test_golden_compaction PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900} FIXTURES_REQUIRED golden_poly_pack)
 gtest_discover_tests(test_golden_chain PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900} FIXTURES_REQUIRED golden_poly_pack)
 gtest_discover_tests(test_golden_periodic PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900})
+# The rock's own test runs with two threads: PROCESSORS 2 (see the compression-test runs below).
+gtest_discover_tests(test_golden_rock PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900} PROCESSORS 2)
 gtest_discover_tests(test_golden_app_errors PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})
 # Input checks are unit tier; the two that run sedrock-sediment and compare packs byte for byte
 # (a resumed run, a run checkpointed by the clock) are verification.
