@@ -173,7 +173,7 @@ ChainPlan read_chain(RunRecord& rec) {
   const std::string test = rec.test.empty() ? cfg.string("test", "none") : rec.test;
   if (test != "none" && test != "triaxial") throw dem::InputError("'test' must be none or triaxial, got '" + test + "'");
   c.triaxial = test == "triaxial";
-  c.test = app::read_triaxial_plan(cfg, threads, c.sediment.setup.seed, rec.checkpoint_every, rec.checkpoint_every_wall_s,
+  c.test = app::read_triaxial_plan(cfg, c.sediment.system.threads, c.sediment.setup.seed, rec.checkpoint_every, rec.checkpoint_every_wall_s,
                                    rec.force, d.voxel_m);
   cfg.reject_unknown();
   d.pack = "(the compacted pack)";  // set per stage below; the check needs a name

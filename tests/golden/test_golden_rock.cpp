@@ -1,5 +1,5 @@
 // Golden: the reconstructed rock's own compression test (sedrock-reconstruct --test triaxial) at the
-// CI scale — 3,000 grains through the whole chain (the footprint scaled to 2.3 mm, the paper's
+// CI scale — 3,000 grains through the whole chain (2 threads from the config's solver.threads) (the footprint scaled to 2.3 mm, the paper's
 // cementation placement ξ = ζ = 1 and κ = 0.435), then the triaxial test of a central sub-volume of
 // about 500 grains bonded by their cement at P3 = 28 MPa. The issue asks for a peak, broken bonds,
 // and E and the peak stress reported; the rock has no number in the paper to hold it to.
@@ -17,7 +17,7 @@ const std::string kCfg = SEDROCK_CONFIG_DIR;
 TEST(GoldenRock, TheCementedRockPeaksBreaksBondsAndReportsItsModulus) {
   const std::string out = golden::run_dir("rock");
   std::filesystem::remove_all(out);
-  ASSERT_EQ(golden::run(kReconstruct + " --config " + kCfg + "/paper/reconstruct.toml --grains 3000 --threads 2" +
+  ASSERT_EQ(golden::run(kReconstruct + " --config " + kCfg + "/paper/reconstruct.toml --grains 3000" +
                         " --test triaxial --out " + out),
             0);
   const auto s = golden::read_summary(out);
