@@ -78,3 +78,20 @@ TEST(FuzzRegressions, FormatTwoCheckpointStillLoads) {
     EXPECT_NE(std::string(e.what()).find("formats 2 to 4"), std::string::npos) << e.what();
   }
 }
+
+// The format-4 seed of the checkpoint corpus: a cement bond broken in shear (its pair listed as a
+// force-free contact, touch code 3) and a pending one load, keep their states, and step.
+TEST(FuzzRegressions, FormatFourCementBondCheckpointLoadsAndSteps) {
+  const std::filesystem::path p =
+      std::filesystem::path(SEDROCK_SOURCE_DIR) / "fuzz" / "corpus" / "checkpoint" / "cement_bonds4.bin";
+  System s = System::load_checkpoint(p.string());
+  ASSERT_EQ(s.bond_count(), 2u);
+  EXPECT_EQ(s.bonds().state[0], static_cast<unsigned char>(BondState::BrokenShear));
+  EXPECT_EQ(s.bonds().state[1], static_cast<unsigned char>(BondState::Pending));
+  EXPECT_GT(s.bonds().constants[0].contact_ref, 0.0);
+  const long step0 = s.step_count();
+  s.step();
+  EXPECT_EQ(s.step_count(), step0 + 1);
+  EXPECT_EQ(s.cement_pending_bonds(), 1);
+  EXPECT_EQ(s.intact_bond_count(), 1);
+}
