@@ -274,7 +274,7 @@ with open(DOC + ".tmp", "w") as f:
             "| run | config | wall time (s) | threads | version |\n|---|---|---|---|---|\n")
     configs = {"fig4": "fig4-sedimentation", "mono": "monodisperse-sedimentation", "fig5": "fig5-compaction",
                "fig5-shift": "fig5-shift", "fig10a": "fig10a-sediment-image", "fig10b": "fig10b-compaction-image",
-               "fig9": "fig9-cementation1", "fig10d": "fig10d-cementation2", "fig10e": "fig10e-cementation3",
+               "fig9": "fig9-10c-cementation1", "fig10d": "fig10d-cementation2", "fig10e": "fig10e-cementation3",
                "fig12": "fig12-clay", "biaxial": "fig13-17-biaxial", "cracks": "fig18-22-cracks"}
     for k, s in S.items():
         if s:
