@@ -501,12 +501,27 @@ Canvas Plot::render() const {
   // Data inside the frame.
   cv.set_clip(left + 1, top + 1, right - 1, bottom - 1);
   cv.set_antialias(true);
+  std::vector<std::array<int, 3>> vlabels;  // x0, x1, y of the vertical lines' labels drawn so far
   for (const auto& r : refs_) {
     if (!(r.vertical ? xa : ya).valid(r.value)) continue;
     if (r.vertical) {
       const double p = xa.to_px(r.value);
       cv.line(p, top, p, bottom, r.colour, 1.5);
-      if (!r.label.empty()) cv.text(static_cast<int>(p) + pad, top + pad, r.label, r.colour, s);
+      if (!r.label.empty()) {
+        // Two lines close together: the later label goes one line lower instead of over the first.
+        const int x0 = static_cast<int>(p) + pad, x1 = x0 + Canvas::text_width(r.label, s);
+        int y = top + pad;
+        for (bool moved = true; moved;) {
+          moved = false;
+          for (const auto& v : vlabels)
+            if (v[2] == y && x0 < v[1] + pad && v[0] < x1 + pad) {
+              y += th + pad;
+              moved = true;
+            }
+        }
+        vlabels.push_back({x0, x1, y});
+        cv.text(x0, y, r.label, r.colour, s);
+      }
     } else {
       const double p = ya.to_px(r.value);
       cv.line(left, p, right, p, r.colour, 1.5);

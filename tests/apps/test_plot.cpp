@@ -2,6 +2,8 @@
 // a plot written as a valid PNG of the asked size, the segment map's aspect ratio).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <png.h>
 
 #include <cmath>
@@ -247,4 +249,26 @@ TEST(PlotMap, SegmentMapKeepsAspectRatio) {
   for (int x = 0; x < 201; ++x) red_cols += c.pixel(x, 100) == colours::red;
   EXPECT_NEAR(red_cols, width_px, 3);  // the segment's end caps and the outline columns
   EXPECT_THROW(draw_segment_map(c, 0, 0, 200, 200, {0, 0, 0, 1}, {}), std::invalid_argument);
+}
+
+TEST(PlotChart, LabelsOfCloseVerticalLinesDoNotOverlap) {
+  // The compression test marks its peak and the paper's 0.614% with two vertical lines; when they
+  // nearly coincide the second label goes one line lower instead of over the first.
+  Plot p(640, 480);
+  p.x_range(0, 1).y_range(0, 1);
+  p.add_series("floor", {0.0, 1.0}, {0.0, 0.0});
+  p.vline(0.500, "peak", colours::grey);
+  p.vline(0.505, "paper's peak 0.614%", colours::orange);
+  const Canvas c = p.render();
+  std::vector<int> grey_rows, orange_rows;
+  for (int y = 0; y < 240; ++y)      // the upper half: labels only (the series lies at y = 0)
+    for (int x = 340; x < 480; ++x) {  // right of both lines (x = 0.5 lies near the middle), left of the legend
+      const Colour k = c.pixel(x, y);
+      if (k == colours::grey) grey_rows.push_back(y);
+      if (k == colours::orange) orange_rows.push_back(y);
+    }
+  ASSERT_FALSE(grey_rows.empty());
+  ASSERT_FALSE(orange_rows.empty());
+  EXPECT_LT(*std::max_element(grey_rows.begin(), grey_rows.end()),
+            *std::min_element(orange_rows.begin(), orange_rows.end()));
 }
