@@ -195,7 +195,7 @@ else:
 
 # ---- pictures ----
 LAYER_NOTE = ("What differs: sedrock shows the section through the middle of the golden layer (4 × 0.6 mm, "
-              "5 µm voxels; grain grey, cement black, pore white, as Fig. 8), where the paper shows its 0.6 mm "
+              "5 µm voxels; grain grey, cement black, pore white, as Fig. 8; clay ochre), where the paper shows its 0.6 mm "
               "cube in 3D (Fig. 10) and its central section (Fig. 11); open the run's labels.vdb in ParaView for "
               "the 3D view.")
 pictures = [
