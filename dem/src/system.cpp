@@ -672,6 +672,26 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
       const double ri = R[i];
       Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
       int contacts_i = 0;
+      // A bonded pair's force F on j, with lever arms ai, aj to its contact point: the bond
+      // branches' accumulation (the plain contact below keeps its own, the hot path).
+      auto apply_bonded = [&](int j, const Vec3& F, const Vec3& nrm, double ai, double aj, double overlap) {
+        fi -= F;
+        ti += ai * (-nrm.cross(F));
+        if (j >= lo && j < hi) {
+          Fo[j] += F;
+          To[j] += aj * (-nrm.cross(F));
+        } else {
+          defer.push_back(Deferred{j, F, aj * (-nrm.cross(F))});
+        }
+        ++contacts_i;
+        if (want) {
+          const double fm = F.norm();
+          a.sum_c += fm;
+          a.max_c = std::max(a.max_c, fm);
+          a.max_ov = std::max(a.max_ov, overlap);
+          ++a.nc;
+        }
+      };
       for (int k = off[i]; k < off[i + 1]; ++k) {
         const int j = part[k];
         Vec3 d = X[j] - xi;
@@ -727,23 +747,7 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
             }
             broke.push_back(BondBreakEvent{b, step_ + 1, xi + ai * nrm, sgn * nrm, bf.broke});
           }
-          const Vec3& F = bf.force_on_b;
-          fi -= F;
-          ti += ai * (-nrm.cross(F));
-          if (j >= lo && j < hi) {
-            Fo[j] += F;
-            To[j] += aj * (-nrm.cross(F));
-          } else {
-            defer.push_back(Deferred{j, F, aj * (-nrm.cross(F))});
-          }
-          ++contacts_i;
-          if (want) {
-            const double fm = F.norm();
-            a.sum_c += fm;
-            a.max_c = std::max(a.max_c, fm);
-            a.max_ov = std::max(a.max_ov, overlap);
-            ++a.nc;
-          }
+          apply_bonded(j, bf.force_on_b, nrm, ai, aj, overlap);
           continue;
         }
         if (touch[k] == 3) {
@@ -756,7 +760,6 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
             bonds_.contact_shear[std::size_t(b)].setZero();
             continue;
           }
-          ++contacts_i;
           const Vec3 nrm = d * (1.0 / dist);
           const double ai = ri - 0.5 * (rs - dist), aj = R[j] - 0.5 * (rs - dist);
           const Vec3 vrel = Vv[j] - Vv[i] - (ai * W[i] + aj * W[j]).cross(nrm);
@@ -765,22 +768,7 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
           Vec3 sb = sgn * bonds_.contact_shear[std::size_t(b)];
           const ContactForce cf = Model::eval(nrm, overlap, ri * R[j] / rs, vrel, sb, meff, dt, law);
           bonds_.contact_shear[std::size_t(b)] = sgn * sb;
-          const Vec3& F = cf.force_on_b;
-          fi -= F;
-          ti += ai * (-nrm.cross(F));
-          if (j >= lo && j < hi) {
-            Fo[j] += F;
-            To[j] += aj * (-nrm.cross(F));
-          } else {
-            defer.push_back(Deferred{j, F, aj * (-nrm.cross(F))});
-          }
-          if (want) {
-            const double fm = F.norm();
-            a.sum_c += fm;
-            a.max_c = std::max(a.max_c, fm);
-            a.max_ov = std::max(a.max_ov, overlap);
-            ++a.nc;
-          }
+          apply_bonded(j, cf.force_on_b, nrm, ai, aj, overlap);
           continue;
         }
         if (d2 >= rs * rs) {

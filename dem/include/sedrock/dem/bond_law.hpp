@@ -52,13 +52,7 @@ SEDROCK_ALWAYS_INLINE BondForce contact_bond(const Vec3& n, double overlap, cons
   BondForce out;
   const double vn = v_rel.dot(n);
   const Vec3 vt = v_rel - vn * n;
-  const double s2_old = shear.squaredNorm();
-  if (s2_old > 0) {
-    shear -= shear.dot(n) * n;
-    const double s2_new = shear.squaredNorm();
-    if (s2_new > 0) shear *= std::sqrt(s2_old / s2_new);
-  }
-  shear += vt * dt;
+  advance_tangential_history(shear, n, vt, dt);
   const double fn_spring = p.kn * (overlap - b.overlap_ref);
   Vec3 ft = -p.kt * shear;
   if (!unbreakable) {
@@ -104,13 +98,7 @@ SEDROCK_ALWAYS_INLINE BondForce cement_bond(const Vec3& n, double overlap, const
   BondForce out;
   const double vn = v_rel.dot(n);
   const Vec3 vt = v_rel - vn * n;
-  const double s2_old = shear.squaredNorm();
-  if (s2_old > 0) {
-    shear -= shear.dot(n) * n;
-    const double s2_new = shear.squaredNorm();
-    if (s2_new > 0) shear *= std::sqrt(s2_old / s2_new);
-  }
-  shear += vt * dt;
+  advance_tangential_history(shear, n, vt, dt);
   const double fn = b.kn * (overlap - b.overlap_ref);
   const Vec3 ft = -b.kt * shear;
   if (!unbreakable) {

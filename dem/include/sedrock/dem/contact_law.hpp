@@ -28,6 +28,24 @@ struct ContactForce {
   bool slipping = false;           ///< Mohr-Coulomb limit reached this step (Eq. 8-9)
 };
 
+#if defined(__GNUC__)
+#define SEDROCK_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define SEDROCK_ALWAYS_INLINE inline
+#endif
+
+/// @brief The tangential spring's history, one step on: rotated into the tangent plane of `n`
+/// (its magnitude kept), then incremented by v_t dt (Eq. 7). Shared by every law of the pair loop.
+SEDROCK_ALWAYS_INLINE void advance_tangential_history(Vec3& shear, const Vec3& n, const Vec3& vt, double dt) {
+  const double s2_old = shear.squaredNorm();
+  if (s2_old > 0) {
+    shear -= shear.dot(n) * n;
+    const double s2_new = shear.squaredNorm();
+    if (s2_new > 0) shear *= std::sqrt(s2_old / s2_new);
+  }
+  shear += vt * dt;
+}
+
 /// @brief Evaluate the contact between A and B.
 /// @param n         unit normal from A to B
 /// @param overlap   Un > 0 (penetration depth)
@@ -40,11 +58,6 @@ struct ContactForce {
 /// |Ft| > c + μ Kn Un rescales Ft to the limit and resets the history to match. Damping is added
 /// after the slip test and does not enter the history. The normal force is not clamped at zero,
 /// so the restitution of the linear dashpot has its closed form.
-#if defined(__GNUC__)
-#define SEDROCK_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define SEDROCK_ALWAYS_INLINE inline
-#endif
 SEDROCK_ALWAYS_INLINE ContactForce linear_contact(const Vec3& n, double overlap, const Vec3& v_rel, Vec3& shear,
                                    double m_eff, double dt, const ContactParams& p) {
   ContactForce out;
@@ -54,14 +67,7 @@ SEDROCK_ALWAYS_INLINE ContactForce linear_contact(const Vec3& n, double overlap,
   const double damp_n = p.gamma_n * m_eff + p.beta * p.kn;
   out.normal = fn_spring - damp_n * vn;
 
-  // Rotate the history into the tangent plane, preserving its magnitude.
-  const double s2_old = shear.squaredNorm();
-  if (s2_old > 0) {
-    shear -= shear.dot(n) * n;
-    const double s2_new = shear.squaredNorm();
-    if (s2_new > 0) shear *= std::sqrt(s2_old / s2_new);
-  }
-  shear += vt * dt;
+  advance_tangential_history(shear, n, vt, dt);
   Vec3 ft = -p.kt * shear;
   const double limit = p.cohesion + p.friction * std::max(fn_spring, 0.0);
   const double ft2 = ft.squaredNorm();
