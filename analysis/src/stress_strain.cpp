@@ -79,24 +79,4 @@ double principal_axis_angle_deg(const std::vector<double>& x, const std::vector<
   return std::min(from_y, 180.0 - from_y);
 }
 
-double band_angle_deg(const std::vector<double>& x, const std::vector<double>& y, double min_sep, double max_sep) {
-  if (x.size() != y.size()) throw std::invalid_argument("band_angle_deg: x and y differ in length");
-  // Pair orientations within the separation window; a uniform cloud gives a flat histogram of the
-  // angle from the y axis (lines in the plane at random have a uniform angle).
-  std::vector<double> hist(18, 0.0);
-  long pairs = 0;
-  for (std::size_t i = 0; i < x.size(); ++i)
-    for (std::size_t j = i + 1; j < x.size(); ++j) {
-      const double dx = x[j] - x[i], dy = y[j] - y[i];
-      const double d = std::hypot(dx, dy);
-      if (d < min_sep || d > max_sep) continue;
-      const double a = std::atan2(std::abs(dx), std::abs(dy)) * 180.0 / M_PI;  // from the y axis, 0..90
-      hist[std::min<std::size_t>(17, std::size_t(a / 5.0))] += 1;
-      ++pairs;
-    }
-  if (pairs == 0) return -1;
-  const std::size_t k = std::size_t(std::max_element(hist.begin(), hist.end()) - hist.begin());
-  return 5.0 * double(k) + 2.5;
-}
-
 }  // namespace sedrock::analysis

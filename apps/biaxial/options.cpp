@@ -8,18 +8,9 @@
 #include "cli_options.hpp"
 #include "resources.hpp"
 #include "sedrock/dem/errors.hpp"
+#include "value_checks.hpp"
 
 namespace sedrock::app {
-
-namespace {
-void positive(double v, const std::string& field) {
-  if (!std::isfinite(v) || !(v > 0))
-    throw dem::InputError("'" + field + "' must be finite and positive, got " + std::to_string(v));
-}
-void nonneg(double v, const std::string& field) {
-  if (!std::isfinite(v) || v < 0) throw dem::InputError("'" + field + "' must be finite and >= 0, got " + std::to_string(v));
-}
-}  // namespace
 
 bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   CLI::App cli{"sedrock-biaxial: bonded-grain compression test at constant lateral stress (paper Sec. IV)"};
@@ -67,7 +58,7 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   if (seed < 0 && cfg_seed < 0) throw dem::InputError("'seed' must be >= 0");
   spec.seed = std::uint64_t(seed >= 0 ? seed : cfg_seed);
   { const double cfg = c.number("specimen.scale", 1.0); spec.scale = scale > 0 ? scale : cfg; }
-  positive(spec.scale, "specimen.scale");
+  require_positive(spec.scale, "specimen.scale");
 
   // [specimen] — the paper's 40 mm × 60 mm box of 12,130 disks (3D: a 4 × 4 × 6 mm box by default).
   auto& sp = spec.specimen;
@@ -75,16 +66,16 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   const double w = c.number("specimen.width_m", nd == 2 ? 0.040 : 0.004);
   const double d = c.number("specimen.depth_m", 0.004);
   const double h = c.number("specimen.height_m", nd == 2 ? 0.060 : 0.006);
-  positive(w, "specimen.width_m");
-  positive(h, "specimen.height_m");
-  if (nd == 3) positive(d, "specimen.depth_m");
+  require_positive(w, "specimen.width_m");
+  require_positive(h, "specimen.height_m");
+  if (nd == 3) require_positive(d, "specimen.depth_m");
   sp.size_m = nd == 2 ? std::array<double, 3>{w * spec.scale, h * spec.scale, 0.0}
                       : std::array<double, 3>{w * spec.scale, d * spec.scale, h * spec.scale};
   const long n0 = c.integer("specimen.n_grains", nd == 2 ? 12130 : 0);
   sp.r_min_m = c.number("specimen.r_min_m", 0.20e-3);
   sp.r_max_m = c.number("specimen.r_max_m", 0.26e-3);
-  positive(sp.r_min_m, "specimen.r_min_m");
-  positive(sp.r_max_m, "specimen.r_max_m");
+  require_positive(sp.r_min_m, "specimen.r_min_m");
+  require_positive(sp.r_max_m, "specimen.r_max_m");
   if (sp.r_min_m > sp.r_max_m) throw dem::InputError("'specimen.r_min_m' > 'specimen.r_max_m'");
   if (n0 < 0) throw dem::InputError("'specimen.n_grains' must be >= 0 (0: from the solid fraction)");
   double n_grains = 0;  // in double first: a box of a kilometre holds more grains than a long
@@ -111,10 +102,10 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   sp.relax_max_steps = c.integer("specimen.relax_max_steps", sp.relax_max_steps);
   sp.jam_max_cycles = int(c.integer("specimen.jam_max_cycles", sp.jam_max_cycles));
   spec.bonding_gap_m = c.number("specimen.bonding_gap_m", 1e-6);
-  nonneg(spec.bonding_gap_m, "specimen.bonding_gap_m");
+  require_nonneg(spec.bonding_gap_m, "specimen.bonding_gap_m");
   spec.max_specimen_overlap = c.number("specimen.max_overlap_fraction", 0.05);
   if (sp.min_contacts < 0 || sp.floater_rounds < 0) throw dem::InputError("'specimen.min_contacts' and 'floater_rounds' must be >= 0");
-  positive(sp.floater_growth, "specimen.floater_growth");
+  require_positive(sp.floater_growth, "specimen.floater_growth");
   if (sp.max_steps < 1) throw dem::InputError("'specimen.max_steps' must be >= 1");
 
   // [material] — grain ("ball") stiffnesses; a contact is the two in series.
@@ -123,10 +114,10 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   spec.grain_kn_N_m = c.number("material.grain_kn_N_m", 8.0e10);
   spec.grain_kt_N_m = c.number("material.grain_kt_N_m", 5.3e10);
   m.friction = c.number("material.friction", 0.60);
-  positive(m.density_kg_m3, "material.density_kg_m3");
-  positive(spec.grain_kn_N_m, "material.grain_kn_N_m");
-  positive(spec.grain_kt_N_m, "material.grain_kt_N_m");
-  nonneg(m.friction, "material.friction");
+  require_positive(m.density_kg_m3, "material.density_kg_m3");
+  require_positive(spec.grain_kn_N_m, "material.grain_kn_N_m");
+  require_positive(spec.grain_kt_N_m, "material.grain_kt_N_m");
+  require_nonneg(m.friction, "material.friction");
   if (nd == 2) {
     m.kn_N_m = spec.grain_kn_N_m / 2;
     m.kt_N_m = spec.grain_kt_N_m / 2;
@@ -145,7 +136,7 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   spec.local_damping = c.number("material.local_damping", 0.5);
   spec.alpha_bar = c.number("material.alpha_bar", 0.5);
   if (!(spec.local_damping >= 0 && spec.local_damping < 1)) throw dem::InputError("'material.local_damping' must lie in [0, 1)");
-  nonneg(spec.alpha_bar, "material.alpha_bar");
+  require_nonneg(spec.alpha_bar, "material.alpha_bar");
 
   // [bonds] — the paper's Gaussian strengths.
   auto& st = spec.strengths;
@@ -153,17 +144,17 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   st.normal_sd_pa = c.number("bonds.normal_strength_sd_pa", 35e6);
   st.shear_mean_pa = c.number("bonds.shear_strength_mean_pa", 130e6);
   st.shear_sd_pa = c.number("bonds.shear_strength_sd_pa", 20e6);
-  positive(st.normal_mean_pa, "bonds.normal_strength_mean_pa");
-  nonneg(st.normal_sd_pa, "bonds.normal_strength_sd_pa");
-  positive(st.shear_mean_pa, "bonds.shear_strength_mean_pa");
-  nonneg(st.shear_sd_pa, "bonds.shear_strength_sd_pa");
+  require_positive(st.normal_mean_pa, "bonds.normal_strength_mean_pa");
+  require_nonneg(st.normal_sd_pa, "bonds.normal_strength_sd_pa");
+  require_positive(st.shear_mean_pa, "bonds.shear_strength_mean_pa");
+  require_nonneg(st.shear_sd_pa, "bonds.shear_strength_sd_pa");
 
   // [test]
   auto& t = spec.test;
   { const double cfg = c.number("test.confining_stress_pa", 28e6); t.confining_stress_pa = p3 > 0 ? p3 : cfg; }
-  positive(t.confining_stress_pa, "test.confining_stress_pa");
+  require_positive(t.confining_stress_pa, "test.confining_stress_pa");
   { const double cfg = c.number("test.strain_rate_per_s", 1.0); t.strain_rate_per_s = rate > 0 ? rate : cfg; }
-  positive(t.strain_rate_per_s, "test.strain_rate_per_s");
+  require_positive(t.strain_rate_per_s, "test.strain_rate_per_s");
   const double ms = c.number("test.max_strain", 0.0);
   t.max_strain = max_strain > 0 ? max_strain : ms;
   spec.max_strain_given = t.max_strain > 0;
@@ -175,7 +166,7 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   t.servo_integral_gain = c.number("test.servo_integral_gain", 0.1);
   t.confine_tolerance = c.number("test.confine_tolerance", 0.002);
   if (sp.seating_stress_pa < 0) sp.seating_stress_pa = 0.01 * t.confining_stress_pa;
-  positive(sp.seating_stress_pa, "specimen.seating_stress_pa");
+  require_positive(sp.seating_stress_pa, "specimen.seating_stress_pa");
 
   // [solver]
   auto& sc = spec.system;
@@ -184,9 +175,9 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   const double mmin = nd == 2 ? m.density_kg_m3 * M_PI * sp.r_min_m * sp.r_min_m * sc.disk_thickness_m
                               : m.density_kg_m3 * 4.0 / 3.0 * M_PI * std::pow(sp.r_min_m, 3);
   sc.dt_s = c.number("solver.dt_s", 0.2 * std::sqrt(mmin / m.kn_N_m));  // 0.2 sqrt(m_min/kn) as the peers' bench
-  positive(sc.dt_s, "solver.dt_s");
+  require_positive(sc.dt_s, "solver.dt_s");
   sc.skin_m = c.number("solver.skin_m", 0.2 * sp.r_max_m);
-  nonneg(sc.skin_m, "solver.skin_m");
+  require_nonneg(sc.skin_m, "solver.skin_m");
   { const int cfg = int(c.integer("solver.threads", 1)); sc.threads = threads > 0 ? threads : cfg; }
   if (sc.threads < 1 || sc.threads > 256) throw dem::InputError("'solver.threads' must lie in 1..256");
   sc.allow_large_dt = spec.force;

@@ -17,6 +17,7 @@
 #include "options.hpp"
 #include "outputs.hpp"
 #include "run.hpp"
+#include "sedrock/analysis/shear_band.hpp"
 #include "sedrock/analysis/stress_strain.hpp"
 #include "sedrock/dem/atomic_file.hpp"
 #include "sedrock/dem/errors.hpp"
@@ -215,15 +216,19 @@ Json run_compression(const RunSpec& spec) {
       cx.push_back(c.event.point_m.x());
       cy.push_back(c.event.point_m[nd - 1]);
     }
-  // The band's inclination from the pairs of post-peak cracks 2-10 mean grain diameters apart.
-  const double dmean = spec.specimen.r_min_m + spec.specimen.r_max_m;
-  const double band = cx.size() >= 3 ? analysis::band_angle_deg(cx, cy, 2 * dmean, 10 * dmean) : -1;
-  const Json axis = band >= 0 ? Json(band) : Json(nullptr);
-  const Json cloud_axis = cx.size() >= 3 ? Json(analysis::principal_axis_angle_deg(cx, cy)) : Json(nullptr);
   long after_95 = 0;
   for (const auto& c : test.cracks()) after_95 += c.axial_strain >= 0.95 * eps_peak;
   const dem::Pack start = dem::read_pack_csv(spec.out + "/specimen.csv");
   const dem::Box b0 = start.box;
+  // The band's inclination: the strip, 5 mean grain diameters wide, with the largest excess of
+  // post-peak cracks over a uniform cloud (analysis/shear_band.hpp), in the specimen's box at the
+  // start of loading (its x and loading axes).
+  const double dmean = spec.specimen.r_min_m + spec.specimen.r_max_m;
+  const analysis::Rect band_box{b0.lo[0], b0.hi[0], b0.lo[std::size_t(nd - 1)], b0.hi[std::size_t(nd - 1)]};
+  const analysis::ShearBand band =
+      cx.size() >= 3 ? analysis::find_shear_band(cx, cy, band_box, 5 * dmean) : analysis::ShearBand{};
+  const Json axis = cx.size() >= 3 ? Json(band.angle_from_load_deg) : Json(nullptr);
+  const Json cloud_axis = cx.size() >= 3 ? Json(analysis::principal_axis_angle_deg(cx, cy)) : Json(nullptr);
   const dem::Box b1 = app::box_from_walls(sys);
   const dem::Pack end = sys.to_pack(b1);
   dem::write_pack_csv(spec.out + "/final.csv", end, "sedrock-biaxial specimen at the end of loading");
@@ -284,6 +289,8 @@ Json run_compression(const RunSpec& spec) {
       {"broken_fraction_at_1.16_peak", analysis::broken_fraction_at(e1, br, nb, 1.16 * eps_peak)},
       {"breaks_at_or_after_0.95_peak_fraction", test.cracks().empty() ? 0.0 : double(after_95) / double(test.cracks().size())},
       {"postpeak_crack_axis_from_load_deg", axis},
+      {"postpeak_band_cracks", cx.size() >= 3 ? Json(band.points_in_band) : Json(nullptr)},
+      {"postpeak_band_cracks_if_uniform", cx.size() >= 3 ? Json(band.expected_uniform) : Json(nullptr)},
       {"postpeak_crack_cloud_principal_axis_deg", cloud_axis},
       {"final_axial_strain", S.back().axial_strain},
       {"strain_rate_per_s", spec.test.strain_rate_per_s},

@@ -26,7 +26,6 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
-#include <unordered_map>
 
 #include "options.hpp"
 #include "pack_measures.hpp"
@@ -39,6 +38,8 @@
 #include "sedrock/voxel/measures.hpp"
 #include "sedrock/voxel/necks.hpp"
 #include "sedrock/voxel/rasterize.hpp"
+#include "sedrock/voxel/sphere_index.hpp"
+#include "value_checks.hpp"
 
 namespace sedrock::app {
 
@@ -46,12 +47,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void positive(double v, const std::string& key) {
-  if (!(std::isfinite(v) && v > 0)) throw dem::InputError("'" + key + "' must be finite and > 0");
-}
-void nonneg(double v, const std::string& key) {
-  if (!(std::isfinite(v) && v >= 0)) throw dem::InputError("'" + key + "' must be finite and >= 0");
-}
 
 /// The sub-volume of the test: centred in the footprint and in the compacted bed's height.
 dem::Box sub_volume(const TriaxialPlan& plan, const dem::Pack& pack) {
@@ -90,44 +85,23 @@ dem::Box sub_volume(const TriaxialPlan& plan, const dem::Pack& pack) {
   return s;
 }
 
-/// Spheres bucketed in cubic cells: the third grains near a neck.
-struct SphereBuckets {
-  double cell = 1;
-  std::unordered_map<std::int64_t, std::vector<int>> cells;
-  const std::vector<voxel::Sphere>* s = nullptr;
-  static std::int64_t key(std::int64_t i, std::int64_t j, std::int64_t k) {
-    return (i + (1 << 20)) * (std::int64_t(1) << 42) + (j + (1 << 20)) * (std::int64_t(1) << 21) + (k + (1 << 20));
+/// The spheres within `reach` of `p` (centre distance < reach + their radius), except the pair's own
+/// two (centred at `skip_a`, `skip_b`): the third grains near a neck.
+std::vector<voxel::Sphere> near_spheres(const voxel::SphereIndex& index, const std::vector<voxel::Sphere>& spheres,
+                                        double r_max, const dem::Vec3& p, double reach, const dem::Vec3& skip_a,
+                                        const dem::Vec3& skip_b) {
+  std::vector<std::uint32_t> ids;
+  index.within({p.x(), p.y(), p.z()}, reach + r_max, ids);
+  std::sort(ids.begin(), ids.end());  // in the pack's order, whatever the bins
+  std::vector<voxel::Sphere> out;
+  for (std::uint32_t n : ids) {
+    const voxel::Sphere& sp = spheres[n];
+    const dem::Vec3 c(sp.centre_m[0], sp.centre_m[1], sp.centre_m[2]);
+    if ((c - skip_a).norm() < 1e-12 || (c - skip_b).norm() < 1e-12) continue;
+    if ((c - p).norm() < reach + sp.radius_m) out.push_back(sp);
   }
-  SphereBuckets(const std::vector<voxel::Sphere>& spheres, double cell_m) : cell(cell_m), s(&spheres) {
-    for (int n = 0; n < int(spheres.size()); ++n) {
-      const auto& c = spheres[std::size_t(n)].centre_m;
-      cells[key(std::int64_t(std::floor(c[0] / cell)), std::int64_t(std::floor(c[1] / cell)),
-                std::int64_t(std::floor(c[2] / cell)))]
-          .push_back(n);
-    }
-  }
-  /// Spheres within `reach` of the point (centre distance < reach + their radius), except those
-  /// centred at `skip_a` or `skip_b`.
-  std::vector<voxel::Sphere> near(const dem::Vec3& p, double reach, const dem::Vec3& skip_a, const dem::Vec3& skip_b) const {
-    std::vector<voxel::Sphere> out;
-    const std::int64_t span = std::int64_t(std::ceil(reach / cell)) + 1;
-    const std::int64_t ci = std::int64_t(std::floor(p.x() / cell)), cj = std::int64_t(std::floor(p.y() / cell)),
-                       ck = std::int64_t(std::floor(p.z() / cell));
-    for (std::int64_t k = ck - span; k <= ck + span; ++k)
-      for (std::int64_t j = cj - span; j <= cj + span; ++j)
-        for (std::int64_t i = ci - span; i <= ci + span; ++i) {
-          const auto it = cells.find(key(i, j, k));
-          if (it == cells.end()) continue;
-          for (int n : it->second) {
-            const auto& sp = (*s)[std::size_t(n)];
-            const dem::Vec3 c(sp.centre_m[0], sp.centre_m[1], sp.centre_m[2]);
-            if ((c - skip_a).norm() < 1e-12 || (c - skip_b).norm() < 1e-12) continue;
-            if ((c - p).norm() < reach + sp.radius_m) out.push_back(sp);
-          }
-        }
-    return out;
-  }
-};
+  return out;
+}
 
 /// The sedrock-biaxial spec of the test on the bonded specimen in `out`.
 RunSpec compression_spec(const TriaxialPlan& plan, const std::string& out, const dem::Box& box, double r_min,
@@ -165,7 +139,7 @@ TriaxialPlan read_triaxial_plan(Config& c, int threads, std::uint64_t seed, long
   const auto size = c.numbers("triaxial.size_m", {0, 0, 0});
   if (size.size() != 3) throw dem::InputError("'triaxial.size_m' must hold 3 numbers (x, y, z in m; 0: automatic)");
   for (int a = 0; a < 3; ++a) {
-    nonneg(size[std::size_t(a)], "triaxial.size_m");
+    require_nonneg(size[std::size_t(a)], "triaxial.size_m");
     p.size_m[std::size_t(a)] = size[std::size_t(a)];
   }
   p.density_kg_m3 = c.number("triaxial.density_kg_m3", p.density_kg_m3);
@@ -178,34 +152,34 @@ TriaxialPlan read_triaxial_plan(Config& c, int threads, std::uint64_t seed, long
   p.cement_at = c.string("triaxial.cement_at", p.cement_at);
   if (p.cement_at != "confined" && p.cement_at != "unloaded")
     throw dem::InputError("'triaxial.cement_at' must be confined or unloaded, got '" + p.cement_at + "'");
-  positive(p.density_kg_m3, "triaxial.density_kg_m3");
-  positive(p.grain_kn_N_m, "triaxial.grain_kn_N_m");
-  positive(p.grain_kt_N_m, "triaxial.grain_kt_N_m");
-  nonneg(p.friction, "triaxial.friction");
+  require_positive(p.density_kg_m3, "triaxial.density_kg_m3");
+  require_positive(p.grain_kn_N_m, "triaxial.grain_kn_N_m");
+  require_positive(p.grain_kt_N_m, "triaxial.grain_kt_N_m");
+  require_nonneg(p.friction, "triaxial.friction");
   if (!(p.local_damping >= 0 && p.local_damping < 1)) throw dem::InputError("'triaxial.local_damping' must lie in [0, 1)");
-  nonneg(p.max_bridge_gap_m, "triaxial.max_bridge_gap_m");
-  positive(p.bond_stiffness_factor, "triaxial.bond_stiffness_factor");
+  require_nonneg(p.max_bridge_gap_m, "triaxial.max_bridge_gap_m");
+  require_positive(p.bond_stiffness_factor, "triaxial.bond_stiffness_factor");
   auto& st = p.strengths;
   st.normal_mean_pa = c.number("triaxial.normal_strength_mean_pa", st.normal_mean_pa);
   st.normal_sd_pa = c.number("triaxial.normal_strength_sd_pa", st.normal_sd_pa);
   st.shear_mean_pa = c.number("triaxial.shear_strength_mean_pa", st.shear_mean_pa);
   st.shear_sd_pa = c.number("triaxial.shear_strength_sd_pa", st.shear_sd_pa);
-  positive(st.normal_mean_pa, "triaxial.normal_strength_mean_pa");
-  nonneg(st.normal_sd_pa, "triaxial.normal_strength_sd_pa");
-  positive(st.shear_mean_pa, "triaxial.shear_strength_mean_pa");
-  nonneg(st.shear_sd_pa, "triaxial.shear_strength_sd_pa");
+  require_positive(st.normal_mean_pa, "triaxial.normal_strength_mean_pa");
+  require_nonneg(st.normal_sd_pa, "triaxial.normal_strength_sd_pa");
+  require_positive(st.shear_mean_pa, "triaxial.shear_strength_mean_pa");
+  require_nonneg(st.shear_sd_pa, "triaxial.shear_strength_sd_pa");
   auto& t = p.test;
   t.confining_stress_pa = c.number("triaxial.confining_stress_pa", 28e6);
-  positive(t.confining_stress_pa, "triaxial.confining_stress_pa");
+  require_positive(t.confining_stress_pa, "triaxial.confining_stress_pa");
   t.strain_rate_per_s = c.number("triaxial.strain_rate_per_s", 2.0);
-  positive(t.strain_rate_per_s, "triaxial.strain_rate_per_s");
+  require_positive(t.strain_rate_per_s, "triaxial.strain_rate_per_s");
   t.max_strain = c.number("triaxial.max_strain", 0.0);
   if (!std::isfinite(t.max_strain) || t.max_strain < 0 || t.max_strain >= 0.5)
     throw dem::InputError("'triaxial.max_strain' must lie in [0, 0.5) (0: automatic)");
   t.no_peak_strain = c.number("triaxial.no_peak_strain", 0.03);
-  positive(t.no_peak_strain, "triaxial.no_peak_strain");
+  require_positive(t.no_peak_strain, "triaxial.no_peak_strain");
   t.servo_max_speed_m_s = c.number("triaxial.servo_max_speed_m_s", t.servo_max_speed_m_s);
-  positive(t.servo_max_speed_m_s, "triaxial.servo_max_speed_m_s");
+  require_positive(t.servo_max_speed_m_s, "triaxial.servo_max_speed_m_s");
   t.sample_every = c.integer("triaxial.sample_every", 50);
   if (t.sample_every < 1) throw dem::InputError("'triaxial.sample_every' must be >= 1");
   p.voxel_m = voxel_m;
@@ -297,7 +271,7 @@ Json run_triaxial(const TriaxialPlan& plan, const dem::Pack& compacted, const vo
 
     dem::System sys = dem::specimen_from_pack(spec_pack, sc, 1.0);
     // Bonds: each pair that overlaps, or whose neck the cement closes across a gap.
-    const SphereBuckets buckets(spheres, 2 * r_max);
+    const voxel::SphereIndex index(spheres, 2 * r_max);
     struct Candidate {
       int i, j;
       double gap_m, area_m2, cement_m2, grain_m2;
@@ -312,7 +286,7 @@ Json run_triaxial(const TriaxialPlan& plan, const dem::Pack& compacted, const vo
       const voxel::Sphere a{{xa.x(), xa.y(), xa.z()}, ra}, b{{xb.x(), xb.y(), xb.z()}, rb};
       const double t = std::clamp((d * d + ra * ra - rb * rb) / (2 * d), 0.0, d);
       const dem::Vec3 p0 = xa + t * (xb - xa) / d;
-      const voxel::Neck neck = voxel::measure_neck(vol, a, b, buckets.near(p0, std::min(ra, rb), xa, xb));
+      const voxel::Neck neck = voxel::measure_neck(vol, a, b, near_spheres(index, spheres, r_max, p0, std::min(ra, rb), xa, xb));
       double area = neck.area_m2;
       if (ov > 0) {
         ++overlapping;

@@ -427,10 +427,14 @@ int System::add_bond(int i, int j, const BondSpec& spec) {
   require_finite_nonneg(spec.kt_N_m, "bond kt_N_m");
   int ta = p_.tag[std::size_t(i)], tb = p_.tag[std::size_t(j)];
   if (ta > tb) std::swap(ta, tb);
-  for (std::size_t b = 0; b < bonds_.size(); ++b)
-    if (bonds_.tag_a[b] == ta && bonds_.tag_b[b] == tb)
-      throw InputError("add_bond: grains " + std::to_string(p_.id[std::size_t(i)]) + " and " +
-                       std::to_string(p_.id[std::size_t(j)]) + " are bonded already");
+  const auto key_of = [](int a, int b) { return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b); };
+  if (bond_keys_.size() != bonds_.size()) {
+    bond_keys_.clear();
+    for (std::size_t b = 0; b < bonds_.size(); ++b) bond_keys_.insert(key_of(bonds_.tag_a[b], bonds_.tag_b[b]));
+  }
+  if (bond_keys_.count(key_of(ta, tb)))
+    throw InputError("add_bond: grains " + std::to_string(p_.id[std::size_t(i)]) + " and " +
+                     std::to_string(p_.id[std::size_t(j)]) + " are bonded already");
   const double ri = p_.r[std::size_t(i)], rj = p_.r[std::size_t(j)];
   const double overlap = ri + rj - min_image(p_.x[std::size_t(j)] - p_.x[std::size_t(i)]).norm();
   const double rmin = std::min(ri, rj);  // solver units
@@ -457,6 +461,7 @@ int System::add_bond(int i, int j, const BondSpec& spec) {
   bonds_.contact_shear.push_back(Vec3::Zero());
   bonds_.state.push_back(static_cast<unsigned char>(spec.pending ? BondState::Pending : BondState::Intact));
   bonds_.break_step.push_back(-1);
+  bond_keys_.insert(key_of(ta, tb));
   nlist_.ref_x.clear();  // rebuild: the new bond must be mapped to its pair
   return int(bonds_.size()) - 1;
 }

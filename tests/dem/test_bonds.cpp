@@ -191,14 +191,32 @@ System small_bonded_specimen(int threads) {
   s.set_damping(0.5, 0);
   return s;
 }
+
+// A disk in a box of four walls: enough for a CompressionTest to check its plan (the specimen's
+// genesis is the cost of the tests above, 30x at sanitizer speed, and a plan check needs none).
+System boxed_disk() {
+  SystemConfig c;
+  c.dimension = 2;
+  c.gravity_m_s2 = Vec3::Zero();
+  c.dt_s = 1.8e-8;
+  System s(c);
+  s.add_grain(Vec3(1e-3, 1e-3, 0), 0.25e-3, 0);
+  s.add_wall(Vec3(0, 0, 0), Vec3::UnitX());
+  s.add_wall(Vec3(2e-3, 0, 0), -Vec3::UnitX());
+  s.add_wall(Vec3(0, 0, 0), Vec3::UnitY());
+  s.add_wall(Vec3(0, 2e-3, 0), -Vec3::UnitY());
+  return s;
+}
 }  // namespace
 
 TEST(CompressionTest, RestartInTheMiddleEqualsTheUninterruptedRun) {
+  const System specimen = small_bonded_specimen(1);  // one genesis; each thread count tests it
   for (int threads : {1, 2}) {
     CompressionPlan plan;
     plan.strain_rate_per_s = 60;  // a short test: only the restart is checked here, not quasi-statics
     plan.max_strain = 0.008;
-    System a = small_bonded_specimen(threads);
+    System a = specimen;
+    a.set_threads(threads);
     System b = a;
     CompressionTest ta(a, plan);
     ta.confine();
@@ -252,7 +270,8 @@ TEST(CompressionTest, ServoHoldsTheConfiningStress) {
 }
 
 TEST(CompressionTest, BadPlansAreRefused) {
-  System s = small_bonded_specimen(1);
+  System s = boxed_disk();
+  EXPECT_NO_THROW(CompressionTest(s, CompressionPlan{}));  // the default plan is a valid one
   CompressionPlan p;
   p.confining_stress_pa = 0;
   EXPECT_THROW(CompressionTest(s, p), InputError);
@@ -262,6 +281,14 @@ TEST(CompressionTest, BadPlansAreRefused) {
   p = CompressionPlan{};
   p.servo_alpha = 0.9;
   EXPECT_THROW(CompressionTest(s, p), InputError);
+  // A system without its box walls is no specimen for the test.
+  SystemConfig c;
+  c.dimension = 2;
+  c.gravity_m_s2 = Vec3::Zero();
+  System open(c);
+  open.add_grain(Vec3(1e-3, 1e-3, 0), 0.25e-3, 0);
+  open.add_wall(Vec3(0, 0, 0), Vec3::UnitY());
+  EXPECT_THROW(CompressionTest(open, CompressionPlan{}), InputError);
 }
 
 TEST(System2D, GravityOutOfThePlaneIsAnError) {

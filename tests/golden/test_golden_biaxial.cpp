@@ -1,8 +1,10 @@
-// Golden tier: the paper's Sec. IV compression test at CI scale (--scale 0.3: 1,092 disks in a
-// 12 mm × 18 mm box, the paper's grains, bonds and P3 = 28 MPa), end to end through sedrock-biaxial,
-// then its crack record through sedrock-cracks (boxes from half the 12 mm width down to about
-// the mean crack length, 0.43 mm: the default range, width/8 = 1.5 mm, holds only two sizes here). Tolerances are those of the compression-test issue
-// (docs/compression-test.md gives the reasons); the full scale is a documented command.
+// Golden tier: the paper's Sec. IV compression test at CI scale (--scale 0.5: 3,033 disks in a
+// 20 mm × 30 mm box, the paper's grains, bonds and P3 = 28 MPa), end to end through sedrock-biaxial,
+// then its crack record through sedrock-cracks (boxes from half the 20 mm width down to about the
+// mean crack length, 0.43 mm). Tolerances are those of the compression-test issue
+// (docs/compression-test.md gives the reasons and ten realizations); the full scale is a
+// documented command. At scale 0.3 (1,092 disks) the peak is not yet a property of the specimen:
+// it falls anywhere on a plateau 0.59-0.78% wide, and the broken fraction there with it (4.4-7.8%).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -22,13 +24,13 @@ struct BiaxialRun : ::testing::Test {
   static std::string dir;
   static void SetUpTestSuite() {
     dir = golden::run_dir("biaxial_ci");
-    const std::string cmd = kBiaxial + " --config " + SEDROCK_CONFIG_DIR + "/paper/fig13-17-biaxial.toml --scale 0.3 --rate 2" +
+    const std::string cmd = kBiaxial + " --config " + SEDROCK_CONFIG_DIR + "/paper/fig13-17-biaxial.toml --scale 0.5 --rate 2" +
                             " --threads 2 --out " + dir + " 2> " + dir + ".log";
     ASSERT_EQ(golden::run(cmd), 0) << cmd;
     summary = golden::read_summary(dir);
     const std::string cd = dir + "/cracks_analysis";
     const std::string cc = kCracks + " --cracks " + dir + "/cracks.csv --stress-strain " + dir + "/stress_strain.csv --out " +
-                           cd + " --keep-saturated --box-max 0.006 --box-min 0.0004 2> " + cd + ".log";
+                           cd + " --keep-saturated --box-max 0.010 --box-min 0.0004 2> " + cd + ".log";
     ASSERT_EQ(golden::run(cc), 0) << cc;
     cracks = golden::read_summary(cd);
   }
@@ -44,10 +46,12 @@ TEST_F(BiaxialRun, CiScaleTestReproducesThePapersPattern) {
   EXPECT_LE(b, 2.2);
   // Constant lateral stress: σ3 within 1% of P3 throughout loading (the servo's job).
   EXPECT_LT(summary.at("confining_stress_max_deviation").get<double>(), 0.01);
-  // A peak, and the damage pattern of Fig. 17/22: most breaks at or after 0.95 ε_peak, the
-  // post-peak cracks along a band inclined 25-65° to the load. (The broken fraction at the peak:
-  // the known-deviation test below.)
+  // A peak, and the damage pattern of Fig. 17/22: 0.5-5% of the bonds broken at the peak, most
+  // breaks at or after 0.95 ε_peak, the post-peak cracks along a band inclined 25-65° to the load.
   ASSERT_TRUE(summary.at("peak_found").get<bool>());
+  const double f = summary.at("broken_fraction_at_peak").get<double>();
+  EXPECT_GE(f, 0.005);
+  EXPECT_LE(f, 0.05);
   EXPECT_GE(summary.at("breaks_at_or_after_0.95_peak_fraction").get<double>(), 0.5);
   ASSERT_FALSE(summary.at("postpeak_crack_axis_from_load_deg").is_null());
   const double a = summary.at("postpeak_crack_axis_from_load_deg").get<double>();
@@ -64,7 +68,7 @@ TEST_F(BiaxialRun, CiScaleTestReproducesThePapersPattern) {
   // The bonded specimen is saved before the test (genesis.bin); tested again with --genesis under
   // the same settings (seed, threads) it gives the same record, byte for byte.
   const std::string again = dir + "_genesis";
-  const std::string cmd = kBiaxial + " --config " + SEDROCK_CONFIG_DIR + "/paper/fig13-17-biaxial.toml --scale 0.3 --rate 2" +
+  const std::string cmd = kBiaxial + " --config " + SEDROCK_CONFIG_DIR + "/paper/fig13-17-biaxial.toml --scale 0.5 --rate 2" +
                           " --threads 2 --genesis " + dir + "/genesis.bin --out " + again + " 2> " + again + ".log";
   ASSERT_EQ(golden::run(cmd), 0) << cmd;
   EXPECT_EQ(golden::slurp(again + "/stress_strain.csv"), golden::slurp(dir + "/stress_strain.csv"));
@@ -74,22 +78,6 @@ TEST_F(BiaxialRun, CiScaleTestReproducesThePapersPattern) {
 // The same protocol on spheres (--dim 3): a bonded sphere specimen in a box of six walls, four
 // lateral walls servoed to P3, triaxial loading. At CI scale (4 × 4 × 6 mm, about 1,150 spheres) it
 // must show a peak, break bonds, and hold σ3.
-// Known deviation. The compression-test issue asks for 0.5-5% of the bonds broken at the peak at CI
-// scale; the full-scale specimen has 3.3% (docs/compression-test.md), but at CI scale the fraction
-// scatters across realizations around and above 5%: 4.4% (the first wave's realization), 5.1%
-// (this one, seed 1), 7.8% (seed 2), and 4.8% / 7.6% at scale 0.4. The peak lies on a plateau
-// (σ1 within 3% of its maximum from 0.59% to 0.71% strain) along which the broken fraction climbs
-// from 3% to 7.5%, so where the noisy maximum falls decides the figure. This pins what sedrock
-// does — a peak reached with a few percent of the bonds broken, well under the final count — not
-// the issue's 5%.
-TEST_F(BiaxialRun, KnownDeviationBrokenFractionAtThePeakScattersAroundFivePercentAtCiScale) {
-  ASSERT_TRUE(summary.at("peak_found").get<bool>());
-  const double f = summary.at("broken_fraction_at_peak").get<double>();
-  EXPECT_GE(f, 0.005);
-  EXPECT_LE(f, 0.10);  // the realizations above span 4.4-7.8%
-  EXPECT_LT(f, 0.8 * summary.at("broken_fraction_final").get<double>());
-}
-
 TEST(TriaxialRun, CiScaleSphereSpecimenShowsAPeak) {
   const std::string dir = golden::run_dir("triaxial_ci");
   const std::string cmd = kBiaxial + " --dim 3 --rate 2 --threads 2 --out " + dir + " 2> " + dir + ".log";

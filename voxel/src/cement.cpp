@@ -10,7 +10,7 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include "sedrock/voxel/errors.hpp"
-#include "sphere_index.hpp"
+#include "sedrock/voxel/sphere_index.hpp"
 
 namespace sedrock::voxel {
 
@@ -32,7 +32,7 @@ struct CementGeometry::Impl {
   double mean_radius_m = 0;
   double rmax = 0;
   double search_gap = 0;  ///< Gcut: owners are exact among block candidates when the nearest gap ≤ this
-  std::unique_ptr<detail::SphereIndex> index;
+  std::unique_ptr<SphereIndex> index;
 };
 
 CementGeometry::CementGeometry(const std::vector<Sphere>& spheres, const Box3& domain, const Box3& region,
@@ -43,7 +43,7 @@ CementGeometry::CementGeometry(const std::vector<Sphere>& spheres, const Box3& d
     throw InputError("cement: mean grain radius must be finite and positive");
   }
   if (spheres.empty()) throw InputError("cement: no grains");
-  const double rmax = detail::max_radius_m(spheres);
+  const double rmax = max_radius_m(spheres);
   const double margin = 6 * rmax;
   for (const Sphere& s : spheres) {
     double d2 = 0;
@@ -59,7 +59,7 @@ CementGeometry::CementGeometry(const std::vector<Sphere>& spheres, const Box3& d
   impl_->mean_radius_m = mean_radius_m;
   impl_->rmax = rmax;
   impl_->search_gap = rmax;
-  impl_->index = std::make_unique<detail::SphereIndex>(impl_->spheres, 2 * rmax);
+  impl_->index = std::make_unique<SphereIndex>(impl_->spheres, 2 * rmax);
 }
 CementGeometry::~CementGeometry() = default;
 CementGeometry::CementGeometry(CementGeometry&&) noexcept = default;

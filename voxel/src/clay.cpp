@@ -5,7 +5,7 @@
 #include <random>
 
 #include "sedrock/voxel/errors.hpp"
-#include "sphere_index.hpp"
+#include "sedrock/voxel/sphere_index.hpp"
 
 namespace sedrock::voxel {
 
@@ -133,8 +133,8 @@ ClayStats apply_clay(LabelGrid& grid, const std::vector<Sphere>& spheres, const 
       cumulative.push_back(total);
     }
     if (cand.empty()) throw InputError("clay: no grain surface in the region for pore lining");
-    const double rmax = detail::max_radius_m(spheres);
-    const detail::SphereIndex index(spheres, 2 * rmax);
+    const double rmax = max_radius_m(spheres);
+    const SphereIndex index(spheres, 2 * rmax);
     const double exclusion = p.contact_exclusion_m >= 0 ? p.contact_exclusion_m : p.flake_length_m;
     std::vector<std::uint32_t> near;
     std::int64_t attempts = 0;

@@ -3,7 +3,7 @@
 #include "sedrock/voxel/rasterize.hpp"
 
 #include "sedrock/voxel/errors.hpp"
-#include "sphere_index.hpp"
+#include "sedrock/voxel/sphere_index.hpp"
 
 namespace sedrock::voxel {
 
@@ -12,8 +12,8 @@ LabelGrid rasterize_spheres(const std::vector<Sphere>& spheres, const VoxelLatti
   if (lattice.count() <= 0) throw InputError("rasterize: empty lattice");
   LabelGrid grid(lattice);
   if (spheres.empty()) return grid;
-  const double rmax = detail::max_radius_m(spheres);
-  const detail::SphereIndex index(spheres, 2 * rmax);
+  const double rmax = max_radius_m(spheres);
+  const SphereIndex index(spheres, 2 * rmax);
   const double h = lattice.voxel_m;
   grid.update_blocks([&](std::int64_t bx, std::int64_t by, std::int64_t bz, std::uint8_t* labels) {
     const std::int64_t i0 = bx * kBlockDim, j0 = by * kBlockDim, k0 = bz * kBlockDim;

@@ -35,12 +35,7 @@ double broken_fraction_at(const std::vector<double>& axial_strain, const std::ve
 
 /// @brief Angle (degrees, 0..90) between the principal (major) axis of a 2D point cloud and the y
 /// axis (the load axis). Needs at least 3 points. Blind to a conjugate (X-shaped) pair of bands,
-/// whose cloud is symmetric about the load axis: use band_angle_deg for those.
+/// whose cloud is symmetric about the load axis: use find_shear_band (shear_band.hpp) for those.
 double principal_axis_angle_deg(const std::vector<double>& x, const std::vector<double>& y);
-
-/// @brief Inclination of crack bands from the load (y) axis, degrees in [0, 90]: the most frequent
-/// angle, in 5° bins, of the lines joining pairs of points between `min_sep` and `max_sep` apart
-/// (cracks in a band are joined along it; a conjugate pair of bands at ±θ gives θ). -1 if no pair.
-double band_angle_deg(const std::vector<double>& x, const std::vector<double>& y, double min_sep, double max_sep);
 
 }  // namespace sedrock::analysis

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "sedrock/dem/bonds.hpp"
@@ -306,6 +307,9 @@ class System {
   };
   std::vector<ForcePartial> acc_;  // [thread]
   BondList bonds_;
+  // The bonded pairs' keys (tag_a << 32 | tag_b), so that add_bond refuses a duplicate in O(1);
+  // rebuilt from bonds_ whenever their counts differ (a loaded checkpoint).
+  std::unordered_set<std::uint64_t> bond_keys_;
   bool bonds_unbreakable_ = false;
   bool forces_stale_ = false;  // force-free bonds added after the last force evaluation
   std::vector<std::vector<BondBreakEvent>> break_partial_;  // [thread]: breaks of this step (solver units)

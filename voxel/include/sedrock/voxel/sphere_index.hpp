@@ -1,5 +1,7 @@
-// Private: a uniform bin of sphere centres for neighbourhood queries (CSR layout).
 #pragma once
+/// @file sphere_index.hpp
+/// @brief Uniform bins of sphere centres for neighbourhood queries (CSR layout): the rasterizer's,
+/// the cement's and the clay's nearby grains, and the third grains near a neck.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -8,7 +10,7 @@
 
 #include "sedrock/voxel/geometry.hpp"
 
-namespace sedrock::voxel::detail {
+namespace sedrock::voxel {
 
 /// Uniform bins of sphere centres; cell edge `cell_m`. Queries return candidates whose centre lies
 /// in a cell meeting the query box (callers apply the exact test).
@@ -106,4 +108,4 @@ inline double max_radius_m(const std::vector<Sphere>& spheres) {
   return r;
 }
 
-}  // namespace sedrock::voxel::detail
+}  // namespace sedrock::voxel
