@@ -146,8 +146,11 @@ if b:
             yesno(late > 0.5), f"the run ends at {100 * b['final_axial_strain']:.2f}%")
     except OSError:
         pass
-    row("Fig. 16", "shear band: post-peak crack axis from the load axis", "inclined band (photograph)",
-        f"{b['postpeak_crack_axis_from_load_deg']:.0f}°", "—", "—", "see the picture below")
+    band = b.get("postpeak_crack_axis_from_load_deg")
+    row("Fig. 16", "shear band: inclination from the load axis (the strip densest in post-peak cracks)",
+        "inclined band (photograph)", f"{band:.0f}°" if band is not None else "no post-peak cracks", "25–65°",
+        yesno(band is not None and 25 <= band <= 65),
+        "Mohr–Coulomb 45° − φ/2 = 29.5° for μ = 0.6; see the picture below")
     row("Sec. IV", "σ3 held at P3 while loading", "28 MPa", f"max deviation {pct(b['confining_stress_max_deviation'])}",
         "1%", yesno(b["confining_stress_max_deviation"] <= 0.01))
 else:
