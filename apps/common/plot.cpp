@@ -508,8 +508,12 @@ Canvas Plot::render() const {
       const double p = xa.to_px(r.value);
       cv.line(p, top, p, bottom, r.colour, 1.5);
       if (!r.label.empty()) {
-        // Two lines close together: the later label goes one line lower instead of over the first.
-        const int x0 = static_cast<int>(p) + pad, x1 = x0 + Canvas::text_width(r.label, s);
+        // Right of the line, or left of it where it would run past the frame's right edge. Two
+        // lines close together: the later label goes one line lower instead of over the first.
+        const int w = Canvas::text_width(r.label, s);
+        int x0 = static_cast<int>(p) + pad;
+        if (x0 + w > right - pad) x0 = std::max(left + pad, static_cast<int>(p) - pad - w);
+        const int x1 = x0 + w;
         int y = top + pad;
         for (bool moved = true; moved;) {
           moved = false;

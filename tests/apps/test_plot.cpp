@@ -272,3 +272,24 @@ TEST(PlotChart, LabelsOfCloseVerticalLinesDoNotOverlap) {
   EXPECT_LT(*std::max_element(grey_rows.begin(), grey_rows.end()),
             *std::min_element(orange_rows.begin(), orange_rows.end()));
 }
+
+TEST(PlotChart, LabelOfAVerticalLineNearTheRightEdgeGoesLeftOfIt) {
+  // The paper's 0.614% on a curve that ends at 0.62%: drawn right of its line the label would be
+  // cut by the frame; it goes to the left of the line, whole.
+  Plot p(640, 480);
+  p.x_range(0, 1).y_range(0, 1);
+  p.add_series("floor", {0.0, 1.0}, {0.0, 0.0});
+  p.vline(0.98, "paper's peak 0.614%", colours::orange);
+  const Canvas c = p.render();
+  int left_of_line = 0, min_x = c.width();
+  for (int y = 0; y < 240; ++y)
+    for (int x = 0; x < c.width(); ++x)
+      if (c.pixel(x, y) == colours::orange) {
+        min_x = std::min(min_x, x);
+        ++left_of_line;
+      }
+  ASSERT_GT(left_of_line, 0);
+  // The label's text is wider than 100 px at this size: its leftmost pixel lies that far left of
+  // the line (the line itself is one orange column near x = 0.98).
+  EXPECT_LT(min_x, int(0.98 * c.width()) - 100);
+}
