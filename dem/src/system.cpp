@@ -677,16 +677,17 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
       const double ri = R[i];
       Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
       int contacts_i = 0;
-      // A bonded pair's force F on j, with lever arms ai, aj to its contact point: the bond
-      // branches' accumulation (the plain contact below keeps its own, the hot path).
-      auto apply_bonded = [&](int j, const Vec3& F, const Vec3& nrm, double ai, double aj, double overlap) {
+      // A pair's force F on j, with lever arms ai, aj to its contact point, accumulated on both
+      // grains (j's deferred when another thread owns it), and counted in the step statistics.
+      auto apply_pair = [&](int j, const Vec3& F, const Vec3& nrm, double ai, double aj, double overlap) {
+        const Vec3 tq = -nrm.cross(F);  // torque per lever arm: on i (ai n) x (-F); on j (-aj n) x F
         fi -= F;
-        ti += ai * (-nrm.cross(F));
+        ti += ai * tq;
         if (j >= lo && j < hi) {
           Fo[j] += F;
-          To[j] += aj * (-nrm.cross(F));
+          To[j] += aj * tq;
         } else {
-          defer.push_back(Deferred{j, F, aj * (-nrm.cross(F))});
+          defer.push_back(Deferred{j, F, aj * tq});
         }
         ++contacts_i;
         if (want) {
@@ -752,7 +753,7 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
             }
             broke.push_back(BondBreakEvent{b, step_ + 1, xi + ai * nrm, sgn * nrm, bf.broke});
           }
-          apply_bonded(j, bf.force_on_b, nrm, ai, aj, overlap);
+          apply_pair(j, bf.force_on_b, nrm, ai, aj, overlap);
           continue;
         }
         if (touch[k] == 3) {
@@ -773,7 +774,7 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
           Vec3 sb = sgn * bonds_.contact_shear[std::size_t(b)];
           const ContactForce cf = Model::eval(nrm, overlap, ri * R[j] / rs, vrel, sb, meff, dt, law);
           bonds_.contact_shear[std::size_t(b)] = sgn * sb;
-          apply_bonded(j, cf.force_on_b, nrm, ai, aj, overlap);
+          apply_pair(j, cf.force_on_b, nrm, ai, aj, overlap);
           continue;
         }
         if (d2 >= rs * rs) {
@@ -786,30 +787,13 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
           sh[k].setZero();
           touch[k] = 1;
         }
-        ++contacts_i;
         const double dist = std::sqrt(d2);
         const Vec3 nrm = d * (1.0 / dist);
         const double overlap = rs - dist;
         const Vec3 vrel = Vv[j] - Vv[i] - (ri * W[i] + R[j] * W[j]).cross(nrm);
         const double meff = law.gamma_n != 0 ? 1.0 / (IMm[i] + IMm[j]) : 0.0;  // only the dashpot needs it
         const ContactForce cf = Model::eval(nrm, overlap, ri * R[j] / rs, vrel, sh[k], meff, dt, law);
-        const Vec3& F = cf.force_on_b;
-        const Vec3 tq = -nrm.cross(F);  // torque on i: (ri n) x (-F); on j: (-rj n) x F
-        fi -= F;
-        ti += ri * tq;
-        if (j >= lo && j < hi) {
-          Fo[j] += F;
-          To[j] += R[j] * tq;
-        } else {
-          defer.push_back(Deferred{j, F, R[j] * tq});
-        }
-        if (want) {
-          const double fm = F.norm();
-          a.sum_c += fm;
-          a.max_c = std::max(a.max_c, fm);
-          a.max_ov = std::max(a.max_ov, overlap);
-          ++a.nc;
-        }
+        apply_pair(j, cf.force_on_b, nrm, ri, R[j], overlap);
       }
       Fo[i] += fi + Mm[i] * g;  // body force (Eq. 13: C m̄ ĝ) added here, in parallel
       row_contacts[i] = contacts_i;
