@@ -47,7 +47,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
 /// The sub-volume of the test: centred in the footprint and in the compacted bed's height.
 dem::Box sub_volume(const TriaxialPlan& plan, const dem::Pack& pack) {
   const double inset = 0.5e-3;  // the walls', floor's and platen's loose zones (paper_layer's 0.5 mm)
