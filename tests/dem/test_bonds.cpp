@@ -4,8 +4,10 @@
 // restart in the middle of a compression test equal to the uninterrupted run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "sedrock/dem/bond_law.hpp"
 #include "sedrock/dem/bonds.hpp"
@@ -298,4 +300,58 @@ TEST(System2D, GravityOutOfThePlaneIsAnError) {
   EXPECT_THROW(System{c}, InputError);
   c.gravity_m_s2 = Vec3(0, -9.81, 0);
   EXPECT_NO_THROW(System{c});
+}
+
+TEST(BondedAssembly, RigidlyRotatedItFeelsNoForce) {
+  // A hexagonal patch of 19 bonded disks (pairs 0.5 µm apart, bonded across the gap at zero force),
+  // spun as a rigid body, v = ω × (x − c) and every disk's spin ω, turns by 0.1 rad. Its bonds'
+  // springs stay unloaded but for the centripetal tension a spinning patch needs, m ω² ρ ≈ 0.01 N
+  // a disk here, five million times below a bond's strength Sc·A ≈ 5e4 N. (The check is of the
+  // outcome, not of each term: the stiff bonds correct a small kinematic error of the law, such as
+  // lever arms of R instead of the distance to the contact point, within a few steps; with that
+  // error the largest force here is 0.05 N.)
+  SystemConfig c;
+  c.dimension = 2;
+  c.gravity_m_s2 = Vec3::Zero();
+  c.material.density_kg_m3 = 2646;
+  c.material.kn_N_m = 4.0e10;
+  c.material.kt_N_m = 2.65e10;
+  c.material.local_damping = 0;
+  c.dt_s = 1.8e-8;
+  System s(c);
+  const double r = 0.23e-3, pitch = 2 * r + 0.5e-6;
+  int n = 0;
+  for (int q = -2; q <= 2; ++q)
+    for (int p = -2; p <= 2; ++p)
+      if (std::abs(p + q) <= 2)
+        s.add_grain(Vec3(pitch * (p + 0.5 * q), pitch * (std::sqrt(3.0) / 2) * q, 0), r, n++);
+  ASSERT_EQ(n, 19);
+  s.initialize();
+  for (const auto& [i, j] : s.pairs_within_gap(1e-6)) s.add_bond(i, j, 1e12, 1e12);
+  ASSERT_EQ(s.bond_count(), 42u);  // the 19-disk hexagon's nearest-neighbour pairs
+  const double omega = 0.1 / (40000 * c.dt_s);  // rad/s: 0.1 rad in 40,000 steps
+  for (int i = 0; i < n; ++i) {
+    const Vec3 x = s.position_m(i);
+    s.set_velocity(i, Vec3(-omega * x.y(), omega * x.x(), 0));
+    s.set_angular_velocity(i, Vec3(0, 0, omega));
+  }
+  std::vector<double> d0(s.bond_count());
+  auto centre_distance = [&](std::size_t b) {
+    return (s.position_m(s.index_of_id(s.bond_grain_id(int(b), 1))) -
+            s.position_m(s.index_of_id(s.bond_grain_id(int(b), 0)))).norm();
+  };
+  for (std::size_t b = 0; b < d0.size(); ++b) d0[b] = centre_distance(b);
+  const Vec3 x0 = s.position_m(s.index_of_id(2));  // a disk on the rim: it must have turned
+  for (int k = 0; k < 40000; ++k) s.step();
+  const Vec3 x1 = s.position_m(s.index_of_id(2));
+  EXPECT_NEAR(std::atan2(x1.y(), x1.x()) - std::atan2(x0.y(), x0.x()), 0.1, 1e-3);
+  const double length_m = s.scales().length_m;  // the bond's shear history is in solver units
+  double max_normal_N = 0, max_shear_N = 0;
+  for (std::size_t b = 0; b < d0.size(); ++b) {
+    ASSERT_TRUE(s.bonds().intact(b));
+    max_normal_N = std::max(max_normal_N, c.material.kn_N_m * std::abs(centre_distance(b) - d0[b]));
+    max_shear_N = std::max(max_shear_N, c.material.kt_N_m * s.bonds().shear[b].norm() * length_m);
+  }
+  EXPECT_LT(max_normal_N, 1.0);  // measured 0.010 N: the centripetal tension
+  EXPECT_LT(max_shear_N, 1.0);   // measured 0.001 N
 }
