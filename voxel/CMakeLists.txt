@@ -18,9 +18,11 @@ set_target_properties(sedrock_voxel PROPERTIES EXPORT_NAME voxel OUTPUT_NAME sed
 target_include_directories(sedrock_voxel PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(sedrock_voxel PUBLIC Eigen3::Eigen TBB::tbb
+target_link_libraries(sedrock_voxel PUBLIC Eigen3::Eigen TBB::tbb OpenMP::OpenMP_CXX
   PRIVATE OpenVDB::openvdb CGAL::CGAL PkgConfig::FFTW TIFF::TIFF PNG::PNG)
 target_compile_options(sedrock_voxel PRIVATE -O2)
+# The transport kernels are memory-bound loops over the pore nodes (docs/transport.md).
+set_source_files_properties(src/stokes_lbm.cpp src/conduction.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 install(TARGETS sedrock_voxel EXPORT sedrockTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

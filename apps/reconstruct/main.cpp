@@ -8,6 +8,8 @@
 //   DIR/5-triaxial  with --test triaxial: the cemented rock's own compression test on a central
 //                   sub-volume (genesis.json, bonds_geometry.csv, specimen_labels.tif,
 //                   stress_strain.csv, cracks.csv, pictures, summary.json; stage_triaxial.hpp)
+//   DIR/6-flow      with --flow: the final image's permeability and formation factor along x, y, z
+//                   (velocity_*.vti, speed_*.png, summary.json; apps/common/stage_flow.hpp)
 //   DIR/summary.json  every stage's porosity in the diagenesis region, the last as porosity_final,
 //                     κ, connected porosity, specific surface and S2 of the final image, timings,
 //                     seed and version
@@ -15,7 +17,7 @@
 //
 //   sedrock-reconstruct --out DIR [--config FILE] [--grains N] [--seed N] [--threads N]
 //                       [--checkpoint-every STEPS] [--checkpoint-every-wall-s S] [--force]
-//                       [--test none|triaxial]
+//                       [--test none|triaxial] [--flow]
 //   sedrock-reconstruct --out DIR --resume
 //   sedrock-reconstruct --out DIR [--config FILE] --dry-run   (check the config, write nothing)
 //
@@ -27,6 +29,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -36,6 +39,7 @@
 #include "cli_options.hpp"
 #include "config.hpp"
 #include "diagenesis_options.hpp"
+#include "flow_options.hpp"
 #include "pack_measures.hpp"
 #include "sedrock/dem/atomic_file.hpp"
 #include "sedrock/dem/errors.hpp"
@@ -43,6 +47,7 @@
 #include "sedrock/dem/pack_stats.hpp"
 #include "stage_compact.hpp"
 #include "stage_diagenesis.hpp"
+#include "stage_flow.hpp"
 #include "stage_sediment.hpp"
 #include "stage_triaxial.hpp"
 #include "summary.hpp"
@@ -63,7 +68,7 @@ target_porosity = 0.18
 region = "layer"
 )";
 
-const char* const kStages[5] = {"1-sediment", "2-compact", "3-cement", "4-clay", "5-triaxial"};
+const char* const kStages[6] = {"1-sediment", "2-compact", "3-cement", "4-clay", "5-triaxial", "6-flow"};
 
 std::string slurp(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
@@ -91,11 +96,12 @@ struct RunRecord {
   double checkpoint_every_wall_s = -1;
   bool force = false;
   std::string test;  ///< --test: "none", "triaxial", or empty (the config's 'test', else none)
+  bool flow = false; ///< --flow: the transport stage (also the config's 'flow.enabled')
 
   Json to_json() const {
     return {{"config_file", config_file}, {"config_text", config_text}, {"grains", grains}, {"seed", seed},
             {"threads", threads}, {"checkpoint_every", checkpoint_every},
-            {"checkpoint_every_wall_s", checkpoint_every_wall_s}, {"force", force}, {"test", test}};
+            {"checkpoint_every_wall_s", checkpoint_every_wall_s}, {"force", force}, {"test", test}, {"flow", flow}};
   }
   static RunRecord from_json(const Json& j, const std::string& path) {
     RunRecord r;
@@ -109,6 +115,7 @@ struct RunRecord {
       r.checkpoint_every_wall_s = j.at("checkpoint_every_wall_s").get<double>();
       r.force = j.at("force").get<bool>();
       r.test = j.value("test", std::string());  // records of runs before --test existed
+      r.flow = j.value("flow", false);           // records of runs before --flow existed
     } catch (const Json::exception& e) {
       throw dem::InputError("'" + path + "' is not a sedrock-reconstruct run record (" + e.what() + ")");
     }
@@ -125,6 +132,8 @@ struct ChainPlan {
   double clay_total = 0;
   bool triaxial = false;              ///< --test triaxial (or test = "triaxial")
   app::TriaxialPlan test;
+  bool flow = false;                  ///< --flow (or flow.enabled = true)
+  app::FlowOptions flow_options;      ///< the [flow] keys (image and out set per run)
 };
 
 /// Reads the plans of `rec`; a fresh run's thread count, when neither the command line nor
@@ -175,7 +184,12 @@ ChainPlan read_chain(RunRecord& rec) {
   c.triaxial = test == "triaxial";
   c.test = app::read_triaxial_plan(cfg, c.sediment.system.threads, c.sediment.setup.seed, rec.checkpoint_every, rec.checkpoint_every_wall_s,
                                    rec.force, d.voxel_m);
+  c.flow = rec.flow || cfg.boolean("flow.enabled", false);
+  app::read_flow_config(cfg, false, c.flow_options);
+  if (c.flow_options.threads == 0) c.flow_options.threads = threads;
   cfg.reject_unknown();
+  c.flow_options.image = "(the final image)";  // set below; the check needs a name
+  app::check_flow_options(c.flow_options);
   d.pack = "(the compacted pack)";  // set per stage below; the check needs a name
   app::check_diagenesis_options(d);
   c.clay_total = d.clay.lining_fraction + d.clay.filling_fraction;
@@ -246,6 +260,7 @@ int body(int argc, char** argv) {
   cli.add_flag("--force", rec.force, "run with a time step above sqrt(m_min/Kn)");
   cli.add_option("--test", rec.test, "the rock's own compression test after diagenesis (default: 'test', else none)")
       ->check(CLI::IsMember({"none", "triaxial"}));
+  cli.add_flag("--flow", rec.flow, "the final image's permeability and formation factor (stage 6-flow; keys [flow])");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -255,7 +270,7 @@ int body(int argc, char** argv) {
   const std::string record_path = out + "/run.json";
   if (resume) {
     for (const char* flag : {"--config", "--grains", "--seed", "--threads", "--checkpoint-every",
-                             "--checkpoint-every-wall-s", "--force", "--test"})
+                             "--checkpoint-every-wall-s", "--force", "--test", "--flow"})
       if (cli.count(flag))
         throw dem::InputError(std::string("'") + flag + "': --resume continues with the run's own config and options (" +
                               record_path + ")");
@@ -286,14 +301,18 @@ int body(int argc, char** argv) {
     if (chain.triaxial)
       std::cout << "  5-triaxial: P3 " << chain.test.test.confining_stress_pa << " Pa, rate "
                 << chain.test.test.strain_rate_per_s << " 1/s, cement bonds from the stage-3 image\n";
+    if (chain.flow)
+      std::cout << "  6-flow: permeability and formation factor of the final image along "
+                << (chain.flow_options.axes.size() == 3 ? std::string("x, y, z") : std::string(1, "xyz"[chain.flow_options.axes[0]]))
+                << (chain.flow_options.periodic ? " (periodic cell)" : " (between reservoirs)") << "\n";
     return 0;
   }
   app::make_output_dir(out);
   if (!resume) dem::write_file_atomic(record_path, rec.to_json().dump(2) + "\n");
   const bool with_clay = chain.clay_total > 0;
-  const int n_stages = 3 + int(with_clay) + int(chain.triaxial);
+  const int n_stages = 3 + int(with_clay) + int(chain.triaxial) + int(chain.flow);
   const std::string d1 = out + "/" + kStages[0], d2 = out + "/" + kStages[1], d3 = out + "/" + kStages[2],
-                    d4 = out + "/" + kStages[3], d5 = out + "/" + kStages[4];
+                    d4 = out + "/" + kStages[3], d5 = out + "/" + kStages[4], d6 = out + "/" + kStages[5];
 
   // 1. Sedimentation.
   banner(1, n_stages, "sedimentation", complete(d1));
@@ -345,6 +364,7 @@ int body(int argc, char** argv) {
   cement.clay.lining_fraction = cement.clay.filling_fraction = 0;
   if (d.target_porosity) cement.target_porosity = *d.target_porosity + chain.clay_total;
   cement.write_vdb = cement.write_vdb || with_clay;  // the clay stage starts from it
+  cement.write_tiff = cement.write_tiff || (chain.flow && !with_clay);  // the flow stage reads it
   if (!complete(d3)) app::run_diagenesis(cement);
   if (with_clay) require_output(d3, "labels.vdb");
   // 4. Clay, on the cemented image.
@@ -357,6 +377,7 @@ int body(int argc, char** argv) {
     clay.cement_enabled = false;
     clay.target_porosity.reset();
     clay.start_image = d3 + "/labels.vdb";
+    clay.write_tiff = clay.write_tiff || chain.flow;
     if (!complete(d4)) app::run_diagenesis(clay);
   }
 
@@ -373,6 +394,24 @@ int body(int argc, char** argv) {
       app::run_triaxial(chain.test, compacted, cp, d5);
     }
     s5 = read_json(d5 + "/summary.json");
+  }
+  // 6. Transport: the final image between reservoirs along each axis; a lateral axis is periodic
+  // where the compacted pack is periodic and the region spans its whole period.
+  Json s6;
+  if (chain.flow) {
+    banner(n_stages, n_stages, "permeability and formation factor", complete(d6));
+    const std::string image = (with_clay ? d4 : d3) + "/labels.tif";
+    require_output(with_clay ? d4 : d3, "labels.tif");
+    if (!complete(d6)) {
+      app::FlowOptions f = chain.flow_options;
+      f.image = image;
+      f.out = d6;
+      for (int a = 0; a < 2; ++a)  // the image spans a periodic axis whole (paper_layer)
+        f.image_periodic[a] = compacted.periodic[a] && std::abs(region[2 * a] - compacted.box.lo[a]) < 0.5 * voxel_m &&
+                              std::abs(region[2 * a + 1] - compacted.box.hi[a]) < 0.5 * voxel_m;
+      app::run_flow(f);
+    }
+    s6 = read_json(d6 + "/summary.json");
   }
 
   // The chain's summary, assembled from the stages' own summaries on disk.
@@ -391,6 +430,7 @@ int body(int argc, char** argv) {
     st.erase("porosity");
     stages.push_back(st);
   }
+  if (chain.flow) stages.push_back(stage_json("flow", kStages[5], s6, s6.at("porosity").get<double>()));
   double total = 0;
   for (const auto& st : stages) total += st["wall_seconds"].get<double>();
   Json summary{{"app", "sedrock-reconstruct"},
@@ -423,6 +463,13 @@ int body(int argc, char** argv) {
   summary["wall_seconds_this_process"] = clock.seconds();
   summary["final_image"] = std::string(with_clay ? kStages[3] : kStages[2]) + "/labels.tif";
   summary["test"] = chain.triaxial ? "triaxial" : "none";
+  summary["flow"] = chain.flow;
+  if (chain.flow) {
+    summary["permeability_m2"] = s6.at("permeability_m2");
+    summary["permeability_darcy"] = s6.at("permeability_darcy");
+    summary["formation_factor"] = s6.at("formation_factor");
+    summary["flow_converged"] = s6.at("converged");
+  }
   if (chain.triaxial) {
     Json t{{"folder", kStages[4]}};
     for (const char* k : {"n_grains", "n_bonds", "bonds_per_grain", "youngs_modulus_pa", "poisson_ratio", "peak_stress_pa",

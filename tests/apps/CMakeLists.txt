@@ -32,3 +32,13 @@ target_compile_definitions(test_reconstruct PRIVATE
 add_dependencies(test_reconstruct sedrock-reconstruct)
 gtest_discover_tests(test_reconstruct TEST_FILTER "Reconstruct.*" PROPERTIES LABELS verification TIMEOUT ${SEDROCK_T600} PROCESSORS 2)
 gtest_discover_tests(test_reconstruct TEST_FILTER "ReconstructErrors.*" TEST_SUFFIX "" PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})
+# sedrock-flow: closed forms through the app, the summary's keys, no path, no convergence
+# (verification), and its input checks (unit).
+add_executable(test_flow_app test_flow_app.cpp)
+target_link_libraries(test_flow_app PRIVATE sedrock::voxel nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_flow_app PRIVATE
+  SEDROCK_FLOW_EXE="$<TARGET_FILE:sedrock-flow>"
+  SEDROCK_APPS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+add_dependencies(test_flow_app sedrock-flow)
+gtest_discover_tests(test_flow_app TEST_FILTER "FlowApp.*" PROPERTIES LABELS verification TIMEOUT ${SEDROCK_T300})
+gtest_discover_tests(test_flow_app TEST_FILTER "FlowAppErrors.*" TEST_SUFFIX "" PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})

@@ -33,3 +33,8 @@ sedrock_add_test(NAME voxel_crack_fractals_test LABEL verification SOURCES test_
                  LIBS sedrock::voxel sedrock::analysis)
 sedrock_add_test(NAME voxel_necks_test LABEL verification SOURCES test_necks.cpp LIBS sedrock::voxel
                  SPLIT_LABEL unit SPLIT_FILTER "*Unit.*")
+# The closed-form transport study (docs/transport.md, scripts/transport-closed-forms.sh).
+add_executable(voxel_transport_study transport_study.cpp)
+target_link_libraries(voxel_transport_study PRIVATE sedrock::voxel)
+sedrock_add_test(NAME voxel_transport_test LABEL verification SOURCES test_transport.cpp LIBS sedrock::voxel
+                 SPLIT_LABEL unit SPLIT_FILTER "TransportUnit.*")

@@ -72,42 +72,136 @@ void write_tiff(const std::string& path, const LabelVolume& v) {
   commit_file(tmp, path);
 }
 
-LabelVolume read_tiff(const std::string& path) {
-  TIFF* tif = TIFFOpen(path.c_str(), "r");
-  if (!tif) throw IoError("cannot open " + path);
-  LabelVolume v;
+namespace {
+
+/// The lattice a TIFF's first page describes (dims from every page, checked alike), and its
+/// description. Leaves `tif` at directory 0.
+VoxelLattice tiff_lattice(TIFF* tif, const std::string& path) {
+  VoxelLattice lattice;
   std::uint32_t w = 0, hgt = 0;
-  TIFFGetField(tif, TIFFTAG_IMAGEWIDTH, &w);
-  TIFFGetField(tif, TIFFTAG_IMAGELENGTH, &hgt);
   char* desc = nullptr;
   std::string description;
   if (TIFFGetField(tif, TIFFTAG_IMAGEDESCRIPTION, &desc) && desc) description = desc;
   std::int64_t pages = 0;
-  do { ++pages; } while (TIFFReadDirectory(tif));
+  do {
+    std::uint32_t pw = 0, ph = 0;
+    std::uint16_t bits = 8, samples = 1, format = SAMPLEFORMAT_UINT;
+    if (!TIFFGetField(tif, TIFFTAG_IMAGEWIDTH, &pw) || !TIFFGetField(tif, TIFFTAG_IMAGELENGTH, &ph) || pw == 0 || ph == 0)
+      throw IoError(path + ": page " + std::to_string(pages) + " has no image width or length");
+    TIFFGetFieldDefaulted(tif, TIFFTAG_BITSPERSAMPLE, &bits);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_SAMPLESPERPIXEL, &samples);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_SAMPLEFORMAT, &format);
+    if (bits != 8 || samples != 1 || format != SAMPLEFORMAT_UINT)
+      throw IoError(path + ": page " + std::to_string(pages) + " is not 8-bit unsigned single-channel (BitsPerSample " +
+                    std::to_string(bits) + ", SamplesPerPixel " + std::to_string(samples) +
+                    "): a label image holds one uint8 label per voxel");
+    if (pages == 0) {
+      w = pw;
+      hgt = ph;
+    } else if (pw != w || ph != hgt) {
+      throw IoError(path + ": page " + std::to_string(pages) + " is " + std::to_string(pw) + " x " + std::to_string(ph) +
+                    ", page 0 " + std::to_string(w) + " x " + std::to_string(hgt) + ": the pages of a volume must agree");
+    }
+    ++pages;
+  } while (TIFFReadDirectory(tif));
   TIFFSetDirectory(tif, 0);
-  v.lattice.dims = {w, hgt, pages};
+  lattice.dims = {w, hgt, pages};
+  // The voxel size: sedrock's own key, else ImageJ's spacing and unit (Fiji, tifffile), else 0
+  // (unknown: the caller must be told it).
   std::istringstream in(description);
-  std::string line;
+  std::string line, unit;
+  double spacing = 0;
+  auto number = [&](const std::string& text, const char* field) {
+    try {
+      std::size_t used = 0;
+      const double x = std::stod(text, &used);
+      if (used != text.size() && text.find_first_not_of(" \r\t", used) != std::string::npos) throw std::invalid_argument(text);
+      return x;
+    } catch (const std::exception&) {
+      throw IoError(path + ": ImageDescription field '" + field + "' is not a number: '" + text + "'");
+    }
+  };
   while (std::getline(in, line)) {
-    if (line.rfind("sedrock_voxel_m=", 0) == 0) v.lattice.voxel_m = std::stod(line.substr(16));
+    if (line.rfind("sedrock_voxel_m=", 0) == 0) lattice.voxel_m = number(line.substr(16), "sedrock_voxel_m");
+    if (line.rfind("spacing=", 0) == 0) spacing = number(line.substr(8), "spacing");
+    if (line.rfind("unit=", 0) == 0) unit = line.substr(5);
     if (line.rfind("sedrock_origin_m=", 0) == 0) {
       std::istringstream o(line.substr(17));
-      char comma;
-      o >> v.lattice.origin_m[0] >> comma >> v.lattice.origin_m[1] >> comma >> v.lattice.origin_m[2];
+      char c1 = 0, c2 = 0;
+      o >> lattice.origin_m[0] >> c1 >> lattice.origin_m[1] >> c2 >> lattice.origin_m[2];
+      if (!o || c1 != ',' || c2 != ',')
+        throw IoError(path + ": ImageDescription field 'sedrock_origin_m' is not three numbers x,y,z: '" + line.substr(17) + "'");
     }
   }
+  if (lattice.voxel_m == 0 && spacing > 0) {
+    const double scale = unit == "micron" || unit == "um" || unit == "\\u00B5m" ? 1e-6
+                         : unit == "mm" ? 1e-3 : unit == "nm" ? 1e-9 : unit == "m" ? 1.0 : 0.0;
+    lattice.voxel_m = spacing * scale;
+  }
+  if (!std::isfinite(lattice.voxel_m) || lattice.voxel_m < 0)
+    throw IoError(path + ": voxel size " + std::to_string(lattice.voxel_m) + " m is not a finite positive length");
+  for (double o : lattice.origin_m)
+    if (!std::isfinite(o)) throw IoError(path + ": 'sedrock_origin_m' is not finite");
+  return lattice;
+}
+
+}  // namespace
+
+VoxelLattice read_tiff_lattice(const std::string& path) {
+  TIFFSetWarningHandler(nullptr);
+  TIFF* tif = TIFFOpen(path.c_str(), "r");
+  if (!tif) throw IoError("cannot open " + path + " as a TIFF");
+  try {
+    const VoxelLattice l = tiff_lattice(tif, path);
+    TIFFClose(tif);
+    return l;
+  } catch (...) {
+    TIFFClose(tif);
+    throw;
+  }
+}
+
+LabelVolume read_tiff(const std::string& path) {
+  TIFFSetWarningHandler(nullptr);
+  TIFF* tif = TIFFOpen(path.c_str(), "r");
+  if (!tif) throw IoError("cannot open " + path + " as a TIFF");
+  LabelVolume v;
+  try {
+    v.lattice = tiff_lattice(tif, path);
+  } catch (...) {
+    TIFFClose(tif);
+    throw;
+  }
+  if (v.lattice.count() > kMaxVoxels) {
+    TIFFClose(tif);
+    throw IoError(path + ": " + std::to_string(v.lattice.count()) + " voxels exceed the limit of " + std::to_string(kMaxVoxels));
+  }
+  const std::int64_t pages = v.lattice.dims[2];
+  const auto hgt = static_cast<std::uint32_t>(v.lattice.dims[1]);
   v.labels.resize(static_cast<std::size_t>(v.lattice.count()));
   for (std::int64_t k = 0; k < pages; ++k) {
     TIFFSetDirectory(tif, static_cast<tdir_t>(k));
     for (std::uint32_t row = 0; row < hgt; ++row) {
       if (TIFFReadScanline(tif, v.labels.data() + v.index(0, row, k), row) < 0) {
         TIFFClose(tif);
-        throw IoError("cannot read " + path);
+        throw IoError(path + ": cannot read row " + std::to_string(row) + " of page " + std::to_string(k) +
+                      " (truncated or corrupt file)");
       }
     }
   }
   TIFFClose(tif);
   return v;
+}
+
+void check_labels(const LabelVolume& v, const std::string& what) {
+  for (std::size_t n = 0; n < v.labels.size(); ++n)
+    if (v.labels[n] > 3) {
+      const auto& d = v.lattice.dims;
+      const auto i = static_cast<std::int64_t>(n) % d[0], j = (static_cast<std::int64_t>(n) / d[0]) % d[1],
+                 k = static_cast<std::int64_t>(n) / (d[0] * d[1]);
+      throw IoError(what + ": label " + std::to_string(v.labels[n]) + " at voxel (" + std::to_string(i) + ", " +
+                    std::to_string(j) + ", " + std::to_string(k) + ") is not 0 pore, 1 grain, 2 cement or 3 clay");
+    }
 }
 
 std::array<std::uint8_t, 3> label_colour(std::uint8_t label) {

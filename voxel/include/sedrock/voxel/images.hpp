@@ -20,8 +20,19 @@ namespace sedrock::voxel {
 /// Throws IoError.
 void write_tiff(const std::string& path, const LabelVolume& volume);
 
-/// @brief Read a TIFF written by write_tiff (labels, voxel size and origin). Throws IoError.
+/// @brief Read a multi-page uint8 TIFF: the labels, the voxel size (sedrock's `sedrock_voxel_m`,
+/// else ImageJ's `spacing` with `unit` micron/um/mm/nm/m, else 0 = unknown) and the origin
+/// (`sedrock_origin_m`, else 0). Throws IoError naming the file and the page or field for an
+/// unreadable or truncated file, pages of different sizes, a page that is not 8-bit single-channel,
+/// or a description field that is not a number. Label values are not checked (check_labels).
 LabelVolume read_tiff(const std::string& path);
+
+/// @brief The lattice of a TIFF (dims, voxel size, origin) without reading its pixels: what a
+/// caller checks before it allocates. Throws as read_tiff.
+VoxelLattice read_tiff_lattice(const std::string& path);
+
+/// @brief Throw IoError naming `what` and the first voxel whose label is not 0..3.
+void check_labels(const LabelVolume& volume, const std::string& what);
 
 /// @brief RGB colour of each label in pictures: pore white, grain grey, cement black, clay ochre.
 std::array<std::uint8_t, 3> label_colour(std::uint8_t label);

@@ -1,0 +1,276 @@
+// TRT lattice Boltzmann (D3Q19, linear Stokes equilibrium) on the pore graph (stokes_lbm.hpp).
+//
+// Storage: populations as deviations from the rest state, f̃_q = f_q − w_q (ρ0 = 1), in two
+// structure-of-arrays buffers (q·N + n); one int32 link per node and moving direction giving where
+// the population arriving at the node comes from (pull streaming): the neighbour's outgoing
+// population, or the node's own opposite one when the neighbour is solid (half-way bounce-back:
+// the wall sits on the voxel face). A step reads one buffer and writes the other; every node is
+// independent, so the trajectory is the same for every thread count, and the sums of a check are
+// taken over fixed blocks of nodes and added in block order (bitwise reproducible).
+//
+// Collision of the pair (q, q̄), q̄ = −q, with u = Σ f̃ c + F/2 and δρ = Σ f̃:
+//   f± = (f_q ± f_q̄)/2, e+ = w_q δρ, e− = 3 w_q c_q·u,
+//   f_q  ← f_q − ω+ (f+ − e+) − ω− (f− − e−) + (1 − ω−/2) 3 w_q c_q·F
+//   f_q̄  ← f_q̄ − ω+ (f+ − e+) + ω− (f− − e−) − (1 − ω−/2) 3 w_q c_q·F
+// which recovers ∂t u = −∇p + ν∇²u + F, ∇·u = 0 in the steady state (no inertia: Stokes).
+#include "sedrock/voxel/stokes_lbm.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "sedrock/voxel/errors.hpp"
+
+namespace sedrock::voxel {
+
+namespace {
+
+constexpr int kQ = 19;
+constexpr int kC[kQ][3] = {{0, 0, 0},  {1, 0, 0},  {-1, 0, 0}, {0, 1, 0},  {0, -1, 0}, {0, 0, 1},  {0, 0, -1},
+                           {1, 1, 0},  {-1, -1, 0}, {1, -1, 0}, {-1, 1, 0}, {1, 0, 1},  {-1, 0, -1}, {1, 0, -1},
+                           {-1, 0, 1}, {0, 1, 1},  {0, -1, -1}, {0, 1, -1}, {0, -1, 1}};
+constexpr double kW[kQ] = {1.0 / 3,  1.0 / 18, 1.0 / 18, 1.0 / 18, 1.0 / 18, 1.0 / 18, 1.0 / 18,
+                           1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36,
+                           1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36};
+constexpr int opposite(int q) { return q == 0 ? 0 : (q % 2 == 1 ? q + 1 : q - 1); }
+constexpr std::int64_t kBlock = 4096;  // nodes per block of the checks' sums
+
+enum NodeTag : std::uint8_t { kInSample = 1, kInletLayer = 2, kOutletLayer = 4 };
+
+/// The per-check sums of one block of nodes.
+struct BlockSums {
+  double flux = 0;       // Σ u_axis over the sample's nodes
+  double rho_in = 0;     // Σ δρ over the inlet reservoir's layer next to the sample
+  double rho_out = 0;    // Σ δρ over the outlet reservoir's layer next to the sample
+  double max_speed2 = 0; // max |u|² over the sample's nodes
+};
+
+struct Lattice {
+  std::int64_t n = 0;
+  std::vector<double> f, g;              // populations, q·n + node
+  std::vector<std::int32_t> links;       // 18 per node (q = 1..18): source index into the buffer
+  std::vector<std::uint8_t> tags;
+};
+
+Lattice build_lattice(const PoreGraph& pg, int nt) {
+  Lattice lat;
+  lat.n = pg.node_count();
+  if (lat.n * kQ >= std::numeric_limits<std::int32_t>::max())
+    throw InputError("image: " + std::to_string(lat.n) + " fluid nodes exceed the 32-bit links of the flow solver (" +
+                     std::to_string(std::numeric_limits<std::int32_t>::max() / kQ) + " at most)");
+  const std::int64_t n = lat.n;
+  lat.links.resize(static_cast<std::size_t>(n * 18));
+  lat.tags.assign(static_cast<std::size_t>(n), 0);
+  const auto& d = pg.dims;
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (std::int64_t node = 0; node < n; ++node) {
+    const auto& c = pg.coords[node];
+    for (int q = 1; q < kQ; ++q) {
+      std::array<std::int64_t, 3> s{c[0] - kC[q][0], c[1] - kC[q][1], c[2] - kC[q][2]};
+      bool inside = true;
+      for (int a = 0; a < 3; ++a) {
+        if (s[a] >= 0 && s[a] < d[a]) continue;
+        if (pg.wraps[a]) s[a] = (s[a] + d[a]) % d[a];
+        else inside = false;
+      }
+      const std::int32_t m = inside ? pg.node_of_voxel[pg.voxel_index(s[0], s[1], s[2])] : -1;
+      lat.links[node * 18 + (q - 1)] =
+          m >= 0 ? static_cast<std::int32_t>(q * n + m) : static_cast<std::int32_t>(opposite(q) * n + node);
+    }
+    const std::int64_t sc = pg.sample_coordinate(node);
+    std::uint8_t t = 0;
+    if (sc >= 0 && sc < pg.sample_length) t |= kInSample;
+    if (pg.pad > 0 && sc == -1) t |= kInletLayer;
+    if (pg.pad > 0 && sc == pg.sample_length) t |= kOutletLayer;
+    lat.tags[node] = t;
+  }
+  lat.f.assign(static_cast<std::size_t>(n * kQ), 0.0);
+  lat.g.assign(static_cast<std::size_t>(n * kQ), 0.0);
+  return lat;
+}
+
+/// Parameters of one step.
+struct StepParams {
+  double omega_plus, omega_minus;
+  double force[3];        // lattice force density
+  int axis;
+};
+
+/// One collide-and-stream step from `src` to `dst` over nodes [begin, end). With kMeasure the
+/// block's sums are returned (moments of the populations arriving in this step).
+template <bool kMeasure>
+BlockSums step_range(const Lattice& lat, const double* __restrict src, double* __restrict dst, const StepParams& p,
+                     std::int64_t begin, std::int64_t end) {
+  BlockSums s;
+  const std::int64_t n = lat.n;
+  const std::int32_t* __restrict links = lat.links.data();
+  const double op = p.omega_plus, om = p.omega_minus;
+  const double fx = p.force[0], fy = p.force[1], fz = p.force[2];
+  // (1 − ω−/2)·3 w_q c_q·F for the first member of each pair.
+  double source[kQ];
+  for (int q = 0; q < kQ; ++q) source[q] = (1.0 - 0.5 * om) * 3.0 * kW[q] * (kC[q][0] * fx + kC[q][1] * fy + kC[q][2] * fz);
+  for (std::int64_t node = begin; node < end; ++node) {
+    double fin[kQ];
+    fin[0] = src[node];
+    const std::int32_t* l = links + node * 18;
+    for (int q = 1; q < kQ; ++q) fin[q] = src[l[q - 1]];
+    double rho = 0, jx = 0, jy = 0, jz = 0;
+    for (int q = 0; q < kQ; ++q) {
+      rho += fin[q];
+      jx += kC[q][0] * fin[q];
+      jy += kC[q][1] * fin[q];
+      jz += kC[q][2] * fin[q];
+    }
+    const double ux = jx + 0.5 * fx, uy = jy + 0.5 * fy, uz = jz + 0.5 * fz;
+    if constexpr (kMeasure) {
+      const std::uint8_t t = lat.tags[node];
+      if (t & kInSample) {
+        s.flux += p.axis == 0 ? ux : (p.axis == 1 ? uy : uz);
+        s.max_speed2 = std::max(s.max_speed2, ux * ux + uy * uy + uz * uz);
+      }
+      if (t & kInletLayer) s.rho_in += rho;
+      if (t & kOutletLayer) s.rho_out += rho;
+    }
+    dst[node] = fin[0] - op * (fin[0] - kW[0] * rho);
+    for (int q = 1; q < kQ; q += 2) {
+      const int r = q + 1;
+      const double cu = kC[q][0] * ux + kC[q][1] * uy + kC[q][2] * uz;
+      const double fp = 0.5 * (fin[q] + fin[r]), fm = 0.5 * (fin[q] - fin[r]);
+      const double a = op * (fp - kW[q] * rho);
+      const double b = om * (fm - 3.0 * kW[q] * cu);
+      dst[q * n + node] = fin[q] - a - b + source[q];
+      dst[r * n + node] = fin[r] - a + b - source[q];
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+std::int64_t stokes_memory_bytes(std::int64_t nodes, std::int64_t domain_voxels) {
+  // two population buffers, 18 links, a tag, coordinates (3 int32) and the voxel map (int32)
+  return nodes * (2 * kQ * 8 + 18 * 4 + 1 + 12) + domain_voxels * (4 + 1);
+}
+
+StokesResult solve_stokes(const LabelVolume& volume, int axis, const TransportBoundaries& b, const StokesOptions& o) {
+  if (!(o.tau > 0.5) || !std::isfinite(o.tau)) throw InputError("flow.tau must be finite and above 0.5");
+  if (!(o.magic > 0) || !std::isfinite(o.magic)) throw InputError("flow.magic must be finite and positive");
+  if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) throw InputError("flow.tolerance must be finite and positive");
+  if (o.check_every < 1) throw InputError("flow.check_every must be at least 1");
+  if (o.max_steps < 1) throw InputError("flow.max_steps must be at least 1");
+  if (b.reservoir_layers < 1 || b.reservoir_layers > 64) throw InputError("flow.reservoir_layers must be in 1..64");
+  StokesResult r;
+  r.tau = o.tau;
+  r.magic = o.magic;
+  r.tau_minus = 0.5 + o.magic / (o.tau - 0.5);
+  const PoreGraph pg = build_pore_graph(volume, axis, b, b.reservoir_layers);
+  r.percolates = pg.percolates;
+  if (!pg.percolates) {
+    r.converged = true;
+    r.message = std::string("no connected pore path along ") + "xyz"[axis] + ": k = 0, nothing to solve";
+    return r;
+  }
+  // Threads: as asked (every core by default), but at most one per 16,384 nodes: a step of a small
+  // lattice is shorter than a thread's wake-up.
+  const int nt = static_cast<int>(std::clamp<std::int64_t>(pg.node_count() / 16384, 1,
+                                                           o.threads > 0 ? o.threads : omp_get_max_threads()));
+  Lattice lat = build_lattice(pg, nt);
+  r.nodes = lat.n;
+  r.sample_nodes = pg.sample_nodes;
+  const double nu = (o.tau - 0.5) / 3.0;
+  StepParams p{1.0 / o.tau, 1.0 / r.tau_minus, {0, 0, 0}, axis};
+  const double force = 1e-5;  // any value: the scheme is linear in F
+  p.force[axis] = force;
+  const std::int64_t n = lat.n;
+  const std::int64_t n_blocks = (n + kBlock - 1) / kBlock;
+  std::vector<BlockSums> sums(static_cast<std::size_t>(n_blocks));
+  const double L = static_cast<double>(pg.sample_length);
+  const double sample_voxels = static_cast<double>(volume.lattice.count());
+  const double layer_voxels = sample_voxels / L;
+
+  double k_prev = std::numeric_limits<double>::quiet_NaN();
+  double flux = 0, max_speed2 = 0, gradient = force;
+  long step = 0;
+  while (step < o.max_steps) {
+    const bool measure = (step + 1) % o.check_every == 0 || step + 1 == o.max_steps;
+    const double* src = lat.f.data();
+    double* dst = lat.g.data();
+#pragma omp parallel for schedule(static) num_threads(nt)
+    for (std::int64_t blk = 0; blk < n_blocks; ++blk) {
+      const std::int64_t b0 = blk * kBlock, b1 = std::min(n, b0 + kBlock);
+      if (measure) sums[blk] = step_range<true>(lat, src, dst, p, b0, b1);
+      else step_range<false>(lat, src, dst, p, b0, b1);
+    }
+    std::swap(lat.f, lat.g);
+    ++step;
+    if (!measure) continue;
+    BlockSums t;
+    for (const auto& s : sums) {
+      t.flux += s.flux;
+      t.rho_in += s.rho_in;
+      t.rho_out += s.rho_out;
+      t.max_speed2 = std::max(t.max_speed2, s.max_speed2);
+    }
+    flux = t.flux;
+    max_speed2 = t.max_speed2;
+    // The driving gradient across the sample: the body force, plus (between reservoirs) the mean
+    // pressure drop between the sample's faces. The plane-averaged pressure in a reservoir rises
+    // along the axis at the rate F (no solid there to hold the force), so each face's pressure is
+    // its neighbouring reservoir layer's ± F/2.
+    gradient = force;
+    if (pg.pad > 0) {
+      const double p_in = t.rho_in / layer_voxels / 3.0 + 0.5 * force;
+      const double p_out = t.rho_out / layer_voxels / 3.0 - 0.5 * force;
+      gradient = force + (p_in - p_out) / L;
+    }
+    const double q = flux / sample_voxels;
+    const double k = nu * q / gradient;
+    if (!std::isfinite(k)) {
+      r.message = "the flow solve diverged (a non-finite velocity at step " + std::to_string(step) + ")";
+      r.steps = step;
+      r.residual = std::numeric_limits<double>::infinity();
+      return r;
+    }
+    r.residual = std::isfinite(k_prev) ? std::abs(k - k_prev) / std::max(std::abs(k), 1e-300) : 1.0;
+    k_prev = k;
+    r.permeability_voxel2 = k;
+    r.steps = step;
+    const bool keep_going = !o.progress || o.progress(step, k, r.residual);
+    if (r.residual < o.tolerance && k > 0) {
+      r.converged = true;
+      break;
+    }
+    if (!keep_going) {
+      r.message = "stopped at step " + std::to_string(step);
+      break;
+    }
+  }
+  if (!r.converged && r.message.empty())
+    r.message = "not converged after " + std::to_string(step) + " steps (residual " + std::to_string(r.residual) +
+                ", tolerance " + std::to_string(o.tolerance) + ")";
+  const double q = flux / sample_voxels;
+  r.superficial_velocity = q / gradient;
+  r.max_speed = std::sqrt(max_speed2) / gradient;
+  if (o.keep_velocity && q != 0) {
+    const auto& sd = volume.lattice.dims;
+    r.velocity.assign(static_cast<std::size_t>(3 * volume.lattice.count()), 0.0f);
+    const double* f = lat.f.data();
+#pragma omp parallel for schedule(static) num_threads(nt)
+    for (std::int64_t node = 0; node < n; ++node) {
+      if (!(lat.tags[node] & kInSample)) continue;
+      double j[3] = {0.5 * p.force[0], 0.5 * p.force[1], 0.5 * p.force[2]};
+      for (int qd = 1; qd < kQ; ++qd)
+        for (int a = 0; a < 3; ++a) j[a] += kC[qd][a] * f[qd * n + node];
+      std::array<std::int64_t, 3> c{pg.coords[node][0], pg.coords[node][1], pg.coords[node][2]};
+      c[axis] -= pg.pad;
+      const std::int64_t v = (c[2] * sd[1] + c[1]) * sd[0] + c[0];
+      for (int a = 0; a < 3; ++a) r.velocity[3 * v + a] = static_cast<float>(j[a] / q);
+    }
+  }
+  return r;
+}
+
+}  // namespace sedrock::voxel
