@@ -33,11 +33,12 @@ void read_flow_config(Config& cfg, bool with_paths, FlowOptions& o) {
     o.pack = cfg.string(p + "pack", o.pack);
     o.out = cfg.string(p + "out", o.out);
     if (cfg.has(p + "voxel_m")) o.voxel_m = cfg.number(p + "voxel_m", 0);
-    if (cfg.has(p + "region_m")) {
-      const auto r = cfg.numbers(p + "region_m", {});
-      if (r.size() != 6) fail(p + "region_m", "needs six numbers x0,x1,y0,y1,z0,z1 (metres)");
-      o.region_m = std::array<double, 6>{r[0], r[1], r[2], r[3], r[4], r[5]};
-    }
+  }
+  // In the chain, the sub-volume of the final image to solve (default the whole image).
+  if (cfg.has(p + "region_m")) {
+    const auto r = cfg.numbers(p + "region_m", {});
+    if (r.size() != 6) fail(p + "region_m", "needs six numbers x0,x1,y0,y1,z0,z1 (metres)");
+    o.region_m = std::array<double, 6>{r[0], r[1], r[2], r[3], r[4], r[5]};
   }
   if (cfg.has(p + "axis")) o.axes = parse_axes(cfg.string(p + "axis", "all"), p + "axis");
   o.periodic = cfg.boolean(p + "periodic", o.periodic);

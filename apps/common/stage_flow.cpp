@@ -13,6 +13,7 @@
 #include "openfoam_export.hpp"
 #include "pack_measures.hpp"
 #include "plot.hpp"
+#include "sedrock/dem/atomic_file.hpp"
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/dem/pack.hpp"
 #include "sedrock/voxel/errors.hpp"
@@ -295,9 +296,13 @@ Json run_flow(const FlowOptions& o) {
     so.keep_velocity = o.write_velocity || o.write_png;
     double last_print = -1e9;
     double first_residual = 0;
+    std::ostringstream history;  // convergence_{axis}.csv: every check
+    history.precision(10);
+    history << "# sedrock-flow: k at every convergence check along " << ax << "\nstep,elapsed_s,k_m2,residual\n";
     so.progress = [&](long step, double k, double residual) {
       if (first_residual == 0) first_residual = residual;
       const double t = elapsed();
+      history << step << "," << t << "," << k * h * h << "," << residual << "\n";
       if (t - last_print >= 10.0) {
         last_print = t;
         // Time left from the residual's decay so far (geometric in the steps).
@@ -310,6 +315,10 @@ Json run_flow(const FlowOptions& o) {
       return true;
     };
     const voxel::StokesResult r = voxel::solve_stokes(v, axis, bounds, so);
+    if (r.percolates) {
+      dem::write_file_atomic((out / ("convergence_" + ax + ".csv")).string(), history.str());
+      files.push_back("convergence_" + ax + ".csv");
+    }
     desc_f[ax] = voxel::describe_boundaries(bounds, axis, true);
     const double k = r.permeability_voxel2 * h * h;
     k_m2[ax] = k;

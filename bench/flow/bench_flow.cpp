@@ -72,12 +72,22 @@ int main(int argc, char** argv) {
   o.threads = threads;
   o.tolerance = 1e-300;  // run exactly STEPS steps
   o.max_steps = steps;
-  o.check_every = steps;
+  // The rate over the steps after the first check (the graph's set-up and the first steps' page
+  // faults excluded).
+  o.check_every = std::max(1L, steps / 10);
+  std::chrono::steady_clock::time_point t_first;
+  long first_step = 0;
+  o.progress = [&](long step, double, double) {
+    if (first_step == 0) {
+      first_step = step;
+      t_first = std::chrono::steady_clock::now();
+    }
+    return true;
+  };
   TransportBoundaries b;
-  const auto t0 = std::chrono::steady_clock::now();
   const StokesResult r = solve_stokes(v, 2, b, o);
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double updates = double(r.nodes) * double(r.steps);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_first).count();
+  const double updates = double(r.nodes) * double(r.steps - first_step);
   const double bytes_per_update = 19 * 8 * 2 + 18 * 4;
   std::printf("image,dims,nodes,steps,threads,seconds,mnups,gb_per_s_moved,triad_gb_per_s,share_of_bound\n");
   std::printf("%s,%ldx%ldx%ld,%ld,%ld,%d,%.3f,%.2f,%.2f,%.2f,%.3f\n", image.c_str(), long(v.lattice.dims[0]),

@@ -100,7 +100,9 @@ struct StepParams {
 };
 
 /// One collide-and-stream step from `src` to `dst` over nodes [begin, end). With kMeasure the
-/// block's sums are returned (moments of the populations arriving in this step).
+/// block's sums are returned (moments of the populations arriving in this step). The moments and
+/// the nine pairs are written out for D3Q19 (kC's order), so that no velocity table is read in the
+/// loop: the step is then limited by memory, not by arithmetic.
 template <bool kMeasure>
 BlockSums step_range(const Lattice& lat, const double* __restrict src, double* __restrict dst, const StepParams& p,
                      std::int64_t begin, std::int64_t end) {
@@ -109,22 +111,24 @@ BlockSums step_range(const Lattice& lat, const double* __restrict src, double* _
   const std::int32_t* __restrict links = lat.links.data();
   const double op = p.omega_plus, om = p.omega_minus;
   const double fx = p.force[0], fy = p.force[1], fz = p.force[2];
+  constexpr double w1 = 1.0 / 18, w2 = 1.0 / 36, t1 = 3.0 * w1, t2 = 3.0 * w2, w0 = 1.0 / 3;
   // (1 − ω−/2)·3 w_q c_q·F for the first member of each pair.
-  double source[kQ];
-  for (int q = 0; q < kQ; ++q) source[q] = (1.0 - 0.5 * om) * 3.0 * kW[q] * (kC[q][0] * fx + kC[q][1] * fy + kC[q][2] * fz);
+  const double g = 1.0 - 0.5 * om;
+  const double s1 = g * t1 * fx, s3 = g * t1 * fy, s5 = g * t1 * fz, s7 = g * t2 * (fx + fy), s9 = g * t2 * (fx - fy),
+               s11 = g * t2 * (fx + fz), s13 = g * t2 * (fx - fz), s15 = g * t2 * (fy + fz), s17 = g * t2 * (fy - fz);
+  double* __restrict d[kQ];
+  for (int q = 0; q < kQ; ++q) d[q] = dst + q * n;
   for (std::int64_t node = begin; node < end; ++node) {
-    double fin[kQ];
-    fin[0] = src[node];
     const std::int32_t* l = links + node * 18;
-    for (int q = 1; q < kQ; ++q) fin[q] = src[l[q - 1]];
-    double rho = 0, jx = 0, jy = 0, jz = 0;
-    for (int q = 0; q < kQ; ++q) {
-      rho += fin[q];
-      jx += kC[q][0] * fin[q];
-      jy += kC[q][1] * fin[q];
-      jz += kC[q][2] * fin[q];
-    }
-    const double ux = jx + 0.5 * fx, uy = jy + 0.5 * fy, uz = jz + 0.5 * fz;
+    const double f0 = src[node];
+    const double f1 = src[l[0]], f2 = src[l[1]], f3 = src[l[2]], f4 = src[l[3]], f5 = src[l[4]], f6 = src[l[5]];
+    const double f7 = src[l[6]], f8 = src[l[7]], f9 = src[l[8]], f10 = src[l[9]], f11 = src[l[10]], f12 = src[l[11]];
+    const double f13 = src[l[12]], f14 = src[l[13]], f15 = src[l[14]], f16 = src[l[15]], f17 = src[l[16]],
+                 f18 = src[l[17]];
+    const double rho = f0 + f1 + f2 + f3 + f4 + f5 + f6 + f7 + f8 + f9 + f10 + f11 + f12 + f13 + f14 + f15 + f16 + f17 + f18;
+    const double ux = (f1 - f2) + (f7 - f8) + (f9 - f10) + (f11 - f12) + (f13 - f14) + 0.5 * fx;
+    const double uy = (f3 - f4) + (f7 - f8) - (f9 - f10) + (f15 - f16) + (f17 - f18) + 0.5 * fy;
+    const double uz = (f5 - f6) + (f11 - f12) - (f13 - f14) + (f15 - f16) - (f17 - f18) + 0.5 * fz;
     if constexpr (kMeasure) {
       const std::uint8_t t = lat.tags[node];
       if (t & kInSample) {
@@ -134,16 +138,26 @@ BlockSums step_range(const Lattice& lat, const double* __restrict src, double* _
       if (t & kInletLayer) s.rho_in += rho;
       if (t & kOutletLayer) s.rho_out += rho;
     }
-    dst[node] = fin[0] - op * (fin[0] - kW[0] * rho);
-    for (int q = 1; q < kQ; q += 2) {
-      const int r = q + 1;
-      const double cu = kC[q][0] * ux + kC[q][1] * uy + kC[q][2] * uz;
-      const double fp = 0.5 * (fin[q] + fin[r]), fm = 0.5 * (fin[q] - fin[r]);
-      const double a = op * (fp - kW[q] * rho);
-      const double b = om * (fm - 3.0 * kW[q] * cu);
-      dst[q * n + node] = fin[q] - a - b + source[q];
-      dst[r * n + node] = fin[r] - a + b - source[q];
-    }
+    d[0][node] = f0 - op * (f0 - w0 * rho);
+    const double e1 = w1 * rho, e2 = w2 * rho;
+    // The pair (q, q + 1): symmetric part relaxes to w ρ at ω+, antisymmetric to 3 w c·u at ω−.
+#define SEDROCK_TRT_PAIR(Q, R, W, E, T, CU, SRC)               \
+  {                                                             \
+    const double a = op * (0.5 * (f##Q + f##R) - (E));          \
+    const double b = om * (0.5 * (f##Q - f##R) - (T) * (CU));   \
+    d[Q][node] = f##Q - a - b + (SRC);                          \
+    d[R][node] = f##R - a + b - (SRC);                          \
+  }
+    SEDROCK_TRT_PAIR(1, 2, w1, e1, t1, ux, s1)
+    SEDROCK_TRT_PAIR(3, 4, w1, e1, t1, uy, s3)
+    SEDROCK_TRT_PAIR(5, 6, w1, e1, t1, uz, s5)
+    SEDROCK_TRT_PAIR(7, 8, w2, e2, t2, ux + uy, s7)
+    SEDROCK_TRT_PAIR(9, 10, w2, e2, t2, ux - uy, s9)
+    SEDROCK_TRT_PAIR(11, 12, w2, e2, t2, ux + uz, s11)
+    SEDROCK_TRT_PAIR(13, 14, w2, e2, t2, ux - uz, s13)
+    SEDROCK_TRT_PAIR(15, 16, w2, e2, t2, uy + uz, s15)
+    SEDROCK_TRT_PAIR(17, 18, w2, e2, t2, uy - uz, s17)
+#undef SEDROCK_TRT_PAIR
   }
   return s;
 }

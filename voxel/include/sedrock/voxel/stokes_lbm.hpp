@@ -17,7 +17,7 @@ namespace sedrock::voxel {
 
 /// @brief The knobs of the Stokes solve.
 struct StokesOptions {
-  double tau = 1.0;             ///< τ+ (symmetric relaxation time), > 0.5; ν = (τ+ − ½)/3 voxel²/step
+  double tau = 0.7;             ///< τ+ (symmetric relaxation time), > 0.5; ν = (τ+ − ½)/3 voxel²/step
   double magic = 3.0 / 16.0;    ///< Λ = (τ+ − ½)(τ− − ½), > 0
   double tolerance = 1e-5;      ///< converged when k changes by less than this (relative) over one check
   long check_every = 100;       ///< steps between convergence checks, >= 1
