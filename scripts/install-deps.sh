@@ -11,3 +11,9 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libgtest-dev libgmock-dev libtiff-dev libpng-dev nlohmann-json3-dev libtomlplusplus-dev libcli11-dev \
   libfmt-dev python3 python3-numpy \
   clang libfuzzer-14-dev libomp-14-dev >/dev/null
+# The studies (not CI): `bash scripts/install-deps.sh --studies` adds matplotlib for the k–φ plot
+# (scripts/transport-k-phi.sh) and Debian's OpenFOAM for the independent flow check
+# (sedrock-flow --export-openfoam, docs/transport.md).
+if [ "${1:-}" = "--studies" ]; then
+  $SUDO apt-get install -y -qq --no-install-recommends python3-matplotlib openfoam >/dev/null
+fi

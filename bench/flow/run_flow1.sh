@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# FLOW1 (docs/benchmarks.md): k_z of the central 200 x 200 x 120 voxels (1 x 1 x 0.6 mm) of the
+# chain's cemented golden layer, to 1%. In one sitting: the machine's memory bandwidth (a
+# STREAM-like triad, 1 and 2 threads), the flow kernel's rate (1 and 2 threads) against the bound it
+# implies, sedrock-flow's time to solution and memory (2 threads), and, with --openfoam, simpleFoam
+# on the same voxels on 2 ranks.
+#   bash bench/flow/run_flow1.sh IMAGE [OUT=out/flow1] [--openfoam]
+# IMAGE: 3-cement/labels.tif of `sedrock-reconstruct --out DIR` (the main job, 800 x 800 x 120).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+image=${1:?usage: run_flow1.sh IMAGE [OUT] [--openfoam]}
+out=${2:-out/flow1}
+openfoam=${3:-}
+b=build/bench/flow
+mkdir -p "$out"
+# The central 1 x 1 mm of the layer's 4 x 4 mm footprint (the layer starts 0.5 mm inside the walls).
+region="0.0020 0.0030 0.0020 0.0030 0.0022 0.0028"
+echo "== triad"
+OMP_NUM_THREADS=1 $b/stream_triad 512 | tee "$out/triad_1.csv"
+OMP_NUM_THREADS=2 $b/stream_triad 512 | tee "$out/triad_2.csv"
+t1=$(tail -1 "$out/triad_1.csv" | cut -d, -f4)
+t2=$(tail -1 "$out/triad_2.csv" | cut -d, -f4)
+echo "== kernel rate (voxels 300-500 x 300-500 x 0-120 of the layer)"
+$b/bench_flow "$image" 300 1 300 500 300 500 0 120 --triad "$t1" | tee "$out/kernel_1.csv"
+$b/bench_flow "$image" 300 2 300 500 300 500 0 120 --triad "$t2" | tail -1 | tee -a "$out/kernel_1.csv"
+echo "== time to solution (2 threads)"
+/usr/bin/time -v build/apps/flow/sedrock-flow --image "$image" --region $region --axis z --threads 2 \
+  --out "$out/sedrock" ${openfoam:+--export-openfoam "$out/openfoam"} 2> "$out/sedrock.log"
+grep -E "Elapsed|Maximum resident" "$out/sedrock.log"
+python3 - "$out/sedrock" <<'PY'
+import csv, json, sys
+d = sys.argv[1]
+s = json.load(open(d + "/summary.json"))
+rows = list(csv.DictReader(l for l in open(d + "/convergence_z.csv") if not l.startswith("#")))
+k = float(rows[-1]["k_m2"])
+# The first check after which k stays within 1% of the converged value.
+t1 = next(float(r["elapsed_s"]) for i, r in enumerate(rows) if all(abs(float(q["k_m2"]) / k - 1) < 0.01 for q in rows[i:]))
+print(json.dumps({"k_z_m2": k, "k_z_darcy": s["permeability_darcy"]["z"], "porosity": s["porosity"],
+                  "steps": s["iterations"]["flow"]["z"], "wall_seconds": s["wall_seconds"],
+                  "seconds_to_within_1pct": t1, "nodes": s["fluid_nodes"]["z"]}, indent=2))
+PY
+if [ -n "$openfoam" ]; then
+  echo "== simpleFoam, 2 ranks"
+  set +u
+  # shellcheck disable=SC1091
+  . /usr/share/openfoam/etc/bashrc || true
+  set -u
+  /usr/bin/time -v "$out/openfoam/Allrun" 2 2> "$out/openfoam.time"
+  grep -E "Elapsed|Maximum resident" "$out/openfoam.time"
+fi
