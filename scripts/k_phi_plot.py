@@ -11,7 +11,7 @@ out = sys.argv[1]
 rows = []
 for line in open(os.path.join(out, "commands.txt")):
     name, command = line.rstrip("\n").split("|", 1)
-    s = json.load(open(os.path.join(out, name, "summary.json")))
+    s = json.load(open(os.path.join(out, "flow", name, "summary.json")))
     phi = s["porosity"]
     k_md = s["permeability_darcy"]["z"] * 1e3
     trend = 0.303 * (100 * phi) ** 3.05

@@ -17,11 +17,13 @@ bin=build/apps
 mkdir -p "$out"
 region="0.0020 0.0030 0.0020 0.0030 0.0022 0.0028"
 region_csv="0.0020,0.0030,0.0020,0.0030,0.0022,0.0028"
-flow() {  # flow NAME ARGS...: sedrock-flow on a pack or image, z only; one line of the table
+flow() {  # flow NAME ARGS...: sedrock-flow on a pack or image, z only, into OUT/flow/NAME
   local name=$1
   shift
-  if [ ! -f "$out/$name/summary.json" ]; then
-    "$bin/flow/sedrock-flow" "$@" --region $region --axis z --threads "$threads" --out "$out/$name" 2> "$out/$name.log"
+  mkdir -p "$out/flow"
+  if [ ! -f "$out/flow/$name/summary.json" ]; then
+    "$bin/flow/sedrock-flow" "$@" --region $region --axis z --threads "$threads" --out "$out/flow/$name" \
+      2> "$out/flow/$name.log"
   fi
   echo "$name|sedrock-flow $*" >> "$out/commands.txt"
 }

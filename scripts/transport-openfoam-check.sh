@@ -12,9 +12,10 @@ out=${2:-out/openfoam-check}
 np=${3:-2}
 region="0.002375 0.002625 0.002375 0.002625 0.002375 0.002625"
 mkdir -p "$out"
-set +u
+# OpenFOAM's bashrc reads the caller's arguments as its own: source it with none.
+set +u --
 # shellcheck disable=SC1091
-. /usr/share/openfoam/etc/bashrc
+. /usr/share/openfoam/etc/bashrc 2> /dev/null || true
 set -u
 for refine in 1 2; do
   d="$out/refine$refine"

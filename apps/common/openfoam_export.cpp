@@ -106,11 +106,11 @@ Json write_case(const voxel::LabelVolume& v, int axis, int layers, const fs::pat
   for (const char* patch : {"inlet", "outlet"})
     cd << "    flux_" << patch << "\n    {\n        type surfaceFieldValue;\n        libs (\"libfieldFunctionObjects.so\");\n"
        << "        regionType patch;\n        name " << patch << ";\n        operation sum;\n        fields (phi);\n"
-       << "        writeFields false;\n        writeControl timeStep;\n        writeInterval 10;\n        log false;\n    }\n";
+       << "        writeFields false;\n        writeControl timeStep;\n        writeInterval 1;\n        log false;\n    }\n";
   for (const char* zone : {"inlet_layer", "outlet_layer"})
     cd << "    p_" << zone << "\n    {\n        type volFieldValue;\n        libs (\"libfieldFunctionObjects.so\");\n"
        << "        regionType cellZone;\n        name " << zone << ";\n        operation volAverage;\n        fields (p);\n"
-       << "        writeFields false;\n        writeControl timeStep;\n        writeInterval 10;\n        log false;\n    }\n";
+       << "        writeFields false;\n        writeControl timeStep;\n        writeInterval 1;\n        log false;\n    }\n";
   cd << "}\n";
   write(dir / "system/controlDict", cd.str());
   write(dir / "system/fvSchemes",
@@ -128,8 +128,12 @@ Json write_case(const voxel::LabelVolume& v, int axis, int layers, const fs::pat
             "SIMPLE\n{\n    nNonOrthogonalCorrectors 0;\n    consistent yes;\n    residualControl\n    {\n"
             "        p 1e-6;\n        U 1e-7;\n    }\n}\n\n"
             "relaxationFactors\n{\n    equations\n    {\n        U 0.9;\n    }\n}\n");
+  // Debian's OpenFOAM is built without scotch (its scotch method is a stub): slabs along the
+  // flow axis by the `simple` method; Allrun sets the count.
+  std::string slabs = axis == 0 ? "(2 1 1)" : axis == 1 ? "(1 2 1)" : "(1 1 2)";
   write(dir / "system/decomposeParDict",
-        header("dictionary", "decomposeParDict") + "numberOfSubdomains 2;\nmethod scotch;\n");
+        header("dictionary", "decomposeParDict") + "numberOfSubdomains 2;\nmethod simple;\nsimpleCoeffs\n{\n    n " +
+            slabs + ";\n    delta 0.001;\n}\n");
   std::ostringstream tp;
   tp.precision(12);
   tp << header("dictionary", "transportProperties") << "transportModel Newtonian;\nnu " << nu_m2_s << ";\n";
@@ -189,6 +193,8 @@ Json write_case(const voxel::LabelVolume& v, int axis, int layers, const fs::pat
       "topoSet > log.topoSet 2>&1\n"
       "if [ \"$NP\" -gt 1 ]; then\n"
       "  foamDictionary -entry numberOfSubdomains -set \"$NP\" system/decomposeParDict > /dev/null\n"
+      "  foamDictionary -entry simpleCoeffs/n -set \"" + std::string(axis == 0 ? "($NP 1 1)" : axis == 1 ? "(1 $NP 1)" : "(1 1 $NP)") +
+      "\" system/decomposeParDict > /dev/null\n"
       "  decomposePar -force > log.decomposePar 2>&1\n"
       "  mpirun --allow-run-as-root -np \"$NP\" simpleFoam -parallel > log.simpleFoam 2>&1\n"
       "else\n"

@@ -181,6 +181,7 @@ void write_speed_png(const voxel::LabelVolume& v, const std::vector<float>& velo
   const int w = static_cast<int>(d[a]), hgt = static_cast<int>(d[b]);
   const int px = std::max(1, std::min(16, 480 / std::max(w, hgt)));
   std::vector<double> speed(static_cast<std::size_t>(w) * hgt, 0.0);
+  std::vector<std::uint8_t> labels(speed.size(), 0);
   double vmax = 0;
   for (int y = 0; y < hgt; ++y)
     for (int x = 0; x < w; ++x) {
@@ -189,6 +190,7 @@ void write_speed_png(const voxel::LabelVolume& v, const std::vector<float>& velo
       c[a] = x;
       c[b] = y;
       const std::size_t n = v.index(c[0], c[1], c[2]);
+      labels[static_cast<std::size_t>(y) * w + x] = v.labels[n];
       const double s = scale_m_s * std::sqrt(double(velocity[3 * n]) * velocity[3 * n] +
                                              double(velocity[3 * n + 1]) * velocity[3 * n + 1] +
                                              double(velocity[3 * n + 2]) * velocity[3 * n + 2]);
@@ -209,11 +211,7 @@ void write_speed_png(const voxel::LabelVolume& v, const std::vector<float>& velo
   const double lo = std::log10(std::max(vmax, 1e-300)) - 3.0;
   for (int y = 0; y < hgt; ++y)
     for (int x = 0; x < w; ++x) {
-      std::int64_t c[3];
-      c[axis] = mid;
-      c[a] = x;
-      c[b] = y;
-      const std::uint8_t label = v.at(c[0], c[1], c[2]);
+      const std::uint8_t label = labels[static_cast<std::size_t>(y) * w + x];
       const double s = speed[static_cast<std::size_t>(y) * w + x];
       const Colour col = label != 0 ? Colour{150, 150, 150}
                                     : (s <= 0 ? colours::white : colours::ramp((std::log10(s) - lo) / 3.0));

@@ -41,9 +41,10 @@ print(json.dumps({"k_z_m2": k, "k_z_darcy": s["permeability_darcy"]["z"], "poros
 PY
 if [ -n "$openfoam" ]; then
   echo "== simpleFoam, 2 ranks"
-  set +u
+  # OpenFOAM's bashrc reads the caller's arguments as its own: source it with none.
+  set +u --
   # shellcheck disable=SC1091
-  . /usr/share/openfoam/etc/bashrc || true
+  . /usr/share/openfoam/etc/bashrc 2> /dev/null || true
   set -u
   /usr/bin/time -v "$out/openfoam/Allrun" 2 2> "$out/openfoam.time"
   grep -E "Elapsed|Maximum resident" "$out/openfoam.time"
