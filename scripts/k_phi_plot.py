@@ -31,6 +31,7 @@ try:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 except ImportError:
     sys.exit("python3-matplotlib is needed for the plot (apt-get install python3-matplotlib); the table is written")
 fig, ax = plt.subplots(figsize=(7, 5), dpi=110)
@@ -46,8 +47,9 @@ for prefix, marker, colour, label in groups:
     if pts:
         ax.plot([100 * r["porosity"] for r in pts], [r["k_md"] for r in pts], marker, color=colour, ms=7, label=label, ls="none")
 ax.axvspan(5, 9, color="0.92", zorder=0)
-ax.text(5.2, ax.get_ylim()[0] * 3 if ax.get_ylim()[0] > 0 else 1, "trend not valid", fontsize=8, color="0.4")
+ax.text(0.02, 0.03, "φ < 9%: outside the trend's range", transform=ax.transAxes, fontsize=8, color="0.4")
 ax.set_xscale("log")
+ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
 ax.set_yscale("log")
 ax.set_xlim(5, 45)
 ax.set_xticks([5, 10, 15, 20, 30, 40])
@@ -56,7 +58,7 @@ ax.set_xlabel("porosity φ (%)")
 ax.set_ylabel("permeability k_z (mD)")
 ax.set_title("sedrock's rock along the chain against the Fontainebleau k–φ trend")
 ax.grid(True, which="both", ls=":", lw=0.5)
-ax.legend(fontsize=8, loc="upper left")
+ax.legend(fontsize=8, loc="lower right")
 fig.tight_layout()
 fig.savefig(os.path.join(out, "k-phi.png"))
 print("wrote", os.path.join(out, "k-phi.png"))

@@ -46,4 +46,5 @@ for cement in "1 0.10" "1 0.14" "1 0.18" "1 0.22" "0 0.18" "-1 0.18"; do
   fi
   flow "$name" --image "$out/$name/labels.tif"
 done
-python3 scripts/k_phi_plot.py "$out"
+# Debian's python3 (its python3-matplotlib), not another python3 first on PATH.
+"$( [ -x /usr/bin/python3 ] && echo /usr/bin/python3 || echo python3)" scripts/k_phi_plot.py "$out"
