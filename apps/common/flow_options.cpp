@@ -85,8 +85,7 @@ void check_flow_options(const FlowOptions& o) {
     for (double v : *o.region_m)
       if (!std::isfinite(v)) fail("region", "must hold six finite numbers (metres)");
   if (o.axes.empty()) fail("axis", "needs at least one axis");
-  if (!std::isfinite(o.stokes.tau) || !(o.stokes.tau > 0.5)) fail("flow.tau", "must be finite and above 0.5");
-  if (!std::isfinite(o.stokes.tau) || o.stokes.tau > 100) fail("flow.tau", "must be at most 100");
+  if (!(o.stokes.tau > 0.5 && o.stokes.tau <= 100)) fail("flow.tau", "must be in (0.5, 100]");
   finite_positive(o.stokes.magic, "flow.magic", "dimensionless");
   finite_positive(o.stokes.tolerance, "flow.tolerance", "relative change of k per check");
   if (o.stokes.tolerance >= 1) fail("flow.tolerance", "must be below 1");

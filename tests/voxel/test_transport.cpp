@@ -197,6 +197,24 @@ TEST(TransportVerification, PermeabilityDoesNotDependOnTheRelaxationTime) {
   for (double x : k) EXPECT_NEAR(x / k[0], 1.0, 1e-4);
 }
 
+// Nor on the stopping rules: the LBM tolerance from 1e-4 to 1e-8 moves k by less than 1%, the CG
+// tolerance from 1e-6 to 1e-11 moves F by less than 1e-4.
+TEST(TransportVerification, ResultsDoNotDependOnTheTolerances) {
+  const LabelVolume v = tc::sphere_cell(16, 0.343);
+  StokesOptions loose = tight(), strict = tight();
+  loose.tolerance = 1e-4;
+  strict.tolerance = 1e-8;
+  const double k_loose = solve_stokes(v, 0, periodic_cell(), loose).permeability_voxel2;
+  const double k_strict = solve_stokes(v, 0, periodic_cell(), strict).permeability_voxel2;
+  EXPECT_NEAR(k_loose / k_strict, 1.0, 0.01);
+  ConductionOptions c_loose, c_strict;
+  c_loose.tolerance = 1e-6;
+  c_strict.tolerance = 1e-11;
+  const double f_loose = solve_conduction(v, 0, TransportBoundaries{}, c_loose).formation_factor;
+  const double f_strict = solve_conduction(v, 0, TransportBoundaries{}, c_strict).formation_factor;
+  EXPECT_NEAR(f_loose / f_strict, 1.0, 1e-4);
+}
+
 // Zick & Homsy's simple cubic arrays (voxel spheres of the array's solid fraction): the staircase
 // sphere under bounce-back is a slightly larger obstacle than the sphere, so k is low by an error
 // that falls about as 1/a. Measured (Λ = 3/16): c = 0.216 at a = 6.0, 8.2, 10.4 voxels: −7.1%, −3.4%,
