@@ -21,8 +21,10 @@ target_include_directories(sedrock_voxel PUBLIC
 target_link_libraries(sedrock_voxel PUBLIC Eigen3::Eigen TBB::tbb OpenMP::OpenMP_CXX
   PRIVATE OpenVDB::openvdb CGAL::CGAL PkgConfig::FFTW TIFF::TIFF PNG::PNG)
 target_compile_options(sedrock_voxel PRIVATE -O2)
-# The transport kernels are memory-bound loops over the pore nodes (docs/transport.md).
-set_source_files_properties(src/stokes_lbm.cpp src/conduction.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+# The transport kernels are memory-bound loops over the pore nodes (docs/transport.md). No FMA
+# contraction: the flow step is compiled for several instruction sets (stokes_lbm.cpp), and every
+# one of them gives the same bits.
+set_source_files_properties(src/stokes_lbm.cpp src/conduction.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-ffp-contract=off")
 install(TARGETS sedrock_voxel EXPORT sedrockTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

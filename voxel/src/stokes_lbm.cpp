@@ -20,7 +20,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 #include <sstream>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "sedrock/voxel/errors.hpp"
 
@@ -36,7 +43,8 @@ constexpr double kW[kQ] = {1.0 / 3,  1.0 / 18, 1.0 / 18, 1.0 / 18, 1.0 / 18, 1.0
                            1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36,
                            1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36};
 constexpr int opposite(int q) { return q == 0 ? 0 : (q % 2 == 1 ? q + 1 : q - 1); }
-constexpr std::int64_t kBlock = 4096;  // nodes per block of the checks' sums
+constexpr std::int64_t kBlock = 4096;  // nodes per block of the checks' sums (a multiple of kLanes)
+constexpr double kStreamStoreBytes = 64.0 * 1024 * 1024;
 
 enum NodeTag : std::uint8_t { kInSample = 1, kInletLayer = 2, kOutletLayer = 4 };
 
@@ -48,26 +56,70 @@ struct BlockSums {
   double max_speed2 = 0; // max |u|² over the sample's nodes
 };
 
+/// An array of doubles on 64-byte (cache-line) boundaries, for whole-line streaming stores.
+class AlignedDoubles {
+ public:
+  AlignedDoubles() = default;
+  explicit AlignedDoubles(std::size_t n)
+      : data_(static_cast<double*>(::operator new[](bytes(n), std::align_val_t(kAlign)))), size_(n) {
+#if defined(__linux__)
+    // Huge pages where the kernel grants them on request: a step runs 38 streams through the
+    // buffers, and 4 KiB pages cost a TLB miss every few nodes.
+    madvise(data_, bytes(n), MADV_HUGEPAGE);
+#endif
+    std::fill(data_, data_ + n, 0.0);
+  }
+  AlignedDoubles(AlignedDoubles&& o) noexcept : data_(o.data_), size_(o.size_) { o.data_ = nullptr; o.size_ = 0; }
+  AlignedDoubles& operator=(AlignedDoubles&& o) noexcept {
+    std::swap(data_, o.data_);
+    std::swap(size_, o.size_);
+    return *this;
+  }
+  AlignedDoubles(const AlignedDoubles&) = delete;
+  AlignedDoubles& operator=(const AlignedDoubles&) = delete;
+  ~AlignedDoubles() { ::operator delete[](data_, std::align_val_t(kAlign)); }
+  double* data() { return data_; }
+  const double* data() const { return data_; }
+  std::size_t size() const { return size_; }
+
+ private:
+  static constexpr std::size_t kAlign = 2 * 1024 * 1024;
+  static std::size_t bytes(std::size_t n) { return (n * sizeof(double) + kAlign - 1) / kAlign * kAlign; }
+  double* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+/// Nodes are updated in chunks of kLanes consecutive nodes: their populations are gathered into a
+/// small staging array, collided there (a loop over the chunk's nodes that the compiler
+/// vectorises), and written out as one whole cache line per population.
+constexpr std::int64_t kLanes = 8;
+constexpr std::int64_t kPrefetchNodes = 4 * kLanes;
+
 struct Lattice {
-  std::int64_t n = 0;
-  std::vector<double> f, g;              // populations, q·n + node
-  std::vector<std::int32_t> links;       // 18 per node (q = 1..18): source index into the buffer
-  std::vector<std::uint8_t> tags;
+  std::int64_t n = 0;        // fluid nodes
+  std::int64_t stride = 0;   // n rounded up to kLanes: the length of one population's array
+  AlignedDoubles f, g;       // populations, q·stride + node
+  /// 18 per node (q = 1..18), the source index into the buffer, chunk-major:
+  /// links[(chunk·18 + q − 1)·kLanes + lane]. The padding nodes past n read slot 0 and are never read.
+  std::vector<std::int32_t> links;
+  std::vector<std::uint8_t> tags;  // per node (stride of them; 0 on padding nodes)
 };
 
 Lattice build_lattice(const PoreGraph& pg, int nt) {
   Lattice lat;
   lat.n = pg.node_count();
-  if (lat.n * kQ >= std::numeric_limits<std::int32_t>::max())
+  lat.stride = (lat.n + kLanes - 1) / kLanes * kLanes;
+  if (lat.stride * kQ >= std::numeric_limits<std::int32_t>::max())
     throw InputError("image: " + std::to_string(lat.n) + " fluid nodes exceed the 32-bit links of the flow solver (" +
-                     std::to_string(std::numeric_limits<std::int32_t>::max() / kQ) + " at most)");
-  const std::int64_t n = lat.n;
-  lat.links.resize(static_cast<std::size_t>(n * 18));
-  lat.tags.assign(static_cast<std::size_t>(n), 0);
+                     std::to_string(std::numeric_limits<std::int32_t>::max() / kQ - kLanes) + " at most)");
+  const std::int64_t n = lat.n, stride = lat.stride;
+  lat.links.assign(static_cast<std::size_t>(stride * 18), 0);
+  lat.tags.assign(static_cast<std::size_t>(stride), 0);
   const auto& d = pg.dims;
 #pragma omp parallel for schedule(static) num_threads(nt)
   for (std::int64_t node = 0; node < n; ++node) {
     const auto& c = pg.coords[node];
+    const std::int64_t chunk = node / kLanes, lane = node % kLanes;
     for (int q = 1; q < kQ; ++q) {
       std::array<std::int64_t, 3> s{c[0] - kC[q][0], c[1] - kC[q][1], c[2] - kC[q][2]};
       bool inside = true;
@@ -77,8 +129,8 @@ Lattice build_lattice(const PoreGraph& pg, int nt) {
         else inside = false;
       }
       const std::int32_t m = inside ? pg.node_of_voxel[pg.voxel_index(s[0], s[1], s[2])] : -1;
-      lat.links[node * 18 + (q - 1)] =
-          m >= 0 ? static_cast<std::int32_t>(q * n + m) : static_cast<std::int32_t>(opposite(q) * n + node);
+      lat.links[(chunk * 18 + (q - 1)) * kLanes + lane] =
+          m >= 0 ? static_cast<std::int32_t>(q * stride + m) : static_cast<std::int32_t>(opposite(q) * stride + node);
     }
     const std::int64_t sc = pg.sample_coordinate(node);
     std::uint8_t t = 0;
@@ -87,8 +139,8 @@ Lattice build_lattice(const PoreGraph& pg, int nt) {
     if (pg.pad > 0 && sc == pg.sample_length) t |= kOutletLayer;
     lat.tags[node] = t;
   }
-  lat.f.assign(static_cast<std::size_t>(n * kQ), 0.0);
-  lat.g.assign(static_cast<std::size_t>(n * kQ), 0.0);
+  lat.f = AlignedDoubles(static_cast<std::size_t>(stride * kQ));
+  lat.g = AlignedDoubles(static_cast<std::size_t>(stride * kQ));
   return lat;
 }
 
@@ -97,17 +149,30 @@ struct StepParams {
   double omega_plus, omega_minus;
   double force[3];        // lattice force density
   int axis;
+  bool stream_stores;     // write with non-temporal stores (lattices larger than the caches)
 };
 
-/// One collide-and-stream step from `src` to `dst` over nodes [begin, end). With kMeasure the
-/// block's sums are returned (moments of the populations arriving in this step). The moments and
-/// the nine pairs are written out for D3Q19 (kC's order), so that no velocity table is read in the
-/// loop: the step is then limited by memory, not by arithmetic.
+/// Store one chunk's population q: a whole cache line.
+inline void store_line(double* __restrict dst, const double* __restrict v, bool stream) {
+#if defined(__SSE2__)
+  if (stream) {
+    for (int i = 0; i < kLanes; i += 2) _mm_stream_pd(dst + i, _mm_load_pd(v + i));
+    return;
+  }
+#endif
+  (void)stream;
+  for (int i = 0; i < kLanes; ++i) dst[i] = v[i];
+}
+
+/// One collide-and-stream step from `src` to `dst` over nodes [begin, end) (begin a multiple of
+/// kLanes; end a multiple of kLanes or the stride). With kMeasure the block's sums are returned
+/// (moments of the populations arriving in this step). The moments and the nine pairs are written
+/// out for D3Q19 (kC's order), so that no velocity table is read in the loop.
 template <bool kMeasure>
-BlockSums step_range(const Lattice& lat, const double* __restrict src, double* __restrict dst, const StepParams& p,
+inline __attribute__((always_inline)) BlockSums step_range(const Lattice& lat, const double* __restrict src, double* __restrict dst, const StepParams& p,
                      std::int64_t begin, std::int64_t end) {
   BlockSums s;
-  const std::int64_t n = lat.n;
+  const std::int64_t stride = lat.stride;
   const std::int32_t* __restrict links = lat.links.data();
   const double op = p.omega_plus, om = p.omega_minus;
   const double fx = p.force[0], fy = p.force[1], fz = p.force[2];
@@ -116,50 +181,94 @@ BlockSums step_range(const Lattice& lat, const double* __restrict src, double* _
   const double g = 1.0 - 0.5 * om;
   const double s1 = g * t1 * fx, s3 = g * t1 * fy, s5 = g * t1 * fz, s7 = g * t2 * (fx + fy), s9 = g * t2 * (fx - fy),
                s11 = g * t2 * (fx + fz), s13 = g * t2 * (fx - fz), s15 = g * t2 * (fy + fz), s17 = g * t2 * (fy - fz);
-  double* __restrict d[kQ];
-  for (int q = 0; q < kQ; ++q) d[q] = dst + q * n;
-  for (std::int64_t node = begin; node < end; ++node) {
-    const std::int32_t* l = links + node * 18;
-    const double f0 = src[node];
-    const double f1 = src[l[0]], f2 = src[l[1]], f3 = src[l[2]], f4 = src[l[3]], f5 = src[l[4]], f6 = src[l[5]];
-    const double f7 = src[l[6]], f8 = src[l[7]], f9 = src[l[8]], f10 = src[l[9]], f11 = src[l[10]], f12 = src[l[11]];
-    const double f13 = src[l[12]], f14 = src[l[13]], f15 = src[l[14]], f16 = src[l[15]], f17 = src[l[16]],
-                 f18 = src[l[17]];
-    const double rho = f0 + f1 + f2 + f3 + f4 + f5 + f6 + f7 + f8 + f9 + f10 + f11 + f12 + f13 + f14 + f15 + f16 + f17 + f18;
-    const double ux = (f1 - f2) + (f7 - f8) + (f9 - f10) + (f11 - f12) + (f13 - f14) + 0.5 * fx;
-    const double uy = (f3 - f4) + (f7 - f8) - (f9 - f10) + (f15 - f16) + (f17 - f18) + 0.5 * fy;
-    const double uz = (f5 - f6) + (f11 - f12) - (f13 - f14) + (f15 - f16) - (f17 - f18) + 0.5 * fz;
-    if constexpr (kMeasure) {
-      const std::uint8_t t = lat.tags[node];
-      if (t & kInSample) {
-        s.flux += p.axis == 0 ? ux : (p.axis == 1 ? uy : uz);
-        s.max_speed2 = std::max(s.max_speed2, ux * ux + uy * uy + uz * uz);
+  alignas(64) double in[kQ][kLanes];
+  alignas(64) double out[kQ][kLanes];
+  alignas(64) double uxs[kLanes], uys[kLanes], uzs[kLanes], rhos[kLanes];
+  for (std::int64_t chunk = begin; chunk < end; chunk += kLanes) {
+    const std::int32_t* __restrict l = links + chunk * 18;
+    if (chunk + kPrefetchNodes < end) {
+      const std::int32_t* lp = l + kPrefetchNodes * 18;
+      for (int q = 0; q < 18; ++q) {
+        __builtin_prefetch(src + lp[q * kLanes], 0, 2);
+        __builtin_prefetch(src + lp[q * kLanes + kLanes - 1], 0, 2);
       }
-      if (t & kInletLayer) s.rho_in += rho;
-      if (t & kOutletLayer) s.rho_out += rho;
     }
-    d[0][node] = f0 - op * (f0 - w0 * rho);
-    const double e1 = w1 * rho, e2 = w2 * rho;
-    // The pair (q, q + 1): symmetric part relaxes to w ρ at ω+, antisymmetric to 3 w c·u at ω−.
-#define SEDROCK_TRT_PAIR(Q, R, W, E, T, CU, SRC)               \
-  {                                                             \
-    const double a = op * (0.5 * (f##Q + f##R) - (E));          \
-    const double b = om * (0.5 * (f##Q - f##R) - (T) * (CU));   \
-    d[Q][node] = f##Q - a - b + (SRC);                          \
-    d[R][node] = f##R - a + b - (SRC);                          \
+    for (int i = 0; i < kLanes; ++i) in[0][i] = src[chunk + i];
+    for (int q = 1; q < kQ; ++q)
+      for (int i = 0; i < kLanes; ++i) in[q][i] = src[l[(q - 1) * kLanes + i]];
+    for (int i = 0; i < kLanes; ++i) {
+      const double f0 = in[0][i], f1 = in[1][i], f2 = in[2][i], f3 = in[3][i], f4 = in[4][i], f5 = in[5][i],
+                   f6 = in[6][i], f7 = in[7][i], f8 = in[8][i], f9 = in[9][i], f10 = in[10][i], f11 = in[11][i],
+                   f12 = in[12][i], f13 = in[13][i], f14 = in[14][i], f15 = in[15][i], f16 = in[16][i],
+                   f17 = in[17][i], f18 = in[18][i];
+      const double rho =
+          f0 + f1 + f2 + f3 + f4 + f5 + f6 + f7 + f8 + f9 + f10 + f11 + f12 + f13 + f14 + f15 + f16 + f17 + f18;
+      const double ux = (f1 - f2) + (f7 - f8) + (f9 - f10) + (f11 - f12) + (f13 - f14) + 0.5 * fx;
+      const double uy = (f3 - f4) + (f7 - f8) - (f9 - f10) + (f15 - f16) + (f17 - f18) + 0.5 * fy;
+      const double uz = (f5 - f6) + (f11 - f12) - (f13 - f14) + (f15 - f16) - (f17 - f18) + 0.5 * fz;
+      if constexpr (kMeasure) {
+        uxs[i] = ux;
+        uys[i] = uy;
+        uzs[i] = uz;
+        rhos[i] = rho;
+      }
+      out[0][i] = f0 - op * (f0 - w0 * rho);
+      const double e1 = w1 * rho, e2 = w2 * rho;
+      // The pair (q, q + 1): symmetric part relaxes to w ρ at ω+, antisymmetric to 3 w c·u at ω−.
+#define SEDROCK_TRT_PAIR(Q, R, E, T, CU, SRC)                 \
+  {                                                           \
+    const double a = op * (0.5 * (f##Q + f##R) - (E));        \
+    const double b = om * (0.5 * (f##Q - f##R) - (T) * (CU)); \
+    out[Q][i] = f##Q - a - b + (SRC);                         \
+    out[R][i] = f##R - a + b - (SRC);                         \
   }
-    SEDROCK_TRT_PAIR(1, 2, w1, e1, t1, ux, s1)
-    SEDROCK_TRT_PAIR(3, 4, w1, e1, t1, uy, s3)
-    SEDROCK_TRT_PAIR(5, 6, w1, e1, t1, uz, s5)
-    SEDROCK_TRT_PAIR(7, 8, w2, e2, t2, ux + uy, s7)
-    SEDROCK_TRT_PAIR(9, 10, w2, e2, t2, ux - uy, s9)
-    SEDROCK_TRT_PAIR(11, 12, w2, e2, t2, ux + uz, s11)
-    SEDROCK_TRT_PAIR(13, 14, w2, e2, t2, ux - uz, s13)
-    SEDROCK_TRT_PAIR(15, 16, w2, e2, t2, uy + uz, s15)
-    SEDROCK_TRT_PAIR(17, 18, w2, e2, t2, uy - uz, s17)
+      SEDROCK_TRT_PAIR(1, 2, e1, t1, ux, s1)
+      SEDROCK_TRT_PAIR(3, 4, e1, t1, uy, s3)
+      SEDROCK_TRT_PAIR(5, 6, e1, t1, uz, s5)
+      SEDROCK_TRT_PAIR(7, 8, e2, t2, ux + uy, s7)
+      SEDROCK_TRT_PAIR(9, 10, e2, t2, ux - uy, s9)
+      SEDROCK_TRT_PAIR(11, 12, e2, t2, ux + uz, s11)
+      SEDROCK_TRT_PAIR(13, 14, e2, t2, ux - uz, s13)
+      SEDROCK_TRT_PAIR(15, 16, e2, t2, uy + uz, s15)
+      SEDROCK_TRT_PAIR(17, 18, e2, t2, uy - uz, s17)
 #undef SEDROCK_TRT_PAIR
+    }
+    for (int q = 0; q < kQ; ++q) store_line(dst + q * stride + chunk, out[q], p.stream_stores);
+    if constexpr (kMeasure) {
+      for (int i = 0; i < kLanes; ++i) {
+        const std::uint8_t t = lat.tags[chunk + i];
+        if (t & kInSample) {
+          s.flux += p.axis == 0 ? uxs[i] : (p.axis == 1 ? uys[i] : uzs[i]);
+          s.max_speed2 = std::max(s.max_speed2, uxs[i] * uxs[i] + uys[i] * uys[i] + uzs[i] * uzs[i]);
+        }
+        if (t & kInletLayer) s.rho_in += rhos[i];
+        if (t & kOutletLayer) s.rho_out += rhos[i];
+      }
+    }
   }
+#if defined(__SSE2__)
+  if (p.stream_stores) _mm_sfence();  // the non-temporal stores are visible before the step ends
+#endif
   return s;
+}
+
+// The step compiled for AVX-512 and AVX2 besides the baseline x86-64 (SSE2), picked at load time
+// for the CPU it runs on (GCC's function multi-versioning): the collision vectorises across a
+// chunk's 8 nodes, and a baseline build would otherwise leave half the speed unused.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define SEDROCK_KERNEL_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SEDROCK_KERNEL_CLONES
+#endif
+
+SEDROCK_KERNEL_CLONES BlockSums step_measured(const Lattice& lat, const double* __restrict src, double* __restrict dst,
+                                              const StepParams& p, std::int64_t begin, std::int64_t end) {
+  return step_range<true>(lat, src, dst, p, begin, end);
+}
+
+SEDROCK_KERNEL_CLONES void step_plain(const Lattice& lat, const double* __restrict src, double* __restrict dst,
+                                      const StepParams& p, std::int64_t begin, std::int64_t end) {
+  step_range<false>(lat, src, dst, p, begin, end);
 }
 
 }  // namespace
@@ -195,11 +304,14 @@ StokesResult solve_stokes(const LabelVolume& volume, int axis, const TransportBo
   r.nodes = lat.n;
   r.sample_nodes = pg.sample_nodes;
   const double nu = (o.tau - 0.5) / 3.0;
-  StepParams p{1.0 / o.tau, 1.0 / r.tau_minus, {0, 0, 0}, axis};
+  StepParams p{1.0 / o.tau, 1.0 / r.tau_minus, {0, 0, 0}, axis, false};
   const double force = 1e-5;  // any value: the scheme is linear in F
   p.force[axis] = force;
   const std::int64_t n = lat.n;
-  const std::int64_t n_blocks = (n + kBlock - 1) / kBlock;
+  const std::int64_t n_blocks = (lat.stride + kBlock - 1) / kBlock;
+  // Non-temporal stores skip reading the line they overwrite, a third of a step's traffic, but
+  // leave the cache: worth it only when the two buffers are larger than the caches.
+  p.stream_stores = 2.0 * kQ * 8.0 * double(lat.stride) > kStreamStoreBytes;
   std::vector<BlockSums> sums(static_cast<std::size_t>(n_blocks));
   const double L = static_cast<double>(pg.sample_length);
   const double sample_voxels = static_cast<double>(volume.lattice.count());
@@ -214,9 +326,9 @@ StokesResult solve_stokes(const LabelVolume& volume, int axis, const TransportBo
     double* dst = lat.g.data();
 #pragma omp parallel for schedule(static) num_threads(nt)
     for (std::int64_t blk = 0; blk < n_blocks; ++blk) {
-      const std::int64_t b0 = blk * kBlock, b1 = std::min(n, b0 + kBlock);
-      if (measure) sums[blk] = step_range<true>(lat, src, dst, p, b0, b1);
-      else step_range<false>(lat, src, dst, p, b0, b1);
+      const std::int64_t b0 = blk * kBlock, b1 = std::min(lat.stride, b0 + kBlock);
+      if (measure) sums[blk] = step_measured(lat, src, dst, p, b0, b1);
+      else step_plain(lat, src, dst, p, b0, b1);
     }
     std::swap(lat.f, lat.g);
     ++step;
@@ -277,7 +389,7 @@ StokesResult solve_stokes(const LabelVolume& volume, int axis, const TransportBo
       if (!(lat.tags[node] & kInSample)) continue;
       double j[3] = {0.5 * p.force[0], 0.5 * p.force[1], 0.5 * p.force[2]};
       for (int qd = 1; qd < kQ; ++qd)
-        for (int a = 0; a < 3; ++a) j[a] += kC[qd][a] * f[qd * n + node];
+        for (int a = 0; a < 3; ++a) j[a] += kC[qd][a] * f[qd * lat.stride + node];
       std::array<std::int64_t, 3> c{pg.coords[node][0], pg.coords[node][1], pg.coords[node][2]};
       c[axis] -= pg.pad;
       const std::int64_t v = (c[2] * sd[1] + c[1]) * sd[0] + c[0];
