@@ -48,4 +48,28 @@ if [ -n "$openfoam" ]; then
   set -u
   /usr/bin/time -v "$out/openfoam/Allrun" 2 2> "$out/openfoam.time"
   grep -E "Elapsed|Maximum resident" "$out/openfoam.time"
+  # simpleFoam's k at every iteration (its flux and reservoir-layer pressures are logged each
+  # iteration), and the solver time at which it came within 1% of its final value for good.
+  python3 - "$out/openfoam" <<'PY'
+import glob, json, os, re, sys
+d = sys.argv[1]
+src = open(os.path.join(d, "permeability.py")).read()
+nu, L, A = (float(x) for x in re.search(r"^nu, L, A, dp_patch = ([^,]+), ([^,]+), ([^,]+),", src, re.M).groups())
+def series(name):
+    f = sorted(glob.glob(os.path.join(d, "postProcessing", name, "*", "*.dat")))[-1]
+    return {int(float(r[0])): float(r[1]) for r in (l.split() for l in open(f) if l.strip() and not l.startswith("#"))}
+qi, qo, pi, po = (series(n) for n in ("flux_inlet", "flux_outlet", "p_inlet_layer", "p_outlet_layer"))
+its = sorted(set(qi) & set(qo) & set(pi) & set(po))
+k = {i: nu * 0.5 * (abs(qi[i]) + abs(qo[i])) * L / (A * (pi[i] - po[i])) for i in its}
+kf = k[its[-1]]
+first = next(i for n, i in enumerate(its) if all(abs(k[j] / kf - 1) < 0.01 for j in its[n:]))
+times, it = {}, None
+for line in open(os.path.join(d, "log.simpleFoam")):
+    m = re.match(r"^Time = (\d+)", line)
+    if m: it = int(m.group(1))
+    m = re.match(r"^ExecutionTime = ([0-9.e+-]+) s", line)
+    if m and it is not None: times[it] = float(m.group(1))
+print(json.dumps({"k_z_m2": kf, "iterations": its[-1], "solver_seconds": times.get(its[-1]),
+                  "iterations_to_within_1pct": first, "solver_seconds_to_within_1pct": times.get(first)}, indent=2))
+PY
 fi
