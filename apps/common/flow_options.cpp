@@ -50,6 +50,7 @@ void read_flow_config(Config& cfg, bool with_paths, FlowOptions& o) {
   o.reservoir_layers = int(layers);
   o.stokes.tau = cfg.number(p + "tau", o.stokes.tau);
   o.stokes.magic = cfg.number(p + "magic", o.stokes.magic);
+  o.stokes.seal_edges = cfg.boolean(p + "seal_edges", o.stokes.seal_edges);
   o.stokes.tolerance = cfg.number(p + "tolerance", o.stokes.tolerance);
   const long check = cfg.integer(p + "check_every", o.stokes.check_every);
   if (check < 1 || check > 1'000'000) fail(p + "check_every", "must be a whole number of steps in 1..1000000");

@@ -140,6 +140,44 @@ TEST(TransportUnit, TheSolveIsTheSameOnAnyNumberOfThreads) {
   EXPECT_EQ(f1, solve_conduction(v, 1, TransportBoundaries{}, c).formation_factor);
 }
 
+// Two channels along y that touch only at an edge (a bump of each, diagonal neighbours in the y–z
+// plane, the two voxels beside the edge solid) are two channels: with the edge sealed the pair's k
+// is the sum of each alone in the same cell. Each channel is narrowed at a different place, so that
+// their pressures differ at the contact: with the D3Q19 diagonal link left open there, fluid crosses
+// from one to the other and the sum is off.
+TEST(TransportUnit, ChannelsSharingOnlyAnEdgeAreSeparateChannels) {
+  auto cell = [](bool with_a, bool with_b) {
+    LabelVolume v = tc::empty_volume(2, 12, 10);
+    std::fill(v.labels.begin(), v.labels.end(), 1);
+    auto open = [&](std::int64_t j, std::int64_t k) {
+      for (std::int64_t i = 0; i < 2; ++i) v.labels[v.index(i, j, k)] = 0;
+    };
+    for (std::int64_t j = 0; j < 12; ++j) {
+      if (with_a) {
+        for (std::int64_t k = 1; k <= (j == 1 || j == 2 ? 1 : 3); ++k) open(j, k);  // z 1..3, narrowed at y 1, 2
+        if (j == 6) open(6, 4);                                                       // its bump
+      }
+      if (with_b) {
+        for (std::int64_t k = 6; k <= (j == 9 || j == 10 ? 6 : 8); ++k) open(j, k);  // z 6..8, narrowed at y 9, 10
+        if (j == 7) open(7, 5);                                                       // its bump, diagonal to A's
+      }
+    }
+    return v;
+  };
+  StokesOptions o = tight();
+  o.tolerance = 1e-11;
+  const double both = solve_stokes(cell(true, true), 1, periodic_cell(), o).permeability_voxel2;
+  const double a = solve_stokes(cell(true, false), 1, periodic_cell(), o).permeability_voxel2;
+  const double b = solve_stokes(cell(false, true), 1, periodic_cell(), o).permeability_voxel2;
+  ASSERT_GT(a, 0);
+  ASSERT_GT(b, 0);
+  EXPECT_NEAR(both / (a + b), 1.0, 1e-7);
+  o.seal_edges = false;
+  const double leaky = solve_stokes(cell(true, true), 1, periodic_cell(), o).permeability_voxel2;
+  // The leak is 8e-5 of k here, 800 times the sealed pair's agreement: the geometry exercises the link.
+  EXPECT_GT(std::abs(leaky / (a + b) - 1.0), 2e-5) << "the open diagonal link should couple the channels";
+}
+
 // --- closed forms ------------------------------------------------------------------------------
 
 // Plane Poiseuille. With Λ = 3/16 the TRT solution at the nodes is the exact parabola; the flux is

@@ -61,7 +61,7 @@ std::string describe_boundaries(const TransportBoundaries& b, int axis, bool flo
 
 PoreGraph build_pore_graph(const LabelVolume& volume, int axis, const TransportBoundaries& b, int pad) {
   if (axis < 0 || axis > 2) throw InputError("axis must be 0 (x), 1 (y) or 2 (z)");
-  if (pad < 0 || pad > 64) throw InputError("reservoir_layers must be in 0..64");
+  if (pad < 0 || pad > 512) throw InputError("reservoir_layers (times flow.refine) must be in 0..512");
   const auto& sd = volume.lattice.dims;
   if (sd[0] < 1 || sd[1] < 1 || sd[2] < 1 || volume.labels.size() != static_cast<std::size_t>(volume.lattice.count()))
     throw InputError("image: empty or inconsistent label volume");

@@ -105,7 +105,19 @@ struct Lattice {
   std::vector<std::uint8_t> tags;  // per node (stride of them; 0 on padding nodes)
 };
 
-Lattice build_lattice(const PoreGraph& pg, int nt) {
+/// The node at voxel c − shift (wrapping where the graph wraps), or −1 for solid, a dropped voxel or
+/// outside the domain.
+std::int32_t node_at(const PoreGraph& pg, const std::array<std::int64_t, 3>& c, const int (&shift)[3]) {
+  std::array<std::int64_t, 3> s{c[0] - shift[0], c[1] - shift[1], c[2] - shift[2]};
+  for (int a = 0; a < 3; ++a) {
+    if (s[a] >= 0 && s[a] < pg.dims[a]) continue;
+    if (!pg.wraps[a]) return -1;
+    s[a] = (s[a] + pg.dims[a]) % pg.dims[a];
+  }
+  return pg.node_of_voxel[pg.voxel_index(s[0], s[1], s[2])];
+}
+
+Lattice build_lattice(const PoreGraph& pg, int nt, bool seal_edges) {
   Lattice lat;
   lat.n = pg.node_count();
   lat.stride = (lat.n + kLanes - 1) / kLanes * kLanes;
@@ -115,20 +127,26 @@ Lattice build_lattice(const PoreGraph& pg, int nt) {
   const std::int64_t n = lat.n, stride = lat.stride;
   lat.links.assign(static_cast<std::size_t>(stride * 18), 0);
   lat.tags.assign(static_cast<std::size_t>(stride), 0);
-  const auto& d = pg.dims;
 #pragma omp parallel for schedule(static) num_threads(nt)
   for (std::int64_t node = 0; node < n; ++node) {
     const auto& c = pg.coords[node];
     const std::int64_t chunk = node / kLanes, lane = node % kLanes;
+    const std::array<std::int64_t, 3> c3{c[0], c[1], c[2]};
     for (int q = 1; q < kQ; ++q) {
-      std::array<std::int64_t, 3> s{c[0] - kC[q][0], c[1] - kC[q][1], c[2] - kC[q][2]};
-      bool inside = true;
-      for (int a = 0; a < 3; ++a) {
-        if (s[a] >= 0 && s[a] < d[a]) continue;
-        if (pg.wraps[a]) s[a] = (s[a] + d[a]) % d[a];
-        else inside = false;
+      std::int32_t m = node_at(pg, c3, kC[q]);
+      if (m >= 0 && seal_edges && q >= 7) {
+        // A diagonal link between two pore voxels that share only an edge, the two voxels beside
+        // the edge being solid: the link passes through the solid's edge, where the pore space has
+        // no opening. Bounce back, as a face-based finite-volume mesh of the voxels does.
+        int first[3] = {0, 0, 0}, second[3] = {0, 0, 0};
+        bool have_first = false;
+        for (int a = 0; a < 3; ++a) {
+          if (kC[q][a] == 0) continue;
+          (have_first ? second : first)[a] = kC[q][a];
+          have_first = true;
+        }
+        if (node_at(pg, c3, first) < 0 && node_at(pg, c3, second) < 0) m = -1;
       }
-      const std::int32_t m = inside ? pg.node_of_voxel[pg.voxel_index(s[0], s[1], s[2])] : -1;
       lat.links[(chunk * 18 + (q - 1)) * kLanes + lane] =
           m >= 0 ? static_cast<std::int32_t>(q * stride + m) : static_cast<std::int32_t>(opposite(q) * stride + node);
     }
@@ -284,7 +302,8 @@ StokesResult solve_stokes(const LabelVolume& volume, int axis, const TransportBo
   if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) throw InputError("flow.tolerance must be finite and positive");
   if (o.check_every < 1) throw InputError("flow.check_every must be at least 1");
   if (o.max_steps < 1) throw InputError("flow.max_steps must be at least 1");
-  if (b.reservoir_layers < 1 || b.reservoir_layers > 64) throw InputError("flow.reservoir_layers must be in 1..64");
+  if (b.reservoir_layers < 1 || b.reservoir_layers > 512)
+    throw InputError("flow.reservoir_layers (times flow.refine) must be in 1..512");
   StokesResult r;
   r.tau = o.tau;
   r.magic = o.magic;
@@ -300,7 +319,7 @@ StokesResult solve_stokes(const LabelVolume& volume, int axis, const TransportBo
   // lattice is shorter than a thread's wake-up.
   const int nt = static_cast<int>(std::clamp<std::int64_t>(pg.node_count() / 16384, 1,
                                                            o.threads > 0 ? o.threads : omp_get_max_threads()));
-  Lattice lat = build_lattice(pg, nt);
+  Lattice lat = build_lattice(pg, nt, o.seal_edges);
   r.nodes = lat.n;
   r.sample_nodes = pg.sample_nodes;
   const double nu = (o.tau - 0.5) / 3.0;

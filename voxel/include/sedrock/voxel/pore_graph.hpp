@@ -22,7 +22,7 @@ namespace sedrock::voxel {
 struct TransportBoundaries {
   bool periodic = false;
   std::array<bool, 3> lateral_periodic{false, false, false};  ///< the flow axis's entry is ignored
-  int reservoir_layers = 4;  ///< fluid layers of each reservoir (flow only; 1..64)
+  int reservoir_layers = 4;  ///< fluid layers of each reservoir, in the solved voxels (flow only; 1..512)
 };
 
 /// @brief One line for summaries: e.g. "reservoirs along z (4 layers); x periodic, y no-slip".

@@ -24,6 +24,10 @@ struct StokesOptions {
   long max_steps = 2'000'000;   ///< give up (converged = false) after this many steps
   int threads = 0;              ///< OpenMP threads; 0: every core
   bool keep_velocity = false;   ///< return the velocity field of the sample
+  /// Close the diagonal links that cross a solid edge (two pore voxels sharing only an edge, both
+  /// voxels beside it solid): the voxel image has no opening there. Off, D3Q19 leaks through every
+  /// such edge, a leak that shrinks only as 1/N when the voxels are split in N³.
+  bool seal_edges = true;
   /// Called after every check: step, current k (voxel²), residual. Return false to stop (the result
   /// is then not converged).
   std::function<bool(long step, double k_voxel2, double residual)> progress;
