@@ -258,10 +258,15 @@ Json run_flow(const FlowOptions& o) {
   const double n_vox = static_cast<double>(v.lattice.count());
   const double phi = voxel::porosity(v);
   // Memory of the largest solve (the reservoirs add their layers), before any allocation.
+  // The reservoirs are part of the geometry: `reservoir_layers` counts layers of the image's
+  // voxels, so that --refine splits them as it splits the sample and the reservoirs keep their
+  // thickness in metres (a reservoir that thins with the refinement changes the inflow's lateral
+  // spreading, and k with it: 1.6% between 4 and 16 layers at --refine 2 on the cemented rock).
+  const int solve_layers = o.periodic ? 0 : o.reservoir_layers * o.refine;
   double needed = 0;
   for (int axis : o.axes) {
     const double area = n_vox / static_cast<double>(v.lattice.dims[axis]);
-    const double extra = o.periodic ? 0.0 : 2.0 * o.reservoir_layers * o.refine * area;
+    const double extra = 2.0 * solve_layers * area;
     double bytes = static_cast<double>(voxel::stokes_memory_bytes(std::int64_t(phi * n_vox + extra), std::int64_t(n_vox + extra)));
     if (o.conduction_enabled)
       bytes = std::max(bytes, double(voxel::conduction_memory_bytes(std::int64_t(phi * n_vox), std::int64_t(n_vox))));
@@ -278,11 +283,7 @@ Json run_flow(const FlowOptions& o) {
   voxel::TransportBoundaries bounds;
   bounds.periodic = o.periodic;
   bounds.lateral_periodic = sample.periodic;
-  // The reservoirs are part of the geometry: `reservoir_layers` counts layers of the image's
-  // voxels, so that --refine splits them as it splits the sample and the reservoirs keep their
-  // thickness in metres (a reservoir that thins with the refinement changes the inflow's lateral
-  // spreading, and k with it: 1.6% between 4 and 16 layers at --refine 2 on the cemented rock).
-  bounds.reservoir_layers = o.reservoir_layers * o.refine;
+  bounds.reservoir_layers = o.periodic ? o.reservoir_layers : solve_layers;  // unused when periodic
 
   Json k_m2 = axis_object(), k_d = axis_object(), ff = axis_object(), archie = axis_object(), conn = axis_object();
   Json conv_f = axis_object(), conv_c = axis_object(), it_f = axis_object(), it_c = axis_object(), res_f = axis_object(),
@@ -402,7 +403,7 @@ Json run_flow(const FlowOptions& o) {
   summary["boundaries"] = {{"mode", o.periodic ? "periodic" : "reservoirs"},
                            {"reservoir_layers", o.periodic ? Json(nullptr) : Json(o.reservoir_layers)},
                            {"reservoir_thickness_m",
-                            o.periodic ? Json(nullptr) : Json(o.reservoir_layers * o.refine * v.lattice.voxel_m)},
+                            o.periodic ? Json(nullptr) : Json(solve_layers * v.lattice.voxel_m)},
                            {"faces", lateral},
                            {"flow", desc_f},
                            {"conduction", desc_c}};

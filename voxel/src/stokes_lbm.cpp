@@ -61,32 +61,30 @@ class AlignedDoubles {
  public:
   AlignedDoubles() = default;
   explicit AlignedDoubles(std::size_t n)
-      : data_(static_cast<double*>(::operator new[](bytes(n), std::align_val_t(kAlign)))), size_(n) {
+      : data_(static_cast<double*>(::operator new[](bytes(n), std::align_val_t(kAlign)))), bytes_(bytes(n)) {
 #if defined(__linux__)
     // Huge pages where the kernel grants them on request: a step runs 38 streams through the
     // buffers, and 4 KiB pages cost a TLB miss every few nodes.
-    madvise(data_, bytes(n), MADV_HUGEPAGE);
+    madvise(data_, bytes_, MADV_HUGEPAGE);
 #endif
     std::fill(data_, data_ + n, 0.0);
   }
-  AlignedDoubles(AlignedDoubles&& o) noexcept : data_(o.data_), size_(o.size_) { o.data_ = nullptr; o.size_ = 0; }
+  AlignedDoubles(AlignedDoubles&& o) noexcept : data_(o.data_), bytes_(o.bytes_) { o.data_ = nullptr; o.bytes_ = 0; }
   AlignedDoubles& operator=(AlignedDoubles&& o) noexcept {
     std::swap(data_, o.data_);
-    std::swap(size_, o.size_);
+    std::swap(bytes_, o.bytes_);
     return *this;
   }
   AlignedDoubles(const AlignedDoubles&) = delete;
   AlignedDoubles& operator=(const AlignedDoubles&) = delete;
   ~AlignedDoubles() { ::operator delete[](data_, std::align_val_t(kAlign)); }
   double* data() { return data_; }
-  const double* data() const { return data_; }
-  std::size_t size() const { return size_; }
 
  private:
   static constexpr std::size_t kAlign = 2 * 1024 * 1024;
   static std::size_t bytes(std::size_t n) { return (n * sizeof(double) + kAlign - 1) / kAlign * kAlign; }
   double* data_ = nullptr;
-  std::size_t size_ = 0;
+  std::size_t bytes_ = 0;
 };
 
 /// Nodes are updated in chunks of kLanes consecutive nodes: their populations are gathered into a
