@@ -17,27 +17,47 @@ esac
 mkdir -p build-fuzz
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DSEDROCK_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo > build-fuzz/build.log
 cmake --build build-fuzz -j"$(nproc)" >> build-fuzz/build.log || { tail -30 build-fuzz/build.log; exit 1; }
-for h in pack_csv cracks_csv stress_strain_csv checkpoint config_toml args biaxial_config diagenesis_options; do
-  lim=$limit
-  # The two harnesses that read a config by path write a file per input (~1,200 executions/s
+# One harness: a fresh copy of its corpus, its own log; returns libFuzzer's status.
+fuzz_one() {
+  local h=$1 lim=$limit
+  # The four harnesses that read a file by path write one per input (~1,200 executions/s
   # against 7,000-50,000 for the others): a quarter of the executions keeps each near a minute.
   case "$h:$budget" in
-    biaxial_config:*s | diagenesis_options:*s) ;;
-    biaxial_config:* | diagenesis_options:*) lim="-runs=$((budget / 4)) -seed=1" ;;
+    biaxial_config:*s | diagenesis_options:*s | flow_options:*s | label_tiff:*s) ;;
+    biaxial_config:* | diagenesis_options:* | flow_options:* | label_tiff:*) lim="-runs=$((budget / 4)) -seed=1" ;;
   esac
-  work=build-fuzz/corpus/$h
+  local work=build-fuzz/corpus/$h
   rm -rf "$work"
   mkdir -p "$work" build-fuzz/artifacts
   cp fuzz/corpus/$h/* "$work"/
-  echo "== fuzz_$h: $lim"
-  rc=0
+  # shellcheck disable=SC2086
   build-fuzz/fuzz/fuzz_$h $lim -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
-    -max_len=65536 -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/$h- "$@" "$work" \
-    > build-fuzz/fuzz_$h.log 2>&1 || rc=$?
+    -max_len=65536 -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/$h- "${extra[@]}" "$work" \
+    > build-fuzz/fuzz_$h.log 2>&1
+}
+extra=("$@")
+harnesses=(pack_csv cracks_csv stress_strain_csv checkpoint config_toml args biaxial_config diagenesis_options flow_options
+           label_tiff)
+# The harnesses are single-threaded and independent: as many at once as there are cores (each with
+# its own seed, corpus copy and log, so a run's inputs do not depend on what runs beside it).
+jobs_max=$(nproc)
+declare -A pid_of
+for h in "${harnesses[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs_max" ]; do wait -n || true; done
+  echo "== fuzz_$h"
+  fuzz_one "$h" &
+  pid_of[$h]=$!
+done
+failed=0
+for h in "${harnesses[@]}"; do
+  rc=0
+  wait "${pid_of[$h]}" || rc=$?
+  echo "== fuzz_$h: rc $rc"
   grep -E "DONE|stat::number_of_executed_units|stat::peak_rss_mb|SUMMARY|ERROR" build-fuzz/fuzz_$h.log || true
   if [ "$rc" -ne 0 ]; then
     tail -40 build-fuzz/fuzz_$h.log
     echo "fuzz_$h failed (rc $rc): reproducer in build-fuzz/artifacts/"
-    exit 1
+    failed=1
   fi
 done
+exit $failed

@@ -9,7 +9,16 @@ cmake --build build-asan -j"$(nproc)" 2>&1 | grep -E "warning:|error:" || true
 cmake --build build-asan -j"$(nproc)" > /dev/null
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# The two whole-chain runs of sedrock-reconstruct (Reconstruct.*, 6 minutes at sanitizer speed, both
-# cores) are left to the Release tier: their stage code runs here through the single-stage app
-# tests, and a sanitizer run of them was clean (docs/reliability.md).
-ctest --test-dir build-asan -L "unit|verification" -E '^Reconstruct\.' --output-on-failure -j"$(nproc)" "$@"
+# Left to the Release tier, because the code they run is run here by smaller tests and a sanitizer
+# run of each was clean (docs/reliability.md, "Sanitizer tier"):
+# - the two whole-chain runs of sedrock-reconstruct (Reconstruct.*, 6 minutes here, both cores):
+#   their stage code runs through the single-stage app tests;
+# - HexLattice.ModuliMatchTheClosedForm (190 s here, 8 s in Release): bonded lattices under load;
+#   the bond law, its breaks and the cement bonds run in BondLaw.*, BondedPair.*, CementBond.*;
+# - CompressionTest.RestartInTheMiddleEqualsTheUninterruptedRun (188 s): the compression test's
+#   driver and servo run in CompressionTest.ServoHoldsTheConfiningStress, its checkpoints in
+#   Verification.RestartIsBitwiseIdentical and KillResume.*;
+# - Protocols.CompactionH0RulesMeasureFromTheirOwnHeight (80 s): the wall compaction runs in
+#   Protocols.CompactionAlongTwoAxesReachesReduction.
+slow='^(Reconstruct\.|HexLattice\.ModuliMatchTheClosedForm$|CompressionTest\.RestartInTheMiddleEqualsTheUninterruptedRun$|Protocols\.CompactionH0RulesMeasureFromTheirOwnHeight$)'
+ctest --test-dir build-asan -L "unit|verification" -E "$slow" --output-on-failure -j"$(nproc)" "$@"

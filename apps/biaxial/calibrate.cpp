@@ -13,6 +13,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli_options.hpp"
 #include "options.hpp"
 #include "run.hpp"
 #include "sedrock/analysis/root_solve.hpp"
@@ -41,10 +42,8 @@ int body(int argc, char** argv) {
   cli.add_option("--tolerance", tol, "stop when E and the peak are within this fraction of the targets")
       ->check(CLI::Range(1e-4, 0.2));
   cli.add_option("--max-iterations", max_iter, "solver iterations")->check(CLI::Range(1, 50));
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+  if (const auto rc = app::parse_command_line(cli, argc, argv)) {
+    return *rc;
   }
   pass = cli.remaining();
   app::make_output_dir(out);

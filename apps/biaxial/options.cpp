@@ -41,23 +41,21 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   cli.add_flag("--resume", spec.resume, "continue the run in --out from its checkpoint.bin");
   add_checkpoint_options(cli, checkpoint_every, checkpoint_wall);
   cli.add_flag("--force", spec.force, "run although the quasi-static check fails");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    exit_code = cli.exit(e);
+  if (const auto rc = parse_command_line(cli, argc, argv)) {
+    exit_code = *rc;
     return false;
   }
   if (spec.out.empty()) throw dem::InputError("'--out' must not be empty");
   if (int(!spec.genesis_path.empty()) + int(!spec.specimen_path.empty()) + int(spec.resume) > 1)
     throw dem::InputError("'--genesis', '--specimen' and '--resume' exclude each other");
   Config c = spec.config_path.empty() ? Config{} : Config::load(spec.config_path);
-  { const int cfg_dim = int(c.integer("dimension", 2)); spec.dimension = dim > 0 ? dim : cfg_dim; }
+  { const int cfg_dim = int(c.integer("dimension", 2)); spec.dimension = given_or(cli, "--dim", dim, cfg_dim); }
   if (spec.dimension != 2 && spec.dimension != 3) throw dem::InputError("'dimension' must be 2 or 3");
   const int nd = spec.dimension;
   const long cfg_seed = c.integer("seed", 1);
-  if (seed < 0 && cfg_seed < 0) throw dem::InputError("'seed' must be >= 0");
-  spec.seed = std::uint64_t(seed >= 0 ? seed : cfg_seed);
-  { const double cfg = c.number("specimen.scale", 1.0); spec.scale = scale > 0 ? scale : cfg; }
+  if (!cli.count("--seed") && cfg_seed < 0) throw dem::InputError("'seed' must be >= 0, got " + std::to_string(cfg_seed));
+  spec.seed = std::uint64_t(given_or<long long>(cli, "--seed", seed, cfg_seed));
+  { const double cfg = c.number("specimen.scale", 1.0); spec.scale = given_or(cli, "--scale", scale, cfg); }
   require_positive(spec.scale, "specimen.scale");
 
   // [specimen] — the paper's 40 mm × 60 mm box of 12,130 disks (3D: a 4 × 4 × 6 mm box by default).
@@ -82,14 +80,19 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   if (n0 > 0) {
     n_grains = double(n0) * std::pow(spec.scale, nd);
   } else {
-    // 3D default: grains for a solid fraction of 0.62 at the drawn sizes.
-    const double rm3 = (std::pow(sp.r_max_m, 4) - std::pow(sp.r_min_m, 4)) / (4 * (sp.r_max_m - sp.r_min_m + 1e-300));
-    const double vol = sp.size_m[0] * sp.size_m[1] * (nd == 3 ? sp.size_m[2] : 1.0);
-    n_grains = 0.62 * vol / (4.0 / 3.0 * M_PI * rm3);
+    // From the solid fraction at the drawn sizes (radii uniform in [r_min, r_max]): 3D 0.62 of
+    // the box volume; 2D 0.84 of its area, the fraction the paper's 12,130 disks cover in 40 x 60 mm.
+    auto mean_power = [&](int p) {  // <r^p> of the uniform draw (r_min = r_max: r^p)
+      const double a = sp.r_min_m, b = sp.r_max_m;
+      return b - a > 1e-12 * b ? (std::pow(b, p + 1) - std::pow(a, p + 1)) / ((p + 1) * (b - a)) : std::pow(b, p);
+    };
+    if (nd == 3)
+      n_grains = 0.62 * sp.size_m[0] * sp.size_m[1] * sp.size_m[2] / (4.0 / 3.0 * M_PI * mean_power(3));
+    else
+      n_grains = 0.84 * sp.size_m[0] * sp.size_m[1] / (M_PI * mean_power(2));
   }
   check_grain_memory(n_grains, nd, 2 * nd, n0 > 0 ? "specimen.n_grains" : "specimen size (grains from the box)");
   sp.n_grains = std::lround(n_grains);
-  sp.seating_stress_pa = c.number("specimen.seating_stress_pa", -1);
   sp.placement_solid_fraction = c.number("specimen.placement_solid_fraction", nd == 2 ? 0.40 : 0.30);
   sp.min_contacts = int(c.integer("specimen.min_contacts", 3));
   sp.floater_rounds = int(c.integer("specimen.floater_rounds", sp.floater_rounds));
@@ -151,12 +154,12 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
 
   // [test]
   auto& t = spec.test;
-  { const double cfg = c.number("test.confining_stress_pa", 28e6); t.confining_stress_pa = p3 > 0 ? p3 : cfg; }
+  { const double cfg = c.number("test.confining_stress_pa", 28e6); t.confining_stress_pa = given_or(cli, "--confining-stress", p3, cfg); }
   require_positive(t.confining_stress_pa, "test.confining_stress_pa");
-  { const double cfg = c.number("test.strain_rate_per_s", 1.0); t.strain_rate_per_s = rate > 0 ? rate : cfg; }
+  { const double cfg = c.number("test.strain_rate_per_s", 1.0); t.strain_rate_per_s = given_or(cli, "--rate", rate, cfg); }
   require_positive(t.strain_rate_per_s, "test.strain_rate_per_s");
   const double ms = c.number("test.max_strain", 0.0);
-  t.max_strain = max_strain > 0 ? max_strain : ms;
+  t.max_strain = given_or(cli, "--max-strain", max_strain, ms);
   spec.max_strain_given = t.max_strain > 0;
   if (!std::isfinite(t.max_strain) || t.max_strain < 0 || t.max_strain >= 0.5)
     throw dem::InputError("'test.max_strain' must lie in [0, 0.5) (0: automatic)");
@@ -165,7 +168,8 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   t.sample_every = c.integer("test.sample_every", 50);
   t.servo_integral_gain = c.number("test.servo_integral_gain", 0.1);
   t.confine_tolerance = c.number("test.confine_tolerance", 0.002);
-  if (sp.seating_stress_pa < 0) sp.seating_stress_pa = 0.01 * t.confining_stress_pa;
+  // Not given: 1% of P3. Given: used as given (a value <= 0 is refused, not replaced).
+  sp.seating_stress_pa = c.number("specimen.seating_stress_pa", 0.01 * t.confining_stress_pa);
   require_positive(sp.seating_stress_pa, "specimen.seating_stress_pa");
 
   // [solver]
@@ -178,14 +182,27 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   require_positive(sc.dt_s, "solver.dt_s");
   sc.skin_m = c.number("solver.skin_m", 0.2 * sp.r_max_m);
   require_nonneg(sc.skin_m, "solver.skin_m");
-  { const int cfg = int(c.integer("solver.threads", 1)); sc.threads = threads > 0 ? threads : cfg; }
+  { const int cfg = int(c.integer("solver.threads", 1)); sc.threads = given_or(cli, "--threads", threads, cfg); }
   if (sc.threads < 1 || sc.threads > 256) throw dem::InputError("'solver.threads' must lie in 1..256");
   sc.allow_large_dt = spec.force;
+  // Inputs that imply unbounded work, refused before the genesis (issue 21, class 2).
+  {
+    // A confining stress the linear contacts cannot carry: at P3 / E_c = 0.05 the overlaps are
+    // already several per cent of a radius (E_c the contact modulus: kn per metre of thickness
+    // in 2D, kn / 2R in 3D; the paper's 28 MPa is 3.5e-4 of it).
+    const double rbar = 0.5 * (sp.r_min_m + sp.r_max_m);
+    const double e_c = nd == 2 ? m.kn_N_m / sc.disk_thickness_m : m.kn_N_m / (2 * rbar);
+    if (!(t.confining_stress_pa <= 0.05 * e_c))
+      throw dem::InputError("'test.confining_stress_pa' (--confining-stress) = " + std::to_string(t.confining_stress_pa) +
+                            " Pa is more than 5% of the contact modulus (" + std::to_string(e_c) +
+                            " Pa): the grains would overlap by more than the linear contact law allows, and the servo "
+                            "would never reach it");
+  }
   if (spec.bonding_gap_m >= sc.skin_m && sc.skin_m > 0)
     throw dem::InputError("'specimen.bonding_gap_m' must be smaller than 'solver.skin_m'");
 
-  spec.checkpoint_every = checkpoint_every >= 0 ? checkpoint_every : c.integer("output.checkpoint_every", 200000);
-  spec.checkpoint_every_wall_s = checkpoint_wall >= 0 ? checkpoint_wall : c.number("output.checkpoint_every_wall_s", 0);
+  spec.checkpoint_every = given_or(cli, "--checkpoint-every", checkpoint_every, c.integer("output.checkpoint_every", 200000));
+  spec.checkpoint_every_wall_s = given_or(cli, "--checkpoint-every-wall-s", checkpoint_wall, c.number("output.checkpoint_every_wall_s", 0.0));
   check_checkpoint_wall_s(spec.checkpoint_every_wall_s);
   spec.progress_every = c.integer("output.progress_every", 20000);
   if (spec.checkpoint_every < 0 || spec.progress_every < 0)

@@ -45,6 +45,20 @@ double quasi_static_ratio(const app::RunSpec& spec, double t_wave) {
   return ratio;
 }
 
+// A sampling interval the loading never reaches (issue 21, class 2): at least 20 samples before
+// the end strain (the explicit one, or the automatic end's least, 'min_end_strain'). Checked with
+// the rate, before the genesis.
+void check_sampling(const app::RunSpec& spec) {
+  const auto& t = spec.test;
+  const double end_strain = t.max_strain > 0 ? t.max_strain : t.min_end_strain;
+  const double steps_to_end = end_strain / (t.strain_rate_per_s * spec.system.dt_s);
+  if (!(double(t.sample_every) <= steps_to_end / 20))
+    throw dem::InputError("'test.sample_every' = " + std::to_string(t.sample_every) + " steps: the loading reaches axial strain " +
+                          std::to_string(end_strain) + " in about " + std::to_string(std::lround(steps_to_end)) +
+                          " steps, and its curve needs at least 20 samples (at most " +
+                          std::to_string(std::max(1L, std::lround(steps_to_end / 20))) + " steps apart)");
+}
+
 }  // namespace
 
 namespace sedrock::app {
@@ -54,6 +68,7 @@ Json run_compression(const RunSpec& spec) {
   if (!spec.resume) {
     const double h = spec.specimen.size_m[std::size_t(spec.dimension - 1)];
     quasi_static_ratio(spec, app::wave_transit_time_s(spec, h, spec.dimension == 2 ? 0.16 : 0.40));
+    check_sampling(spec);
   }
   const int nd = spec.dimension;
   app::make_output_dir(spec.out);

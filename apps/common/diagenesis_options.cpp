@@ -1,4 +1,5 @@
 // The diagenesis stage's options: config keys and sedrock-diagenesis's command line.
+#include "cli_options.hpp"
 #include "diagenesis_options.hpp"
 
 #include <CLI/CLI.hpp>
@@ -133,10 +134,8 @@ DiagenesisCommandLine parse_diagenesis_command_line(int argc, char** argv) {
   app.add_option("--clay-aggregate-radius", aggregate_radius, "filling: aggregate radius (m)");
   app.add_option("--clay-contact-exclusion", exclusion, "no lining this close to a grain contact (m)");
   DiagenesisCommandLine r;
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    r.exit_code = app.exit(e);
+  if (const auto rc = parse_command_line(app, argc, argv)) {
+    r.exit_code = *rc;
     return r;
   }
   DiagenesisOptions o;

@@ -1,4 +1,5 @@
 // The transport stage's options: `[flow]` config keys and sedrock-flow's command line.
+#include "cli_options.hpp"
 #include "flow_options.hpp"
 
 #include <CLI/CLI.hpp>
@@ -123,10 +124,8 @@ FlowCommandLine parse_flow_command_line(int argc, char** argv) {
   app.add_option("--out", out, "output folder");
   app.add_option("--export-openfoam", openfoam, "also write an OpenFOAM case of the same voxels into this folder");
   FlowCommandLine r;
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    r.exit_code = app.exit(e);
+  if (const auto rc = parse_command_line(app, argc, argv)) {
+    r.exit_code = *rc;
     return r;
   }
   FlowOptions o;

@@ -54,9 +54,12 @@ CompactPlan read_compact_plan(Config& cfg, const CompactOverrides& o) {
   plan.seat_stress_factor = cfg.number("compact.seat_stress_factor", 1.0);
   out.system = read_system_config(cfg, o.threads, o.force);
   out.voxel_m = cfg.number("output.voxel_m", 5e-6);
-  const long checkpoint_every = out.checkpoint_every = o.checkpoint_every >= 0 ? o.checkpoint_every : cfg.integer("output.checkpoint_every", 50000);
+  // The config keys are read (and checked) even when a flag overrides them (-1: flag not given).
+  const long cfg_every = cfg.integer("output.checkpoint_every", 50000);
+  const double cfg_every_wall_s = cfg.number("output.checkpoint_every_wall_s", 0);
+  const long checkpoint_every = out.checkpoint_every = o.checkpoint_every >= 0 ? o.checkpoint_every : cfg_every;
   const double checkpoint_wall_s = out.checkpoint_every_wall_s =
-      o.checkpoint_every_wall_s >= 0 ? o.checkpoint_every_wall_s : cfg.number("output.checkpoint_every_wall_s", 0);
+      o.checkpoint_every_wall_s >= 0 ? o.checkpoint_every_wall_s : cfg_every_wall_s;
   const long progress_every = out.progress_every = cfg.integer("output.progress_every", 10000);
   check_checkpoint_wall_s(checkpoint_wall_s);
   if (checkpoint_every < 0 || progress_every < 0)

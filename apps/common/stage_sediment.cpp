@@ -46,7 +46,9 @@ SedimentPlan read_sediment_plan(Config& cfg, const SedimentOverrides& o) {
   SedimentPlan plan;
   dem::SedimentSetup& setup = plan.setup;
   const bool cfg_seed_given = cfg.has("seed");
-  setup.seed = std::uint64_t(cfg.integer("seed", 1));
+  const long cfg_seed = cfg.integer("seed", 1);
+  if (cfg_seed < 0) throw dem::InputError("'seed' must be a whole number >= 0, got " + std::to_string(cfg_seed));
+  setup.seed = std::uint64_t(cfg_seed);
   if (o.seed >= 0) setup.seed = std::uint64_t(o.seed);
   const long paper_grains = cfg.integer("pack.grains", 14000);
   setup.n_grains = o.grains > 0 ? o.grains : paper_grains;  // --grains is checked by CLI11 (>= 2)
@@ -85,9 +87,12 @@ SedimentPlan read_sediment_plan(Config& cfg, const SedimentOverrides& o) {
   so.max_floating_fraction = cfg.number("settle.max_floating_fraction", 0.01);
   const double voxel_m = plan.voxel_m = cfg.number("output.voxel_m", 5e-6);
   const long snapshot_every = plan.snapshot_every = cfg.integer("output.snapshot_every", 0);
-  const long checkpoint_every = plan.checkpoint_every = o.checkpoint_every >= 0 ? o.checkpoint_every : cfg.integer("output.checkpoint_every", 50000);
+  // The config keys are read (and checked) even when a flag overrides them (-1: flag not given).
+  const long cfg_every = cfg.integer("output.checkpoint_every", 50000);
+  const double cfg_every_wall_s = cfg.number("output.checkpoint_every_wall_s", 0);
+  const long checkpoint_every = plan.checkpoint_every = o.checkpoint_every >= 0 ? o.checkpoint_every : cfg_every;
   const double checkpoint_wall_s = plan.checkpoint_every_wall_s =
-      o.checkpoint_every_wall_s >= 0 ? o.checkpoint_every_wall_s : cfg.number("output.checkpoint_every_wall_s", 0);
+      o.checkpoint_every_wall_s >= 0 ? o.checkpoint_every_wall_s : cfg_every_wall_s;
   const long progress_every = plan.progress_every = cfg.integer("output.progress_every", 10000);
   check_checkpoint_wall_s(checkpoint_wall_s);
   check_voxel_size(paper_region(setup.box), voxel_m, "output.voxel_m");

@@ -1,6 +1,8 @@
 // Output folder, summary.json, progress lines and the app error boundary.
 #include "summary.hpp"
 
+#include "omp_wait_policy.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -46,6 +48,7 @@ void print_progress(const std::string& stage, long step, const std::string& figu
 }
 
 int run_app(const char* name, int argc, char** argv, int (*body)(int, char**)) {
+  apply_omp_wait_policy(argv);  // may execute the app again, before it has done anything
   try {
     return body(argc, argv);
   } catch (const dem::InputError& e) {

@@ -32,10 +32,8 @@ int body(int argc, char** argv) {
   cli.add_option("--resume", resume, "continue a wall compaction from a checkpoint")->check(CLI::ExistingFile);
   app::add_checkpoint_options(cli, o.checkpoint_every, o.checkpoint_every_wall_s);
   cli.add_flag("--force", o.force, "run with a time step above sqrt(m_min/Kn)");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+  if (const auto rc = app::parse_command_line(cli, argc, argv)) {
+    return *rc;
   }
   app::Config cfg = config_path.empty() ? app::Config{} : app::Config::load(config_path);
   const app::CompactPlan plan = app::read_compact_plan(cfg, o);

@@ -124,8 +124,10 @@ std::vector<double> box_series(const Specimen& sp, const dem::CrackRecord& rec, 
   if (!(o.factor > 1) || !std::isfinite(o.factor))
     throw dem::InputError("'--box-factor' must be a number > 1 (got " + num(o.factor) + ")");
   if (o.offsets < 1 || o.offsets > 64) throw dem::InputError("'--offsets' must be between 1 and 64");
-  if (o.box_min_m && !(*o.box_min_m > 0)) throw dem::InputError("'--box-min' must be positive (m)");
-  if (o.box_max_m && !(*o.box_max_m > 0)) throw dem::InputError("'--box-max' must be positive (m)");
+  if (o.box_min_m && !(*o.box_min_m > 0 && std::isfinite(*o.box_min_m)))
+    throw dem::InputError("'--box-min' must be a finite positive length (m), got " + num(*o.box_min_m));
+  if (o.box_max_m && !(*o.box_max_m > 0 && std::isfinite(*o.box_max_m)))
+    throw dem::InputError("'--box-max' must be a finite positive length (m), got " + num(*o.box_max_m));
   double mean_length = 0;
   for (const auto& c : rec.cracks) mean_length += c.length_m;
   mean_length /= std::max<std::size_t>(1, rec.cracks.size());
@@ -136,12 +138,27 @@ std::vector<double> box_series(const Specimen& sp, const dem::CrackRecord& rec, 
   if (a_min > a_max)
     throw dem::InputError(from_min + " = " + num(a_min) + " m is larger than " + from_max + " = " + num(a_max) +
                           " m: the smallest box must not exceed the largest ('--box-min', '--box-max')");
+  // The number of sizes is known before any is made: a range too wide for its factor is refused
+  // naming all three settings, not found by a loop that never ends.
+  const double n_sizes = std::floor(std::log(a_max / a_min) / std::log(o.factor) + 1e-9) + 1;
+  if (!(n_sizes <= 60))
+    throw dem::InputError("the box range from " + from_max + " = " + num(a_max) + " m down to " + from_min + " = " +
+                          num(a_min) + " m by '--box-factor' " + num(o.factor) + " needs " + num(n_sizes) +
+                          " box sizes, more than 60");
+  // The work before it starts: at each size and offset, every crack tests the boxes of its own
+  // bounding box, about (1 + L/a)^d of them (L the mean crack length); the smallest size dominates.
+  const int d = sp.dimension;
+  const double grids = std::pow(double(o.offsets), d);
+  const double tests = grids * n_sizes * double(rec.cracks.size()) * std::pow(1 + mean_length / a_min, d);
+  if (!(tests <= 1e10))
+    throw dem::InputError(from_min + " = " + num(a_min) + " m is too small for these cracks: one state would take about " +
+                          num(tests) + " box tests (more than 1e10, hours); raise '--box-min' (the mean crack length is " +
+                          num(mean_length) + " m) or lower '--offsets'");
   std::vector<double> s;
-  for (int k = 0;; ++k) {
+  for (int k = 0; k < int(n_sizes) + 1; ++k) {
     const double a = a_max / std::pow(o.factor, k);
     if (a < a_min * (1 - 1e-9)) break;
     s.push_back(a);
-    if (s.size() > 60) throw dem::InputError("'--box-factor': more than 60 box sizes in the range");
   }
   if (s.size() < 3)
     throw dem::InputError("the box range from " + num(a_max) + " m down to " + num(a_min) + " m by a factor " +
@@ -150,8 +167,8 @@ std::vector<double> box_series(const Specimen& sp, const dem::CrackRecord& rec, 
   return s;
 }
 
-double LoadCurve::stress_at(double e) const {
-  if (strain.empty()) return 0;
+std::optional<double> LoadCurve::stress_at(double e) const {
+  if (strain.empty() || e > strain.back() * (1 + 1e-9)) return std::nullopt;  // past its end: unknown, not flat
   for (std::size_t i = 0; i < strain.size(); ++i) {
     if (strain[i] < e) continue;
     if (i == 0 || strain[i] == strain[i - 1]) return sigma1_pa[i];
@@ -164,7 +181,13 @@ double LoadCurve::stress_at(double e) const {
 LoadCurve load_curve_of(const dem::StressStrainTable& t, const std::string& source) {
   LoadCurve c;
   const int is = t.column("step"), ie = t.column("axial_strain"), iq = t.column("sigma1_pa"), ib = t.column("broken_bonds");
+  if (t.rows.size() < 2)
+    throw dem::InputError(source + ": a loading curve needs at least two rows, the file has " + std::to_string(t.rows.size()));
   for (const auto& r : t.rows) {
+    const double e = r[std::size_t(ie)];
+    if (!c.strain.empty() && e < c.strain.back())
+      throw dem::InputError(source + ": column 'axial_strain' runs backwards (" + num(c.strain.back()) + " then " + num(e) +
+                            " at data row " + std::to_string(c.strain.size() + 1) + "); a loading curve's strain never decreases");
     c.step.push_back(r[std::size_t(is)]);
     c.strain.push_back(r[std::size_t(ie)]);
     c.sigma1_pa.push_back(r[std::size_t(iq)]);
@@ -174,6 +197,9 @@ LoadCurve load_curve_of(const dem::StressStrainTable& t, const std::string& sour
   c.peak_stress_pa = c.sigma1_pa[std::size_t(pk)];
   c.peak_strain = c.strain[std::size_t(pk)];
   c.end_strain = *std::max_element(c.strain.begin(), c.strain.end());
+  if (!(c.end_strain > c.strain.front()))
+    throw dem::InputError(source + ": column 'axial_strain' never increases (every row at " + num(c.strain.front()) +
+                          "): the file holds no loading");
   if (!(c.peak_stress_pa > 0))
     throw dem::InputError(source + ": column 'sigma1_pa' is nowhere positive (compression is positive)");
   return c;
@@ -196,7 +222,7 @@ StateResult analyse_state(const dem::CrackRecord& rec, const Specimen& sp, const
   if (bonds > 0) r.dp = analysis::damage_parameter(static_cast<double>(r.broken_bonds), static_cast<double>(bonds));
   if (curve) {
     r.stress_pa = curve->stress_at(st.strain);
-    r.sigma_bar = *r.stress_pa / curve->peak_stress_pa;
+    if (r.stress_pa) r.sigma_bar = *r.stress_pa / curve->peak_stress_pa;
     r.post_peak = st.strain > curve->peak_strain;
   }
   if (r.broken_bonds == 0) {

@@ -59,10 +59,12 @@ std::vector<double> box_series(const Specimen& specimen, const dem::CrackRecord&
 struct LoadCurve {
   std::vector<double> step, strain, sigma1_pa, broken_bonds;  ///< broken_bonds empty if the column is absent
   double peak_strain = 0, peak_stress_pa = 0, end_strain = 0;
-  /// σ1 at `strain`, interpolated linearly between the rows around its first crossing.
-  double stress_at(double strain) const;
+  /// σ1 at `strain`, interpolated linearly between the rows around its first crossing; nullopt
+  /// past the curve's last row (the stress there was never measured).
+  std::optional<double> stress_at(double strain) const;
 };
-/// @brief Read the columns needed; throws InputError naming `source` if σ1 is nowhere positive.
+/// @brief Read the columns needed; throws InputError naming `source` if the curve has fewer than two
+/// rows, its axial strain decreases anywhere or never increases, or σ1 is nowhere positive.
 LoadCurve load_curve_of(const dem::StressStrainTable& table, const std::string& source);
 
 /// A state to analyse: every crack with axial_strain <= strain.

@@ -13,6 +13,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli_options.hpp"
 #include "config.hpp"
 #include "crack_analysis.hpp"
 #include "figures.hpp"
@@ -76,37 +77,37 @@ int body(int argc, char** argv) {
   std::string config_path;
   cli.add_option("--config", config_path, "TOML config: the options above as keys (docs/config-reference.md); the command line wins")
       ->check(CLI::ExistingFile);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+  if (const auto rc = app::parse_command_line(cli, argc, argv)) {
+    return *rc;
   }
   bool have_box_min = cli.count("--box-min") > 0, have_box_max = cli.count("--box-max") > 0;
   if (!config_path.empty()) {
-    // Keys of the same meaning as the options; an option given on the command line wins.
+    // Keys of the same meaning as the options; an option given on the command line wins. Every
+    // key is read (and checked) whether or not its option overrides it (given_or evaluates both).
     app::Config c = app::Config::load(config_path);
-    if (!cli.count("--stress-strain")) ss_path = c.string("stress_strain", ss_path);
-    if (!cli.count("--out")) out = c.string("out", out);
-    if (!cli.count("--strains") && c.has("strains")) {
+    ss_path = app::given_or(cli, "--stress-strain", ss_path, c.string("stress_strain", ss_path));
+    out = app::given_or(cli, "--out", out, c.string("out", out));
+    if (c.has("strains")) {
       std::ostringstream o;
       o.precision(17);
       for (double e : c.numbers("strains", {})) o << (o.tellp() > 0 ? "," : "") << e;
-      strains_cli = o.str();
+      if (o.str().empty()) throw dem::InputError(c.source() + ": config key 'strains' is an empty list");
+      strains_cli = app::given_or(cli, "--strains", strains_cli, o.str());
     }
-    if (!cli.count("--all")) all = c.boolean("all", all);
-    if (!have_box_min && c.has("box_min_m")) {
-      box_min = c.number("box_min_m", 0);
+    all = app::given_or(cli, "--all", all, c.boolean("all", all));
+    if (c.has("box_min_m")) {
+      box_min = app::given_or(cli, "--box-min", box_min, c.number("box_min_m", 0));
       have_box_min = true;
     }
-    if (!have_box_max && c.has("box_max_m")) {
-      box_max = c.number("box_max_m", 0);
+    if (c.has("box_max_m")) {
+      box_max = app::given_or(cli, "--box-max", box_max, c.number("box_max_m", 0));
       have_box_max = true;
     }
-    if (!cli.count("--box-factor")) box_factor = c.number("box_factor", box_factor);
-    if (!cli.count("--offsets")) offsets = int(c.integer("offsets", offsets));
-    if (!cli.count("--offset-stat")) stat_cli = c.string("offset_stat", stat_cli);
-    if (!cli.count("--count")) count_cli = c.string("count", count_cli);
-    if (!cli.count("--keep-saturated")) keep_saturated = c.boolean("keep_saturated", keep_saturated);
+    box_factor = app::given_or(cli, "--box-factor", box_factor, c.number("box_factor", box_factor));
+    offsets = app::given_or(cli, "--offsets", offsets, int(c.integer("offsets", offsets)));
+    stat_cli = app::given_or(cli, "--offset-stat", stat_cli, c.string("offset_stat", stat_cli));
+    count_cli = app::given_or(cli, "--count", count_cli, c.string("count", count_cli));
+    keep_saturated = app::given_or(cli, "--keep-saturated", keep_saturated, c.boolean("keep_saturated", keep_saturated));
     c.reject_unknown();
   }
   app::Stopwatch clock;
@@ -123,12 +124,20 @@ int body(int argc, char** argv) {
   bo.offsets = offsets;
   bo.keep_saturated = keep_saturated;
   if (cli.count("--bonds") && bonds_cli <= 0) throw dem::InputError("'--bonds' must be a positive whole number");
+  if (cli.count("--strains") && strains_cli.find_first_not_of(" \t,") == std::string::npos)
+    throw dem::InputError("'--strains' is empty: give a comma-separated list of axial strains (fractions)");
   if (all && !strains_cli.empty()) throw dem::InputError("'--all' and '--strains' exclude each other");
 
   // Inputs.
   const dem::CrackRecord rec = dem::read_cracks_csv(cracks_path);
   if (rec.cracks.empty()) throw dem::InputError("'--cracks' " + cracks_path + ": the record holds no cracks");
-  const cracks::Specimen sp = cracks::specimen_of(rec, cracks::data_row_lines(cracks_path), cracks_path);
+  const std::vector<long> row_lines = cracks::data_row_lines(cracks_path);
+  for (std::size_t k = 0; k < rec.cracks.size(); ++k)
+    if (!(rec.cracks[k].axial_strain >= 0))
+      throw dem::InputError("'--cracks' " + cracks_path + (k < row_lines.size() ? " line " + std::to_string(row_lines[k]) : "") +
+                            ": crack " + std::to_string(rec.cracks[k].id) + " has axial_strain " + g(rec.cracks[k].axial_strain) +
+                            ", before the loading began (strains are fractions from the start of loading, compression positive)");
+  const cracks::Specimen sp = cracks::specimen_of(rec, row_lines, cracks_path);
   const std::vector<double> series = cracks::box_series(sp, rec, bo);
   std::optional<cracks::LoadCurve> curve;
   if (!ss_path.empty()) curve = cracks::load_curve_of(dem::read_stress_strain_csv(ss_path), ss_path);

@@ -5,5 +5,5 @@ target_link_libraries(sedrock-diagenesis PRIVATE sedrock_appcommon sedrock::voxe
                       nlohmann_json::nlohmann_json CLI11::CLI11)
 install(TARGETS sedrock-diagenesis RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_executable(sedrock-fig8-demo fig8_demo.cpp)
-target_link_libraries(sedrock-fig8-demo PRIVATE sedrock::voxel)
+target_link_libraries(sedrock-fig8-demo PRIVATE sedrock::voxel sedrock_appcommon)
 install(TARGETS sedrock-fig8-demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

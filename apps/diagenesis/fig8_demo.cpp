@@ -14,6 +14,10 @@
 #include <random>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "cli_options.hpp"
 #include "sedrock/voxel/cement.hpp"
 #include "sedrock/voxel/images.hpp"
 
@@ -109,11 +113,16 @@ double solve_kappa(const std::vector<Pixel>& px, double mean_r, CementParams p, 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::cerr << "usage: sedrock-fig8-demo OUT.png [seed]\n";
+  CLI::App cli{"sedrock-fig8-demo: the paper's Fig. 8 in 2D, Eq. 16 cement on a dense disk pack (six panels)"};
+  std::string out_png;
+  std::uint64_t seed = 3;
+  cli.add_option("out", out_png, "the PNG to write (e.g. fig8.png)")->required();
+  cli.add_option("seed", seed, "random seed of the disk pack (default 3)");
+  if (const auto rc = sedrock::app::parse_command_line(cli, argc, argv)) return *rc;
+  if (out_png.empty() || out_png[0] == '-') {
+    std::cerr << "sedrock-fig8-demo: the output name '" << out_png << "' looks like an option; see --help\n";
     return 2;
   }
-  const std::uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 3;
   const double w = 1.2, h = 1.2;  // mm
   const int n = 300;              // pixels per side (4 µm)
   const auto disks = dense_disks(w, h, seed);
@@ -154,7 +163,7 @@ int main(int argc, char** argv) {
     std::printf("%s: kappa=%.4g mm^(1-zeta), porosity %.4f -> %.4f\n", names[k], p.kappa,
                 double(pore) / (n * n), double(pore - cement) / (n * n));
   }
-  sedrock::voxel::write_png(argv[1], im);
-  std::printf("%zu disks, mean radius %.4f mm; wrote %s\n", disks.size(), mean_r, argv[1]);
+  sedrock::voxel::write_png(out_png, im);
+  std::printf("%zu disks, mean radius %.4f mm; wrote %s\n", disks.size(), mean_r, out_png.c_str());
   return 0;
 }

@@ -179,12 +179,14 @@ ChainPlan read_chain(RunRecord& rec) {
     throw dem::InputError("'diagenesis.region' must be layer, paper_region or pack, got '" + c.region_rule + "'");
   }
   if (d.threads == 0) d.threads = c.sediment.system.threads;  // the DEM stages' count
-  const std::string test = rec.test.empty() ? cfg.string("test", "none") : rec.test;
+  const std::string cfg_test = cfg.string("test", "none");  // read (and checked) even when --test overrides it
+  const std::string test = rec.test.empty() ? cfg_test : rec.test;
   if (test != "none" && test != "triaxial") throw dem::InputError("'test' must be none or triaxial, got '" + test + "'");
   c.triaxial = test == "triaxial";
   c.test = app::read_triaxial_plan(cfg, c.sediment.system.threads, c.sediment.setup.seed, rec.checkpoint_every, rec.checkpoint_every_wall_s,
                                    rec.force, d.voxel_m);
-  c.flow = rec.flow || cfg.boolean("flow.enabled", false);
+  const bool cfg_flow = cfg.boolean("flow.enabled", false);  // read even when --flow is given
+  c.flow = rec.flow || cfg_flow;
   app::read_flow_config(cfg, false, c.flow_options);
   if (c.flow_options.threads == 0) c.flow_options.threads = threads;
   cfg.reject_unknown();
@@ -261,10 +263,8 @@ int body(int argc, char** argv) {
   cli.add_option("--test", rec.test, "the rock's own compression test after diagenesis (default: 'test', else none)")
       ->check(CLI::IsMember({"none", "triaxial"}));
   cli.add_flag("--flow", rec.flow, "the final image's permeability and formation factor (stage 6-flow; keys [flow])");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+  if (const auto rc = app::parse_command_line(cli, argc, argv)) {
+    return *rc;
   }
   app::Stopwatch clock;
   const std::string record_path = out + "/run.json";

@@ -31,10 +31,8 @@ int body(int argc, char** argv) {
   app::add_checkpoint_options(cli, o.checkpoint_every, o.checkpoint_every_wall_s);
   cli.add_flag("--force", o.force, "run with a time step above sqrt(m_min/Kn)");
   cli.add_flag("--periodic-sides", o.periodic_sides, "periodic x and y (no side walls; sets 'pack.periodic_sides')");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+  if (const auto rc = app::parse_command_line(cli, argc, argv)) {
+    return *rc;
   }
   app::Config cfg = config_path.empty() ? app::Config{} : app::Config::load(config_path);
   const app::SedimentPlan plan = app::read_sediment_plan(cfg, o);

@@ -9,6 +9,8 @@
 
 #include "sedrock/dem/pack.hpp"
 #include "sedrock/dem/system.hpp"
+#include "cli_options.hpp"
+#include "omp_wait_policy.hpp"
 #include "summary.hpp"
 
 using namespace sedrock;
@@ -28,11 +30,7 @@ int body(int argc, char** argv) {
   bool periodic = false;
   cli.add_flag("--periodic", periodic, "sed3d: periodic x and y (no side walls) instead of the walled box");
   cli.add_option("--skin", skin_m, "Verlet skin (m); the peers' inputs use 5e-5")->check(CLI::PositiveNumber);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
-  }
+  if (const auto rc = app::parse_command_line(cli, argc, argv)) return *rc;
   if (init.empty()) init = std::string(SEDROCK_BENCH_DIR) + (job == "sed3d" ? "/sed3d_init.csv" : "/biax2d_init.csv");
   const dem::Pack pack = dem::read_pack_csv(init);
   dem::SystemConfig c;
@@ -94,6 +92,7 @@ int body(int argc, char** argv) {
               {"skin_m", skin_m},
               {"seconds", secs},
               {"particle_steps_per_s", double(sys.size()) * double(steps) / secs},
+              {"omp_spincount", app::omp_spin_policy()},
               {"neighbor_builds", sys.neighbor_builds()},
               {"contacts", sys.stats().contacts}};
   std::cout << j.dump() << std::endl;

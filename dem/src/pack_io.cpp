@@ -49,6 +49,45 @@ Box grain_bounds(const Pack& pack) {
   return b;
 }
 
+namespace {
+
+/// What a pack file must not contradict in itself: ids are unique, and every centre lies in the
+/// `# box` it declares: on a walled axis in [x0, x1] (a grain may reach past a wall, its centre
+/// may not), on a periodic axis in [x0, x1), both to within 1e-9 of the extent (the rounding of a
+/// written centre). Errors name the file, the line and the grain.
+void check_consistency(const Pack& pack, const std::vector<long>& lines, const std::string& source) {
+  std::vector<std::size_t> order(pack.grains.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return pack.grains[a].id != pack.grains[b].id ? pack.grains[a].id < pack.grains[b].id : a < b;
+  });
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (pack.grains[order[k]].id == pack.grains[order[k - 1]].id)
+      throw InputError(where(source, lines[order[k]]) + "column 'id': grain id " + std::to_string(pack.grains[order[k]].id) +
+                       " repeats the id of line " + std::to_string(lines[order[k - 1]]) + " (ids must be unique)");
+  if (!pack.has_box) return;
+  static const char* names[3] = {"x", "y", "z"};
+  for (std::size_t i = 0; i < pack.grains.size(); ++i) {
+    const Grain& g = pack.grains[i];
+    const double c[3] = {g.x, g.y, g.z};
+    for (int a = 0; a < pack.dimension; ++a) {
+      const double lo = pack.box.lo[std::size_t(a)], hi = pack.box.hi[std::size_t(a)];
+      const double slack = 1e-9 * std::max(hi - lo, std::abs(lo) + std::abs(hi));
+      const bool per = pack.periodic[std::size_t(a)];
+      const bool inside = per ? (c[a] >= lo - slack && c[a] < hi + slack) : (c[a] >= lo - slack && c[a] <= hi + slack);
+      if (!inside) {
+        std::ostringstream m;
+        m << std::setprecision(10) << "grain " << g.id << ": centre " << names[a] << " = " << c[a] << " m lies outside the '# box' ("
+          << lo << " .. " << hi << " m along " << names[a] << (per ? ", a periodic axis: centres lie in [x0, x1)" : ", a walled axis")
+          << ")";
+        throw InputError(where(source, lines[i]) + m.str());
+      }
+    }
+  }
+}
+
+}  // namespace
+
 Pack parse_pack_csv(const std::string& text, const std::string& source) {
   if (text.find('\0') != std::string::npos)
     throw InputError(source + ": binary data (NUL byte) in a pack CSV file");
@@ -58,6 +97,7 @@ Pack parse_pack_csv(const std::string& text, const std::string& source) {
   size_t lineno = 0;
   int ix = -1, iy = -1, iz = -1, ir = -1, iid = -1;
   size_t ncols = 0;
+  std::vector<long> grain_lines;  // the file line of each grain, for the consistency errors
   bool header = false;
   bool any_z = false;
   while (std::getline(in, raw)) {
@@ -142,6 +182,7 @@ Pack parse_pack_csv(const std::string& text, const std::string& source) {
                        " is not positive");
     if (g.z != 0.0) any_z = true;
     pack.grains.push_back(g);
+    grain_lines.push_back(lineno);
   }
   if (!header) throw InputError(source + ": no header line (empty or comment-only file)");
   if (pack.grains.empty()) throw InputError(source + ": no grains after the header");
@@ -151,6 +192,7 @@ Pack parse_pack_csv(const std::string& text, const std::string& source) {
   if (pack.periodic[2] && pack.dimension == 2) throw InputError("pack '" + source + "': a 2D pack has no periodic z");
   if (!pack.has_box) pack.box = grain_bounds(pack);
   validate_pack(pack, source);
+  check_consistency(pack, grain_lines, source);
   return pack;
 }
 

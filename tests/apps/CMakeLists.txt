@@ -2,6 +2,7 @@
 find_package(PNG REQUIRED)
 sedrock_add_test(NAME test_apps_plot LABEL unit SOURCES test_plot.cpp LIBS sedrock_appcommon PNG::PNG)
 sedrock_add_test(NAME test_apps_pack_measures LABEL unit SOURCES test_pack_measures.cpp LIBS sedrock_appcommon)
+sedrock_add_test(NAME test_apps_cli_numbers LABEL unit SOURCES test_cli_numbers.cpp LIBS sedrock_appcommon)
 add_executable(make_synthetic_cracks make_synthetic_cracks.cpp)
 target_link_libraries(make_synthetic_cracks PRIVATE sedrock::dem)
 find_package(nlohmann_json REQUIRED)

@@ -295,7 +295,7 @@ TEST(CracksAppErrors, BadInputNamesTheFieldAndTheLine) {
       {"--cracks " + d + "/good.csv --box-min 2e-3 --box-max 3e-3", "holds 1 size(s); at least three are needed"},
       {"--cracks " + d + "/good.csv --box-min 1e-2 --box-max 1e-3", "'--box-min' = 0.01 m is larger than '--box-max'"},
       {"--cracks " + d + "/good.csv --box-factor 1", "'--box-factor' must be a number > 1"},
-      {"--cracks " + d + "/good.csv --box-min -1", "'--box-min' must be positive"},
+      {"--cracks " + d + "/good.csv --box-min -1", "'--box-min' must be a finite positive length"},
       {good + " --strains 0.5", "'--strains': 0.5 lies beyond the record"},
       {good + " --strains 0.001,abc", "'--strains': 'abc' is not a finite number"},
       {good + " --strains -0.001", "'--strains': -0.001 is negative"},
@@ -311,4 +311,54 @@ TEST(CracksAppErrors, BadInputNamesTheFieldAndTheLine) {
     EXPECT_NE(o.err.find(want), std::string::npos) << "expected '" << want << "' in: " << o.err;
   }
   EXPECT_EQ(slurp(out + "/summary.json"), "precious\n");
+}
+
+// Issue 21, class 5 (loading curves that cannot be) and class 2 (a box range that never ends):
+// each refused naming the file or the flag that is wrong, before any counting; a state past the
+// curve's last row has no stress (it is not held flat).
+TEST(CracksAppErrors, LoadingCurvesThatCannotBeAndBoxRangesThatNeverEnd) {
+  const std::string d = run_dir("errors_class5");
+  const std::string out = d + "/out";
+  fs::create_directories(out);
+  std::ofstream(out + "/summary.json") << "precious\n";
+  dem::write_cracks_csv(d + "/good.csv", hand_record(40));
+  const std::string good = "--cracks " + d + "/good.csv --box-max 2e-3 --box-min 0.25e-3";
+  auto file = [&](const std::string& name, const std::string& text) {
+    std::ofstream(d + "/" + name, std::ios::binary) << text;
+    return d + "/" + name;
+  };
+  const std::string hs = "step,axial_strain,sigma1_pa\n";
+  const std::string h = "id,step,axial_strain,x_m,y_m,z_m,nx,ny,nz,length_m,mode,grain_a,grain_b\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {good + " --stress-strain " + file("back.csv", hs + "0,0,0\n10,0.004,3e7\n20,0.002,4e7\n"),
+       "column 'axial_strain' runs backwards (0.004 then 0.002 at data row 3)"},
+      {good + " --stress-strain " + file("one.csv", hs + "10,0.004,3e7\n"), "needs at least two rows, the file has 1"},
+      {good + " --stress-strain " + file("zeros.csv", hs + "0,0,0\n0,0,0\n0,0,0\n"), "'axial_strain' never increases"},
+      {"--box-max 2e-3 --box-min 0.25e-3 --cracks " +
+           file("neg.csv", "# box 0 0.01 0 0.01 0 0\n" + h + "1,1,-0.001,0.005,0.005,0,0,1,0,4e-4,tension,1,2\n"),
+       "neg.csv line 3: crack 1 has axial_strain -0.001, before the loading began"},
+      {"--cracks " + d + "/good.csv --box-max inf", "--box-max: value inf is not a finite number"},
+      {"--cracks " + d + "/good.csv --box-max nan", "--box-max: value nan is not a finite number"},
+      {"--cracks " + d + "/good.csv --box-min 1e-12", "is too small for these cracks"},
+      {"--cracks " + d + "/good.csv --box-min 1e-9 --box-factor 1.01", "box sizes, more than 60"},
+      {good + " --strains ''", "'--strains' is empty"},
+      {good + " --bonds 99999999999999999999", "--bonds"},
+      {good + " --offsets 010x", "--offsets"},
+  };
+  for (const auto& [args, want] : cases) {
+    const Outcome o = run(args + " --out " + out, d);
+    EXPECT_NE(o.rc, 0) << args;
+    EXPECT_NE(o.err.find(want), std::string::npos) << args << "\nexpected '" << want << "' in: " << o.err;
+  }
+  EXPECT_EQ(slurp(out + "/summary.json"), "precious\n");
+  // The curve ends at 0.004; a crack (and a state) at 0.008 lies past it: no stress there.
+  const Outcome o = run(good + " --strains 0.002,0.008 --stress-strain " +
+                            file("short.csv", hs + "0,0,0\n10,0.002,3e7\n20,0.004,4e7\n") + " --out " + d + "/short",
+                        d);
+  ASSERT_EQ(o.rc, 0) << o.err;
+  const auto t = summary(d + "/short")["table"];
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_NEAR(t[0]["stress_pa"].get<double>(), 3e7, 1);
+  EXPECT_TRUE(t[1]["stress_pa"].is_null()) << t[1];
+  EXPECT_TRUE(t[1]["sigma_bar"].is_null()) << t[1];
 }

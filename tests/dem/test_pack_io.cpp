@@ -94,3 +94,25 @@ TEST(PackIO, PeriodicAxesRoundTripAndNeedABox) {
             std::string::npos);
   EXPECT_NE(error_of("# box 0 4 0 4 0 0\n# periodic z\nx,y,r\n1,1,0.5\n").find("no periodic z"), std::string::npos);
 }
+
+// Issue 21, class 7: a pack that contradicts itself is refused by the one reader every stage
+// uses. A grain reaching past a wall is normal; its centre past the wall is not.
+TEST(PackIO, RefusesPacksThatContradictThemselves) {
+  const std::string box = "# box 0 1 0 1 0 1\n";
+  EXPECT_EQ(error_of(box + "x,y,z,r\n0.5,0.5,0.95,0.1\n"), "");  // reaches past z = 1: fine
+  EXPECT_EQ(error_of(box + "x,y,z,r\n0.5,0.5,1,0.1\n"), "");     // centre on the wall: fine
+  EXPECT_NE(error_of(box + "x,y,z,r\n0.5,0.5,1.01,0.1\n").find("t.csv line 3: grain 0: centre z = 1.01 m lies outside"),
+            std::string::npos);
+  EXPECT_NE(error_of(box + "x,y,z,r\n-0.2,0.5,0.5,0.1\n").find("centre x = -0.2"), std::string::npos);
+  // A periodic axis: centres in [x0, x1) (x1 itself, the image of x0, within the rounding slack).
+  const std::string per = box + "# periodic x\n";
+  EXPECT_EQ(error_of(per + "x,y,z,r\n0.999,0.5,0.5,0.1\n"), "");
+  EXPECT_NE(error_of(per + "x,y,z,r\n1.01,0.5,0.5,0.1\n").find("a periodic axis"), std::string::npos);
+  EXPECT_NE(error_of(per + "x,y,z,r\n-0.01,0.5,0.5,0.1\n").find("a periodic axis"), std::string::npos);
+  EXPECT_NE(error_of(per + "x,y,z,r\n0.5,0.5,1.2,0.1\n").find("a walled axis"), std::string::npos);
+  // Ids repeat.
+  EXPECT_NE(error_of("id,x,y,z,r\n3,0,0,0,0.1\n4,1,1,1,0.1\n3,2,2,2,0.1\n").find("t.csv line 4: column 'id': grain id 3 repeats the id of line 2"),
+            std::string::npos);
+  // Without '# box' the box is the grains' bounds: nothing can lie outside it.
+  EXPECT_EQ(error_of("x,y,z,r\n5,5,5,0.1\n-5,0,0,0.1\n"), "");
+}

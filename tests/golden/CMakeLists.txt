@@ -59,3 +59,21 @@ target_compile_definitions(test_biaxial_errors PRIVATE SEDROCK_BIAXIAL_EXE="$<TA
   SEDROCK_GOLDEN_DIR="${SEDROCK_GOLDEN_DIR}")
 add_dependencies(test_biaxial_errors sedrock-biaxial)
 gtest_discover_tests(test_biaxial_errors PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})
+
+# The classes of bad input of issue 21, one test a class (unit tier): every app's executable.
+add_executable(test_hardening test_hardening.cpp golden_util.cpp)
+target_link_libraries(test_hardening PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_hardening PRIVATE
+  SEDROCK_SEDIMENT_EXE="$<TARGET_FILE:sedrock-sediment>"
+  SEDROCK_COMPACT_EXE="$<TARGET_FILE:sedrock-compact>"
+  SEDROCK_DIAGENESIS_EXE="$<TARGET_FILE:sedrock-diagenesis>"
+  SEDROCK_RECONSTRUCT_EXE="$<TARGET_FILE:sedrock-reconstruct>"
+  SEDROCK_BIAXIAL_EXE="$<TARGET_FILE:sedrock-biaxial>"
+  SEDROCK_CALIBRATE_EXE="$<TARGET_FILE:sedrock-calibrate>"
+  SEDROCK_CRACKS_EXE="$<TARGET_FILE:sedrock-cracks>"
+  SEDROCK_FLOW_EXE="$<TARGET_FILE:sedrock-flow>"
+  SEDROCK_FIG8_EXE="$<TARGET_FILE:sedrock-fig8-demo>"
+  SEDROCK_GOLDEN_DIR="${SEDROCK_GOLDEN_DIR}")
+add_dependencies(test_hardening sedrock-sediment sedrock-compact sedrock-diagenesis sedrock-reconstruct sedrock-biaxial
+                 sedrock-calibrate sedrock-cracks sedrock-flow sedrock-fig8-demo)
+gtest_discover_tests(test_hardening PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})

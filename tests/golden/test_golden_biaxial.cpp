@@ -98,8 +98,14 @@ TEST(TriaxialRun, CiScaleSphereSpecimenShowsAPeak) {
 TEST(Calibrate, RecoversKnownStiffnessAndStrengthScale) {
   const std::string base = golden::run_dir("calibrate_base"), ref = golden::run_dir("calibrate_ref"),
                     cal = golden::run_dir("calibrate_run");
-  const std::string common = " --rate 2 --seed 3 --threads 1";
-  ASSERT_EQ(golden::run(kBiaxial + " --scale 0.3" + common + " --out " + base + " 2> " + base + ".log"), 0);
+  // The reference and every evaluation load the same specimen at the same rate to 0.65% (the
+  // peak lies near 0.52%): the test asks whether the known stiffness and strength scale are
+  // recovered, which needs the peak, not the softening after it. The base run only makes the
+  // specimen (its loading stops at 0.15%, enough for the metrics its summary needs).
+  const std::string common = " --rate 4 --max-strain 0.0065 --seed 3 --threads 1";
+  ASSERT_EQ(golden::run(kBiaxial + " --scale 0.3 --rate 4 --max-strain 0.0015 --seed 3 --threads 1 --out " + base + " 2> " +
+                        base + ".log"),
+            0);
   const std::string cfg = ref + ".toml";
   {
     std::ofstream f(cfg);

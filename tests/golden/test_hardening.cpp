@@ -1,0 +1,143 @@
+// Unit tier: the classes of bad input of issue 21 ("the newer apps, hardened like the old"), one
+// test a class, each with the examples the issue gives. Every case must stop with a nonzero exit
+// and an error that names the flag or config key, before any work; what is in --out survives.
+// Class 5 (loading curves and box ranges of sedrock-cracks) is in tests/apps/test_cracks_app.cpp.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "golden_util.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+const std::string kSed = SEDROCK_SEDIMENT_EXE;
+const std::string kCompact = SEDROCK_COMPACT_EXE;
+const std::string kDia = SEDROCK_DIAGENESIS_EXE;
+const std::string kRec = SEDROCK_RECONSTRUCT_EXE;
+const std::string kBiax = SEDROCK_BIAXIAL_EXE;
+const std::string kCal = SEDROCK_CALIBRATE_EXE;
+const std::string kCracks = SEDROCK_CRACKS_EXE;
+const std::string kFlow = SEDROCK_FLOW_EXE;
+const std::string kFig8 = SEDROCK_FIG8_EXE;
+
+using golden::Outcome;
+using golden::run_capture;
+using golden::slurp;
+using golden::write;
+
+void expect_error(const std::string& cmd, const std::string& dir, const std::string& what) {
+  const Outcome o = run_capture(cmd, dir);
+  EXPECT_NE(o.rc, 0) << cmd;
+  EXPECT_NE(o.err.find(what), std::string::npos) << cmd << "\nexpected '" << what << "' in: " << o.err;
+}
+
+/// An output folder holding a file that no failed run may touch.
+std::string precious_out(const std::string& d) {
+  const std::string out = d + "/out";
+  fs::create_directories(out);
+  write(out, "summary.json", "precious\n");
+  return out;
+}
+
+const char* kPack = "# box 0 0.002 0 0.002 0 0.002\nid,x,y,z,r\n0,0.0005,0.0005,0.0005,0.0004\n1,0.0015,0.0015,0.0005,0.0004\n";
+}  // namespace
+
+// Class 1: NaN (and inf) on the command line passed CLI11's range validators and was then
+// replaced by the config's value. Now every FLOAT option of every app refuses it, naming the flag.
+TEST(Hardening, Class1NanOnTheCommandLineIsRefusedNamingTheFlag) {
+  const std::string d = golden::run_dir("hardening_nan");
+  const std::string out = precious_out(d);
+  const std::string pack = write(d, "pack.csv", kPack);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {kBiax + " --confining-stress nan", "--confining-stress: value nan is not a finite number"},
+      {kBiax + " --scale nan", "--scale: value nan is not a finite number"},
+      {kBiax + " --rate inf", "--rate: value inf is not a finite number"},
+      {kBiax + " --max-strain nan", "--max-strain"},
+      {kCompact + " --pack " + pack + " --reduction nan", "--reduction: value nan is not a finite number"},
+      {kCompact + " --pack " + pack + " --rate nan", "--rate: value nan"},
+      {kCal + " --target-e 1e10 --target-peak 1e8 --kn0 nan", "--kn0: value nan is not a finite number"},
+      {kCal + " --target-e nan --target-peak 1e8", "--target-e: value nan"},
+      {kSed + " --checkpoint-every-wall-s nan", "--checkpoint-every-wall-s: value nan"},
+      {kDia + " --pack " + pack + " --voxel nan", "--voxel: value nan"},
+      {kDia + " --pack " + pack + " --zeta -inf", "--zeta: value -inf"},
+      {kFlow + " --pack " + pack + " --voxel nan", "--voxel: value nan"},
+      {kCracks + " --cracks " + pack + " --box-min nan", "--box-min: value nan"},
+  };
+  for (const auto& [cmd, want] : cases) expect_error(cmd + " --out " + out, d, want);
+  EXPECT_EQ(slurp(out + "/summary.json"), "precious\n");
+}
+
+// Class 4: a value the user gave is used as given or refused, never replaced or wrapped.
+TEST(Hardening, Class4SentinelsAndWrapping) {
+  const std::string d = golden::run_dir("hardening_sentinels");
+  const std::string out = precious_out(d);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      // A negative seating stress was replaced by 1% of P3.
+      {kBiax + " --config " + write(d, "seat.toml", "[specimen]\nseating_stress_pa = -1.0\n"), "'specimen.seating_stress_pa'"},
+      // seed = -5 became 18446744073709551611.
+      {kSed + " --config " + write(d, "seed.toml", "seed = -5\n"), "'seed' must be a whole number >= 0, got -5"},
+      {kBiax + " --config " + write(d, "seed2.toml", "seed = -5\n"), "'seed' must be >= 0, got -5"},
+      // An integer beyond int64 was clamped to its maximum; a negative one wrapped as unsigned.
+      {kCracks + " --cracks x.csv --bonds 99999999999999999999", "--bonds: value 99999999999999999999 is out of range"},
+      {kSed + " --grains 99999999999999999999", "--grains: value 99999999999999999999 is out of range"},
+      {kDia + " --pack x.csv --seed -5", "--seed: value -5 must not be negative"},
+      // 0x10 was read as 16 and 1e3 as 1000 by the integer options.
+      {kSed + " --grains 0x10", "--grains: value '0x10' is not a whole number in decimal digits"},
+  };
+  for (const auto& [cmd, want] : cases) expect_error(cmd + " --out " + out, d, want);
+  EXPECT_EQ(slurp(out + "/summary.json"), "precious\n");
+}
+
+// Class 7: a pack that contradicts itself (a centre outside its own box on a walled axis, or
+// outside [x0, x1) on a periodic one; an id twice) is refused by the one pack reader every stage
+// uses, naming the file, the line and the grain.
+TEST(Hardening, Class7PacksThatContradictThemselves) {
+  const std::string d = golden::run_dir("hardening_packs");
+  const std::string out = precious_out(d);
+  const std::string h = "id,x,y,z,r\n0,0.0005,0.0005,0.0005,0.0004\n";
+  const std::string outside = write(d, "outside.csv", "# box 0 0.002 0 0.002 0 0.002\n" + h + "1,0.0015,0.0015,0.0031,0.0004\n");
+  const std::string per = write(d, "per.csv", "# box 0 0.002 0 0.002 0 0.002\n# periodic x y\n" + h + "1,0.0021,0.0015,0.0005,0.0004\n");
+  const std::string twice = write(d, "twice.csv", "# box 0 0.002 0 0.002 0 0.002\n" + h + "0,0.0015,0.0015,0.0005,0.0004\n");
+  for (const std::string& app : {kDia, kCompact, kFlow + " --voxel 2e-5"}) {
+    expect_error(app + " --pack " + outside + " --out " + out, d,
+                 "outside.csv line 4: grain 1: centre z = 0.0031 m lies outside the '# box' (0 .. 0.002 m along z, a walled axis)");
+    expect_error(app + " --pack " + per + " --out " + out, d, "per.csv line 5: grain 1: centre x = 0.0021 m lies outside the '# box'");
+    expect_error(app + " --pack " + twice + " --out " + out, d, "twice.csv line 4: column 'id': grain id 0 repeats the id of line 3");
+  }
+  EXPECT_EQ(slurp(out + "/summary.json"), "precious\n");
+}
+
+// Class 8: a config key given with its own flag was "unknown" (the key went unread when the flag
+// won); a tool without an option parser wrote a PNG named --help.
+TEST(Hardening, Class8AKeyWithItsFlagAndHelpIsHelp) {
+  const std::string d = golden::run_dir("hardening_keys");
+  fs::remove_all(d + "/rec");
+  Outcome o = run_capture(kRec + " --dry-run --test none --flow --config " +
+                              write(d, "rec.toml", "test = \"triaxial\"\n[flow]\nenabled = false\n") + " --out " + d + "/rec",
+                          d);
+  EXPECT_EQ(o.rc, 0) << o.err;
+  EXPECT_EQ(o.err.find("unknown config key"), std::string::npos) << o.err;
+  // The config's value is still checked when the flag overrides it.
+  expect_error(kRec + " --dry-run --test none --config " + write(d, "rec2.toml", "test = 5\n") + " --out " + d + "/rec", d,
+               "config key 'test' must be a string");
+  fs::remove_all(d + "/rec");  // --dry-run writes nothing
+  o = run_capture(kFig8 + " --help", d);
+  EXPECT_EQ(o.rc, 0) << o.err;
+  EXPECT_FALSE(fs::exists("--help"));
+  EXPECT_FALSE(fs::exists(d + "/--help"));
+  expect_error(kFig8 + " --seed 3", d, "--seed");
+}
+
+// Class 2: inputs that imply unbounded work are refused before the work (the box counting's
+// bound is in CracksAppErrors.LoadingCurvesThatCannotBeAndBoxRangesThatNeverEnd).
+TEST(Hardening, Class2RunsThatWouldNeverEndAreRefusedFirst) {
+  const std::string d = golden::run_dir("hardening_unbounded");
+  const std::string out = precious_out(d);
+  // A confining stress of 1e300 Pa never converged and nothing said so.
+  expect_error(kBiax + " --confining-stress 1e300 --out " + out, d, "more than 5% of the contact modulus");
+  // A sampling interval of 10^12 steps let the loading run past its target strain.
+  expect_error(kBiax + " --config " + write(d, "sample.toml", "[test]\nsample_every = 1000000000000\n") + " --out " + out, d,
+               "'test.sample_every' = 1000000000000 steps: the loading reaches axial strain 0.008");
+  EXPECT_EQ(slurp(out + "/summary.json"), "precious\n");
+}
