@@ -10,7 +10,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 # Sanitizer build type: cmake -DCMAKE_BUILD_TYPE=Asan
-set(CMAKE_CXX_FLAGS_ASAN "-O2 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
+# -g1: line tables only (file:line in every sanitizer report) at a fraction of -g's compile and
+# link time for the OpenVDB and CGAL translation units.
+set(CMAKE_CXX_FLAGS_ASAN "-O2 -g1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
 
 option(SEDROCK_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SEDROCK_BUILD_APPS "Build the experiment apps" ON)

@@ -6,7 +6,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 set(SEDROCK_FUZZ_COMMON ${PROJECT_SOURCE_DIR}/apps/common/config.cpp ${PROJECT_SOURCE_DIR}/apps/common/dem_config.cpp
     ${PROJECT_SOURCE_DIR}/apps/common/summary.cpp ${PROJECT_SOURCE_DIR}/apps/common/cli_options.cpp
-    ${PROJECT_SOURCE_DIR}/apps/common/omp_wait_policy.cpp)
+    ${PROJECT_SOURCE_DIR}/apps/common/omp_wait_policy.cpp ${PROJECT_SOURCE_DIR}/apps/common/output_folder.cpp)
 foreach(h pack_csv cracks_csv stress_strain_csv checkpoint config_toml args biaxial_config diagenesis_options
         flow_options label_tiff)
   set(src fuzz_${h}.cpp)

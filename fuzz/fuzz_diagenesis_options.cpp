@@ -15,27 +15,15 @@
 #include <vector>
 
 #include "diagenesis_options.hpp"
+#include "command_line_input.hpp"
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/voxel/errors.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   static const std::string path = "/tmp/sedrock-fuzz-diagenesis-" + std::to_string(getpid()) + ".toml";
-  const std::string rest(reinterpret_cast<const char*>(data) + 1, size - 1);
-  std::vector<std::string> args{"sedrock-diagenesis"};
-  if (data[0] % 2 == 0) {
-    std::ofstream f(path, std::ios::binary | std::ios::trunc);
-    f.write(rest.data(), std::streamsize(rest.size()));
-    f.close();
-    args.insert(args.end(), {"--config", path});
-  } else {
-    std::istringstream in(rest);
-    std::string line;
-    while (std::getline(in, line) && args.size() < 64) args.push_back(line);
-  }
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  std::vector<std::string> args = sedrock::fuzz::command_line_from_input(data, size, "sedrock-diagenesis", path);
+  std::vector<char*> argv = sedrock::fuzz::argv_of(args);
   std::ostringstream sink;  // --help prints; keep the fuzzer's output clean
   auto* old = std::cout.rdbuf(sink.rdbuf());
   try {

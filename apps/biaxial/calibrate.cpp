@@ -46,7 +46,6 @@ int body(int argc, char** argv) {
     return *rc;
   }
   pass = cli.remaining();
-  app::make_output_dir(out);
   // The base spec: the biaxial reader with the remaining arguments and a placeholder --out.
   std::vector<std::string> args{"sedrock-calibrate"};
   for (const auto& a : pass) args.push_back(a);
@@ -64,6 +63,7 @@ int body(int argc, char** argv) {
   int code = 0;
   if (!app::read_run_spec(int(av.size()), av.data(), base, code)) return code;
   if (base.resume) throw dem::InputError("sedrock-calibrate: --resume is not supported");
+  app::make_output_dir(out);  // after every option is read: a refused command line creates nothing
   // One specimen for every evaluation: genesis depends on the stiffness (seating overlaps, the
   // path of the growth), and a different packing would move the peak by far more than the
   // calibration's tolerance. The seated, unbonded specimen is made once with the base spec and each

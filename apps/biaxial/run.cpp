@@ -71,7 +71,7 @@ Json run_compression(const RunSpec& spec) {
     check_sampling(spec);
   }
   const int nd = spec.dimension;
-  app::make_output_dir(spec.out);
+  app::make_output_dir(spec.out, spec.resume);
   const std::string ckpt = spec.out + "/checkpoint.bin";
   dem::RunHooks hooks;
   hooks.progress_every = spec.progress_every;

@@ -96,7 +96,7 @@ Json run_compact(const CompactPlan& p, const std::string& pack_path, const std::
   const dem::Pack input = dem::read_pack_csv(pack_path);
   check_grain_memory(double(input.grains.size()), 3, 6, "--pack");
   if (input.dimension != 3) throw dem::InputError("'--pack': sedrock-compact needs a 3D pack");
-  make_output_dir(out);
+  make_output_dir(out, !resume.empty());
   const dem::Box box0 = input.box;
   const double h0 = dem::pack_top(input) - box0.lo[2];  // the top grain: the reachability check's (conservative) height
   const double h0_half = dem::pack_top_half_density(input, plan.h0_bin_m) - box0.lo[2];

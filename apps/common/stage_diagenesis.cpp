@@ -81,10 +81,8 @@ Json run_diagenesis(const DiagenesisOptions& o) {
       << domain.hi_m[2] << "] m";
     throw voxel::InputError(m.str());
   }
-  // Outputs go to a folder that must be creatable before the long work starts.
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (ec || !fs::is_directory(o.out)) throw voxel::InputError("out: cannot create folder '" + o.out + "'");
+  // Outputs go to a folder taken (created, locked, checked) before the long work starts.
+  make_output_dir(o.out);
 
   std::cerr << "diagenesis: " << pack.grains.size() << " grains (" << spheres.size() - pack.grains.size()
             << " periodic images), " << lattice.dims[0] << "x" << lattice.dims[1] << "x"

@@ -139,7 +139,7 @@ Json run_sediment(SedimentPlan plan, const std::string& out, const std::string& 
   const long snapshot_every = plan.snapshot_every, checkpoint_every = plan.checkpoint_every;
   const long progress_every = plan.progress_every;
   const double checkpoint_wall_s = plan.checkpoint_every_wall_s;
-  make_output_dir(out);
+  make_output_dir(out, !resume.empty());
   dem::Pack placed;
   dem::RunHooks drop_hooks;
   drop_hooks.progress_every = progress_every;

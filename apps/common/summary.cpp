@@ -2,6 +2,7 @@
 #include "summary.hpp"
 
 #include "omp_wait_policy.hpp"
+#include "output_folder.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -14,25 +15,12 @@
 
 namespace sedrock::app {
 
-void make_output_dir(const std::string& dir) {
-  if (dir.empty()) throw dem::InputError("'--out' must not be empty");
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw dem::InputError("'--out': cannot create output folder '" + dir + "'");
-  // Writable now, not at the first checkpoint or after all the work.
-  const std::string probe = dir + "/.sedrock-write-test";
-  {
-    std::ofstream f(probe);
-    if (!f || !(f << "probe") || !f.flush())
-      throw dem::InputError("'--out': cannot write in '" + dir + "'");
-  }
-  std::filesystem::remove(probe, ec);
-}
+void make_output_dir(const std::string& dir, bool resume) { take_output_folder(dir, resume); }
 
 void write_summary(const std::string& dir, Json summary) {
   summary["version"] = kVersion;
   dem::write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+  finish_output_folder(dir);
 }
 
 void print_progress(const std::string& stage, long step, const std::string& figure_name, double figure,
@@ -49,6 +37,7 @@ void print_progress(const std::string& stage, long step, const std::string& figu
 
 int run_app(const char* name, int argc, char** argv, int (*body)(int, char**)) {
   apply_omp_wait_policy(argv);  // may execute the app again, before it has done anything
+  set_output_app_name(name);
   try {
     return body(argc, argv);
   } catch (const dem::InputError& e) {

@@ -10,8 +10,9 @@ namespace sedrock::app {
 
 using Json = nlohmann::ordered_json;
 
-/// Create the output folder (and parents); throws InputError if impossible.
-void make_output_dir(const std::string& dir);
+/// Take the output folder for this run (output_folder.hpp): create it, lock it, and refuse it if
+/// it holds files no sedrock run wrote; `resume` keeps whatever it holds. Throws InputError.
+void make_output_dir(const std::string& dir, bool resume = false);
 
 /// @brief Write `summary` to dir/summary.json atomically, adding "version".
 void write_summary(const std::string& dir, Json summary);

@@ -50,6 +50,7 @@
 #include "stage_flow.hpp"
 #include "stage_sediment.hpp"
 #include "stage_triaxial.hpp"
+#include "output_folder.hpp"
 #include "summary.hpp"
 
 using namespace sedrock;
@@ -286,6 +287,7 @@ int body(int argc, char** argv) {
   }
   ChainPlan chain = read_chain(rec);  // every stage's keys checked before anything runs
   if (dry_run) {
+    app::check_output_path(out);  // an --out under a file is found now, not after the first stage
     const auto& st = chain.sediment.setup;
     std::cout << "sedrock-reconstruct: config " << (rec.config_file.empty() ? "(built-in default)" : rec.config_file)
               << " is valid\n  1-sediment: " << st.n_grains << " grains, seed " << st.seed << ", box "
@@ -307,7 +309,7 @@ int body(int argc, char** argv) {
                 << (chain.flow_options.periodic ? " (periodic cell)" : " (between reservoirs)") << "\n";
     return 0;
   }
-  app::make_output_dir(out);
+  app::make_output_dir(out, resume);
   if (!resume) dem::write_file_atomic(record_path, rec.to_json().dump(2) + "\n");
   const bool with_clay = chain.clay_total > 0;
   const int n_stages = 3 + int(with_clay) + int(chain.triaxial) + int(chain.flow);

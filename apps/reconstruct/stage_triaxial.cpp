@@ -193,7 +193,7 @@ TriaxialPlan read_triaxial_plan(Config& c, int threads, std::uint64_t seed, long
 Json run_triaxial(const TriaxialPlan& plan, const dem::Pack& compacted, const voxel::CementParams& cement,
                   const std::string& out) {
   if (compacted.dimension != 3) throw dem::InputError("triaxial: needs the 3D compacted pack");
-  make_output_dir(out);
+  make_output_dir(out, fs::is_regular_file(out + "/checkpoint.bin"));  // resumed: keep what it holds
   const dem::Box sub = sub_volume(plan, compacted);
   const dem::Pack imaged = dem::with_periodic_images(compacted);
   // The specimen: grains centred in the sub-volume; walls touching its outermost grains.

@@ -5,8 +5,11 @@
 // biax2d: 12,130 disks (unit thickness) in a 40 x 60 mm box, the top wall moving down at 0.5 m/s,
 //         kn 8e10, kt 5.3e10 N/m (contact), e = 0.5 dashpot, no bonds (../shared/bench/biax2d).
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <fstream>
 #include <iostream>
 
+#include "sedrock/dem/errors.hpp"
 #include "sedrock/dem/pack.hpp"
 #include "sedrock/dem/system.hpp"
 #include "cli_options.hpp"
@@ -31,6 +34,15 @@ int body(int argc, char** argv) {
   cli.add_flag("--periodic", periodic, "sed3d: periodic x and y (no side walls) instead of the walled box");
   cli.add_option("--skin", skin_m, "Verlet skin (m); the peers' inputs use 5e-5")->check(CLI::PositiveNumber);
   if (const auto rc = app::parse_command_line(cli, argc, argv)) return *rc;
+  if (!final_path.empty()) {
+    // Writable now, not after the whole benchmark: the temporary name write_pack_csv uses.
+    const std::string probe = final_path + ".tmp";
+    std::ofstream f(probe);
+    if (!f || !(f << "probe") || !f.flush())
+      throw dem::InputError("'--final': cannot write '" + final_path + "' (tried '" + probe + "')");
+    f.close();
+    std::remove(probe.c_str());
+  }
   if (init.empty()) init = std::string(SEDROCK_BENCH_DIR) + (job == "sed3d" ? "/sed3d_init.csv" : "/biax2d_init.csv");
   const dem::Pack pack = dem::read_pack_csv(init);
   dem::SystemConfig c;

@@ -133,6 +133,9 @@ TEST(FlowAppErrors, BadInputIsRefusedNamingTheFieldBeforeAnyWrite) {
   // An earlier run's summary in the output folder must survive every refused run.
   fs::create_directories(d + "/out");
   { std::ofstream(d + "/out/summary.json") << "{\"earlier\": true}\n"; }
+  {  // ... the folder of an earlier, finished run (its manifest lists the summary; docs/file-formats.md)
+    std::ofstream(d + "/out/.sedrock-run.json") << "{\"writer\": \"test\", \"complete\": true, \"files\": [\"summary.json\"]}\n";
+  }
   struct Case {
     std::vector<std::string> args;
     std::string expect;

@@ -35,6 +35,17 @@ std::string write(const std::string& dir, const std::string& name, const std::st
   std::ofstream(p, std::ios::binary) << text;
   return p;
 }
+void earlier_run_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  nlohmann::json names = nlohmann::json::array();
+  for (const auto& [name, text] : files) {
+    write(dir, name, text);
+    names.push_back(name);
+  }
+  write(dir, ".sedrock-run.json",
+        nlohmann::json{{"writer", "test"}, {"pid", 0}, {"complete", true}, {"files", names}}.dump(2) + "\n");
+}
 std::string run_dir(const std::string& name) {
   const std::string d = std::string(SEDROCK_GOLDEN_DIR) + "/" + name;
   std::filesystem::create_directories(d);

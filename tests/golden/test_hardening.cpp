@@ -4,8 +4,13 @@
 // Class 5 (loading curves and box ranges of sedrock-cracks) is in tests/apps/test_cracks_app.cpp.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "golden_util.hpp"
 
@@ -32,11 +37,10 @@ void expect_error(const std::string& cmd, const std::string& dir, const std::str
   EXPECT_NE(o.err.find(what), std::string::npos) << cmd << "\nexpected '" << what << "' in: " << o.err;
 }
 
-/// An output folder holding a file that no failed run may touch.
+/// An earlier run's output folder, holding a file that no failed run may touch.
 std::string precious_out(const std::string& d) {
   const std::string out = d + "/out";
-  fs::create_directories(out);
-  write(out, "summary.json", "precious\n");
+  golden::earlier_run_folder(out, {{"summary.json", "precious\n"}});
   return out;
 }
 
@@ -122,6 +126,10 @@ TEST(Hardening, Class8AKeyWithItsFlagAndHelpIsHelp) {
   expect_error(kRec + " --dry-run --test none --config " + write(d, "rec2.toml", "test = 5\n") + " --out " + d + "/rec", d,
                "config key 'test' must be a string");
   fs::remove_all(d + "/rec");  // --dry-run writes nothing
+  // Class 3: --dry-run finds an --out it could never create (under a file), creating nothing.
+  write(d, "a-file", "x");
+  expect_error(kRec + " --dry-run --out " + d + "/a-file/out", d, "cannot be created: '");
+  EXPECT_EQ(slurp(d + "/a-file"), "x");
   o = run_capture(kFig8 + " --help", d);
   EXPECT_EQ(o.rc, 0) << o.err;
   EXPECT_FALSE(fs::exists("--help"));
@@ -140,4 +148,72 @@ TEST(Hardening, Class2RunsThatWouldNeverEndAreRefusedFirst) {
   expect_error(kBiax + " --config " + write(d, "sample.toml", "[test]\nsample_every = 1000000000000\n") + " --out " + out, d,
                "'test.sample_every' = 1000000000000 steps: the loading reaches axial strain 0.008");
   EXPECT_EQ(slurp(out + "/summary.json"), "precious\n");
+}
+
+// Class 6: an output folder holds one run's files. It is locked while a run writes; a folder
+// holding files no sedrock run wrote is refused; a new run into a finished run's folder removes,
+// once its own summary is written, the earlier files it did not write again, and says so; a
+// refused command line creates no folder.
+TEST(Hardening, Class6OutputFoldersHoldOneRun) {
+  const std::string d = golden::run_dir("hardening_folders");
+  const std::string small = "seed = 11\n[pack]\ngrains = 150\nbox_m = [0, 1.4e-3, 0, 1.4e-3, 0, 6e-3]\n"
+                            "[settle]\nmax_steps = 3000\n[output]\nprogress_every = 0\ncheckpoint_every = 1000\n";
+  const std::string cfg = write(d, "small.toml", small);
+  const std::string snaps = write(d, "snaps.toml", small + "snapshot_every = 1000\n");
+  const std::string out = d + "/out";
+  fs::remove_all(out);
+  // A folder of someone else's files.
+  fs::create_directories(out);
+  write(out, "notes.txt", "mine\n");
+  expect_error(kSed + " --config " + cfg + " --out " + out, d, "is not a sedrock run's folder");
+  EXPECT_EQ(slurp(out + "/notes.txt"), "mine\n");
+  fs::remove(out + "/notes.txt");
+  // A first run with snapshots, then one without: the snapshots go, and the run says so.
+  Outcome o = run_capture(kSed + " --config " + snaps + " --out " + out, d);
+  ASSERT_EQ(o.rc, 0) << o.err;
+  ASSERT_TRUE(fs::exists(out + "/snapshot_1000.vtp"));
+  ASSERT_TRUE(fs::exists(out + "/.sedrock-run.json"));
+  const std::string manifest = slurp(out + "/.sedrock-run.json");
+  EXPECT_NE(manifest.find("\"complete\": true"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"snapshot_1000.vtp\""), std::string::npos) << manifest;
+  o = run_capture(kSed + " --config " + cfg + " --out " + out, d);
+  ASSERT_EQ(o.rc, 0) << o.err;
+  EXPECT_NE(o.err.find("note: removed"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(out + "/snapshot_1000.vtp"));
+  EXPECT_TRUE(fs::exists(out + "/pack.csv"));
+  EXPECT_TRUE(fs::exists(out + "/summary.json"));
+  // A file the manifest does not list stops the next run, and stays.
+  write(out, "extra.png", "x");
+  expect_error(kSed + " --config " + cfg + " --out " + out, d, "'extra.png' is not one of the earlier run's files");
+  EXPECT_TRUE(fs::exists(out + "/extra.png"));
+  fs::remove(out + "/extra.png");
+  // Two runs at once: the second is refused while the first holds the folder; killed, the first
+  // leaves an unfinished manifest, and a new run may take the folder.
+  const std::string slow = write(d, "slow.toml", "seed = 3\n[pack]\ngrains = 3000\n[settle]\nmax_steps = 3000000\n"
+                                                 "[output]\nprogress_every = 0\ncheckpoint_every = 0\n");
+  const std::string pidfile = d + "/pid";
+  fs::remove(pidfile);
+  ASSERT_EQ(golden::run("sh -c '" + kSed + " --config " + slow + " --threads 1 --out " + out + " 2> " + d +
+                        "/slow.log > /dev/null & echo $! > " + pidfile + "'"),
+            0);
+  // Wait until the first run has taken the folder (its manifest says it is not complete).
+  bool taken = false;
+  for (int k = 0; k < 200 && !taken; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    taken = slurp(out + "/.sedrock-run.json").find("\"complete\": false") != std::string::npos;
+  }
+  ASSERT_TRUE(taken) << slurp(d + "/slow.log");
+  expect_error(kSed + " --config " + cfg + " --out " + out, d, "another sedrock run is writing into this folder (sedrock-sediment, pid");
+  const pid_t pid = pid_t(std::stol(slurp(pidfile)));
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  for (int k = 0; k < 100 && kill(pid, 0) == 0; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  o = run_capture(kSed + " --config " + cfg + " --out " + out, d);
+  EXPECT_EQ(o.rc, 0) << o.err;
+  // A refused command line creates nothing.
+  for (const std::string& cmd : {kSed + " --grains 0", kCal + " --target-e 1e10 --target-peak 1e8 --scale nan",
+                                 kBiax + " --confining-stress nan", kCracks + " --cracks x.csv --box-min nan"}) {
+    fs::remove_all(d + "/never");
+    expect_error(cmd + " --out " + d + "/never", d, "");
+    EXPECT_FALSE(fs::exists(d + "/never")) << cmd;
+  }
 }
