@@ -148,6 +148,12 @@ void take_output_folder(const std::string& dir, bool resume) {
     } catch (const std::exception& e) {
       refuse(dir, std::string("its manifest ") + kManifestName + " cannot be read (" + e.what() + "); move the folder away");
     }
+    // One run a folder: another app's results are not this run's to replace (the files of a
+    // sedrock-diagenesis run are the inputs of a sedrock-flow run, not its leftovers).
+    const std::string writer = j.value("writer", std::string());
+    if (writer != g_app)
+      refuse(dir, "the folder holds the files of a " + (writer.empty() ? std::string("different") : writer) +
+                      " run, not a " + g_app + " run's; choose another folder (one run a folder)");
     if (j.value("complete", false)) {
       std::set<std::string> listed;
       for (const auto& f : j.value("files", nlohmann::json::array())) listed.insert(f.get<std::string>());

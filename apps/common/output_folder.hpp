@@ -17,9 +17,9 @@ void set_output_app_name(const std::string& name);
 
 /// @brief Take `dir` for this run: create it (and its parents), prove it writable, lock it
 /// (flock on dir/.sedrock-lock, released when the process ends, however it ends) and check what it
-/// holds. Without `resume` the folder must be empty, or a sedrock run's: everything in it listed by
-/// its manifest, or the manifest of a run that did not finish (whose files are all its own, the
-/// folder having been locked). Throws dem::InputError naming '--out' otherwise, or when another
+/// holds. Without `resume` the folder must be empty, or the folder of an earlier run of the same
+/// app: everything in it listed by its manifest, or the manifest of a run that did not finish
+/// (whose files are all its own, the folder having been locked). Throws dem::InputError naming '--out' otherwise, or when another
 /// process holds the lock. A folder this process already took is left as it is.
 void take_output_folder(const std::string& dir, bool resume);
 

@@ -45,6 +45,8 @@
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/dem/pack.hpp"
 #include "sedrock/dem/pack_stats.hpp"
+#include "sedrock/voxel/errors.hpp"
+#include "sedrock/voxel/geometry.hpp"
 #include "stage_compact.hpp"
 #include "stage_diagenesis.hpp"
 #include "stage_flow.hpp"
@@ -218,6 +220,52 @@ app::Region diagenesis_region(const ChainPlan& c, const dem::Pack& compacted) {
   return app::paper_layer(compacted.box, compacted.periodic);
 }
 
+/// @brief The later stages' checks on the sizes the earlier stages will produce (issue 21, class 3),
+/// before anything is written: the compacted bed is estimated from the grains' volume (a settled
+/// solid fraction of 0.60, then the compaction's reduction of the height), 10% taller to spare a
+/// valid run; the diagenesis region in it must be non-empty, inside its footprint and below its
+/// estimated top, with a voxel lattice the machine can hold (voxel::make_lattice's checks), and the
+/// triaxial sub-volume must fit (the stage's own check). Throws dem::InputError naming the key.
+void check_chain_estimates(const ChainPlan& c) {
+  const auto& st = c.sediment.setup;
+  const double area = st.box.extent(0) * st.box.extent(1);
+  const double solid_m3 = double(st.n_grains) * 4.0 / 3.0 * M_PI * st.sizes.mean_r3();
+  const double height = 1.1 * solid_m3 / (area * 0.60) * (1 - c.compact.plan.target_reduction);
+  dem::Pack bed;  // the estimated compacted bed: its box, and one grain of r_max at its top
+  bed.dimension = 3;
+  bed.has_box = true;
+  bed.box = st.box;
+  bed.box.hi[2] = st.box.lo[2] + height;
+  bed.periodic = {st.periodic_sides, st.periodic_sides, false};
+  const double r = st.sizes.r_max_m;
+  bed.grains.push_back({0, 0.5 * (bed.box.lo[0] + bed.box.hi[0]), 0.5 * (bed.box.lo[1] + bed.box.hi[1]), bed.box.hi[2] - r, r});
+  const app::Region reg = diagenesis_region(c, bed);
+  const std::string key = c.region_rule == "region_m" ? "'diagenesis.region_m'" : "'diagenesis.region' (" + c.region_rule + ")";
+  const char* names[3] = {"x", "y", "z"};
+  std::ostringstream bed_text;
+  bed_text << st.box.extent(0) * 1e3 << " x " << st.box.extent(1) * 1e3 << " mm, about " << height * 1e3 << " mm high";
+  for (int a = 0; a < 3; ++a) {
+    const double lo = reg[std::size_t(2 * a)], hi = reg[std::size_t(2 * a + 1)];
+    if (!(lo < hi))
+      throw dem::InputError(key + " is empty along " + names[a] + " (" + std::to_string(lo) + " .. " + std::to_string(hi) +
+                            " m) in the compacted bed these grains will make (" + bed_text.str() +
+                            "); use more grains or another region");
+    const double blo = bed.box.lo[std::size_t(a)], bhi = bed.box.hi[std::size_t(a)];
+    const double tol = 1e-9 * (bhi - blo);
+    if (lo < blo - tol || hi > bhi + tol)
+      throw dem::InputError(key + " [" + std::to_string(lo) + ", " + std::to_string(hi) + "] m along " + names[a] +
+                            " lies outside the compacted bed these grains will make (" + bed_text.str() +
+                            "); use more grains or another region");
+  }
+  try {
+    (void)voxel::make_lattice(voxel::box_from_region(reg), c.diagenesis.voxel_m);
+  } catch (const voxel::InputError& e) {
+    throw dem::InputError("'diagenesis.voxel_m' = " + std::to_string(c.diagenesis.voxel_m) + " m over the region " + key +
+                          ": " + e.what());
+  }
+  if (c.triaxial) (void)app::triaxial_sub_volume(c.test, bed);
+}
+
 /// A stage's porosity in the chain's region, kept beside the stage's outputs (region.json) so that
 /// a resumed chain reports it without measuring again.
 double region_porosity(const std::string& dir, const dem::Pack& pack, const app::Region& region, double voxel_m) {
@@ -286,6 +334,7 @@ int body(int argc, char** argv) {
     rec.config_text = config_path.empty() ? kDefaultConfig : slurp(config_path);
   }
   ChainPlan chain = read_chain(rec);  // every stage's keys checked before anything runs
+  if (!resume) check_chain_estimates(chain);
   if (dry_run) {
     app::check_output_path(out);  // an --out under a file is found now, not after the first stage
     const auto& st = chain.sediment.setup;

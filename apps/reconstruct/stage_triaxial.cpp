@@ -45,10 +45,7 @@ namespace sedrock::app {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-/// The sub-volume of the test: centred in the footprint and in the compacted bed's height.
-dem::Box sub_volume(const TriaxialPlan& plan, const dem::Pack& pack) {
+dem::Box triaxial_sub_volume(const TriaxialPlan& plan, const dem::Pack& pack) {
   const double inset = 0.5e-3;  // the walls', floor's and platen's loose zones (paper_layer's 0.5 mm)
   const dem::Box& b = pack.box;
   const double top = std::min(b.hi[2], dem::pack_top(pack));
@@ -83,6 +80,8 @@ dem::Box sub_volume(const TriaxialPlan& plan, const dem::Pack& pack) {
   }
   return s;
 }
+
+namespace {
 
 /// The spheres within `reach` of `p` (centre distance < reach + their radius), except the pair's own
 /// two (centred at `skip_a`, `skip_b`): the third grains near a neck.
@@ -194,7 +193,7 @@ Json run_triaxial(const TriaxialPlan& plan, const dem::Pack& compacted, const vo
                   const std::string& out) {
   if (compacted.dimension != 3) throw dem::InputError("triaxial: needs the 3D compacted pack");
   make_output_dir(out, fs::is_regular_file(out + "/checkpoint.bin"));  // resumed: keep what it holds
-  const dem::Box sub = sub_volume(plan, compacted);
+  const dem::Box sub = triaxial_sub_volume(plan, compacted);
   const dem::Pack imaged = dem::with_periodic_images(compacted);
   // The specimen: grains centred in the sub-volume; walls touching its outermost grains.
   dem::Pack spec_pack;

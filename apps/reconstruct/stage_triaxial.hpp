@@ -47,6 +47,11 @@ struct TriaxialPlan {
 TriaxialPlan read_triaxial_plan(Config& cfg, int threads, std::uint64_t seed, long checkpoint_every,
                                 double checkpoint_every_wall_s, bool force, double voxel_m);
 
+/// @brief The test's sub-volume in `pack` (the compacted bed): `plan.size_m`, or automatic, centred
+/// in the footprint and in the bed's height. Throws dem::InputError naming 'triaxial.size_m' if it
+/// does not fit 0.5 mm away from the walls, floor and platen, or is under 6 Rmax a side.
+dem::Box triaxial_sub_volume(const TriaxialPlan& plan, const dem::Pack& pack);
+
 /// @brief Build the bonded specimen from `compacted` and the cement of `cement` (stage 3's ξ, ζ, κ),
 /// test it, and write everything in `out` (genesis.bin/json, bonds_geometry.csv, specimen image,
 /// then sedrock-biaxial's outputs: stress_strain.csv, cracks.csv, pictures, summary.json last).

@@ -134,7 +134,7 @@ TEST(FlowAppErrors, BadInputIsRefusedNamingTheFieldBeforeAnyWrite) {
   fs::create_directories(d + "/out");
   { std::ofstream(d + "/out/summary.json") << "{\"earlier\": true}\n"; }
   {  // ... the folder of an earlier, finished run (its manifest lists the summary; docs/file-formats.md)
-    std::ofstream(d + "/out/.sedrock-run.json") << "{\"writer\": \"test\", \"complete\": true, \"files\": [\"summary.json\"]}\n";
+    std::ofstream(d + "/out/.sedrock-run.json") << "{\"writer\": \"sedrock-flow\", \"complete\": true, \"files\": [\"summary.json\"]}\n";
   }
   struct Case {
     std::vector<std::string> args;

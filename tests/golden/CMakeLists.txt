@@ -25,8 +25,8 @@ gtest_discover_tests(test_golden_sediment PROPERTIES LABELS golden TIMEOUT ${SED
 gtest_discover_tests(test_golden_compaction PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900} FIXTURES_REQUIRED golden_poly_pack)
 gtest_discover_tests(test_golden_chain PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900} FIXTURES_REQUIRED golden_poly_pack)
 gtest_discover_tests(test_golden_periodic PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900})
-# The rock's own test runs with two threads, beside whatever ctest -j runs with it (see below).
-gtest_discover_tests(test_golden_rock PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900})
+# The rock's own test runs with two threads: PROCESSORS 2 (see the compression-test runs below).
+gtest_discover_tests(test_golden_rock PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900} PROCESSORS 2)
 gtest_discover_tests(test_golden_app_errors PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})
 # Input checks are unit tier; the two that run sedrock-sediment and compare packs byte for byte
 # (a resumed run, a run checkpointed by the clock) are verification.
@@ -47,12 +47,13 @@ target_compile_definitions(test_golden_biaxial PRIVATE
   SEDROCK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
   SEDROCK_GOLDEN_DIR="${SEDROCK_GOLDEN_DIR}")
 add_dependencies(test_golden_biaxial sedrock-biaxial sedrock-cracks sedrock-calibrate)
-# The two CI-scale runs use two OpenMP threads each. Until the apps' threads stopped spinning at
-# their barriers (apps/common/omp_wait_policy.hpp) two such runs on 2 cores slowed each other
-# past the timeout and these tests held both of ctest's slots (PROCESSORS 2); now a run shares its
-# cores and slows down in proportion (docs/reliability.md, "Shared cores").
+# The two CI-scale runs use two OpenMP threads each, and PROCESSORS 2 gives them both of ctest's
+# slots. Before the apps' threads stopped spinning at their barriers (apps/common/omp_wait_policy.hpp)
+# two such runs on 2 cores slowed each other past the timeout; now they share in proportion, but
+# a shared 2-thread run still loses about a fifth to its barriers: run side by side (without
+# PROCESSORS 2) the Release ctest took 882 s against 797 s (docs/reliability.md, "CI time").
 gtest_discover_tests(test_golden_biaxial TEST_FILTER "BiaxialRun.*:TriaxialRun.*"
-                     PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900})
+                     PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900} PROCESSORS 2)
 gtest_discover_tests(test_golden_biaxial TEST_FILTER "Calibrate.*" TEST_SUFFIX ""
                      PROPERTIES LABELS golden TIMEOUT ${SEDROCK_T900})
 add_executable(test_biaxial_errors test_biaxial_errors.cpp golden_util.cpp)

@@ -35,7 +35,8 @@ std::string write(const std::string& dir, const std::string& name, const std::st
   std::ofstream(p, std::ios::binary) << text;
   return p;
 }
-void earlier_run_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+void earlier_run_folder(const std::string& dir, const std::string& writer,
+                        const std::vector<std::pair<std::string, std::string>>& files) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   nlohmann::json names = nlohmann::json::array();
@@ -44,7 +45,7 @@ void earlier_run_folder(const std::string& dir, const std::vector<std::pair<std:
     names.push_back(name);
   }
   write(dir, ".sedrock-run.json",
-        nlohmann::json{{"writer", "test"}, {"pid", 0}, {"complete", true}, {"files", names}}.dump(2) + "\n");
+        nlohmann::json{{"writer", writer}, {"pid", 0}, {"complete", true}, {"files", names}}.dump(2) + "\n");
 }
 std::string run_dir(const std::string& name) {
   const std::string d = std::string(SEDROCK_GOLDEN_DIR) + "/" + name;

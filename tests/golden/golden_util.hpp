@@ -21,8 +21,10 @@ Outcome run_capture(const std::string& command, const std::string& dir);
 std::string write(const std::string& dir, const std::string& name, const std::string& text);
 /// Folder for this run under the build tree.
 std::string run_dir(const std::string& name);
-/// Make `dir` (emptied first) look like the folder of an earlier, finished sedrock run that wrote
-/// `files` (name, content): the files and the manifest (.sedrock-run.json) that lists them, so
-/// that a new run may take the folder and the test sees what it leaves of them.
-void earlier_run_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files);
+/// Make `dir` (emptied first) look like the folder of an earlier, finished run of `writer` (an
+/// app's name, e.g. "sedrock-sediment") that wrote `files` (name, content): the files and the
+/// manifest (.sedrock-run.json) that lists them, so that a new run of that app may take the folder
+/// and the test sees what it leaves of them.
+void earlier_run_folder(const std::string& dir, const std::string& writer,
+                        const std::vector<std::pair<std::string, std::string>>& files);
 }  // namespace golden

@@ -21,7 +21,7 @@ using golden::write;
 TEST(AppErrors, SedimentConfigErrorsNameTheField) {
   const std::string d = golden::run_dir("errors_sed");
   const std::string out = d + "/out";
-  golden::earlier_run_folder(out, {{"pack.csv", "precious\n"}});  // must survive every failed run
+  golden::earlier_run_folder(out, "sedrock-sediment", {{"pack.csv", "precious\n"}});  // must survive every failed run
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"[settle]\ncritrion = 0.01\n", "unknown config key 'settle.critrion'"},
       {"[sizes]\nr_min_m = 0.2e-3\nr_max_m = 0.1e-3\n", "r_min_m > r_max_m"},

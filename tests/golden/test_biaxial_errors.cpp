@@ -22,7 +22,7 @@ using golden::slurp;
 TEST(BiaxialErrors, BadInputNamesTheFieldAndKeepsTheOutputFolder) {
   const std::string d = golden::run_dir("errors_biaxial");
   const std::string out = d + "/out";
-  golden::earlier_run_folder(out, {{"summary.json", "precious\n"}});
+  golden::earlier_run_folder(out, "sedrock-biaxial", {{"summary.json", "precious\n"}});
   // A specimen pack with a grain out of its box, and one with two grains overlapping by half a radius.
   const std::string outside = write(d, "outside.csv", "# box 0 0.01 0 0.01 0 0\nid,x,y,r\n0,0.005,0.005,0.0002\n1,0.0099,0.005,0.0002\n");
   const std::string overlap = write(d, "overlap.csv", "# box 0 0.01 0 0.01 0 0\nid,x,y,r\n0,0.005,0.005,0.0002\n1,0.0053,0.005,0.0002\n");

@@ -37,10 +37,10 @@ void expect_error(const std::string& cmd, const std::string& dir, const std::str
   EXPECT_NE(o.err.find(what), std::string::npos) << cmd << "\nexpected '" << what << "' in: " << o.err;
 }
 
-/// An earlier run's output folder, holding a file that no failed run may touch.
-std::string precious_out(const std::string& d) {
+/// An earlier run's output folder (of `writer`), holding a file that no failed run may touch.
+std::string precious_out(const std::string& d, const std::string& writer = "sedrock-biaxial") {
   const std::string out = d + "/out";
-  golden::earlier_run_folder(out, {{"summary.json", "precious\n"}});
+  golden::earlier_run_folder(out, writer, {{"summary.json", "precious\n"}});
   return out;
 }
 
@@ -182,6 +182,10 @@ TEST(Hardening, Class6OutputFoldersHoldOneRun) {
   EXPECT_FALSE(fs::exists(out + "/snapshot_1000.vtp"));
   EXPECT_TRUE(fs::exists(out + "/pack.csv"));
   EXPECT_TRUE(fs::exists(out + "/summary.json"));
+  // Another app's folder is not this app's to replace: its files may be this run's inputs.
+  expect_error(kCompact + " --pack " + out + "/pack.csv --out " + out, d,
+               "holds the files of a sedrock-sediment run, not a sedrock-compact run's");
+  EXPECT_TRUE(fs::exists(out + "/pack.csv"));
   // A file the manifest does not list stops the next run, and stays.
   write(out, "extra.png", "x");
   expect_error(kSed + " --config " + cfg + " --out " + out, d, "'extra.png' is not one of the earlier run's files");
@@ -216,4 +220,29 @@ TEST(Hardening, Class6OutputFoldersHoldOneRun) {
     expect_error(cmd + " --out " + d + "/never", d, "");
     EXPECT_FALSE(fs::exists(d + "/never")) << cmd;
   }
+}
+
+// Class 3: sedrock-reconstruct checks the later stages on the sizes the earlier ones will make
+// (an estimated compacted bed) before anything is written, with or without --dry-run: each of
+// these passed --dry-run and then failed two or three stages into the run.
+TEST(Hardening, Class3TheChainChecksItsLaterStagesFirst) {
+  const std::string d = golden::run_dir("hardening_chain");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--grains 200", "'diagenesis.region' (layer) is empty along x"},
+      {"--config " + write(d, "nm.toml", "[diagenesis]\nvoxel_m = 1e-9\n"), "'diagenesis.voxel_m' = "},
+      {"--config " + write(d, "inv.toml", "[diagenesis]\nregion_m = [3e-3, 1e-3, 1e-3, 3e-3, 2.2e-3, 2.8e-3]\n"),
+       "diagenesis.region_m"},
+      {"--test triaxial --config " + write(d, "big.toml", "[triaxial]\nsize_m = [4.5e-3, 2e-3, 2e-3]\n"),
+       "'triaxial.size_m': x extent 0.004500 m does not fit in the compacted bed"},
+  };
+  for (const auto& [args, want] : cases)
+    for (const char* mode : {" --dry-run", ""}) {
+      fs::remove_all(d + "/out");
+      expect_error(kRec + mode + " " + args + " --out " + d + "/out", d, want);
+      EXPECT_FALSE(fs::exists(d + "/out/run.json")) << args << mode;
+    }
+  // The paper's case (the built-in default) passes the same checks.
+  fs::remove_all(d + "/out");
+  const Outcome o = run_capture(kRec + " --dry-run --test triaxial --out " + d + "/out", d);
+  EXPECT_EQ(o.rc, 0) << o.err;
 }

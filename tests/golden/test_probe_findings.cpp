@@ -141,7 +141,7 @@ TEST(ProbeFindings, CheckpointsCarryTheirProducerBoxAndSeed) {
 TEST(ProbeFindings, DivergenceStopsTheRunAndKeepsTheLastGoodOutput) {
   const std::string d = golden::run_dir("probe_nan");
   const std::string out = d + "/out";
-  golden::earlier_run_folder(out, {{"pack.csv", "precious\n"}});
+  golden::earlier_run_folder(out, "sedrock-sediment", {{"pack.csv", "precious\n"}});
   const std::string base = "seed = 11\n[pack]\ngrains = 150\nbox_m = [0, 1.4e-3, 0, 1.4e-3, 0, 6e-3]\n"
                            "[settle]\nmax_steps = 200000\n[output]\ncheckpoint_every = 0\nprogress_every = 0\n";
   // 5x and 160x the stability limit sqrt(m_min/Kn) = 6.2e-6 s.
