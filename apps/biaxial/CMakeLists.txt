@@ -1,5 +1,6 @@
 add_library(sedrock_biaxial_run STATIC options.cpp outputs.cpp run.cpp)
 target_link_libraries(sedrock_biaxial_run PUBLIC sedrock_appcommon sedrock::analysis)
+target_include_directories(sedrock_biaxial_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(sedrock-biaxial main.cpp)
 target_link_libraries(sedrock-biaxial PRIVATE sedrock_biaxial_run)
 install(TARGETS sedrock-biaxial RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "options.hpp"
@@ -71,13 +72,46 @@ Json run_compression(const RunSpec& spec) {
     check_sampling(spec);
   }
   const int nd = spec.dimension;
+  // Every stage's own checks before the output folder is taken (issue 21, class 3): the test's
+  // plan, and the genesis's and the bonds' where this run makes them.
+  dem::check_compression_plan(spec.test);
+  if (!spec.resume && spec.genesis_path.empty()) {
+    if (spec.specimen_path.empty()) dem::check_specimen_plan(spec.specimen, spec.system);
+    else dem::System::validate_config(spec.system);
+    dem::check_bond_plan(spec.bonding_gap_m, spec.strengths);
+  }
+  // A specimen the user gave (--genesis or --specimen) is read and checked before the output folder
+  // is taken (issue 21, class 3): a bad file leaves nothing written.
+  Json genesis;
+  std::optional<dem::System> given;
+  if (!spec.resume && !spec.genesis_path.empty()) {
+    // The bonded specimen of an earlier run, its genesis.json beside it: the same grains, bonds
+    // and strengths, tested under this run's settings.
+    const std::string gj = (std::filesystem::path(spec.genesis_path).parent_path() / "genesis.json").string();
+    std::ifstream g(gj);
+    if (!g) throw dem::InputError("'--genesis': no genesis.json beside '" + spec.genesis_path + "'");
+    try {
+      genesis = Json::parse(g);
+    } catch (const std::exception& e) {
+      throw dem::InputError("'--genesis': '" + gj + "' is not valid JSON: " + e.what());
+    }
+    for (const char* key : {"n_grains", "n_bonds", "bonds_per_grain", "porosity"})
+      if (!genesis.contains(key)) throw dem::InputError("'--genesis': '" + gj + "' has no '" + key + "'");
+    given.emplace(dem::System::load_checkpoint(spec.genesis_path, producer(nd) + "-genesis"));
+    genesis["from"] = spec.genesis_path;
+  } else if (!spec.resume && !spec.specimen_path.empty()) {
+    const dem::Pack pack = dem::read_pack_csv(spec.specimen_path);
+    if (pack.dimension != nd)
+      throw dem::InputError("'--specimen': a " + std::to_string(pack.dimension) + "D pack for a " + std::to_string(nd) +
+                            "D test");
+    given.emplace(dem::specimen_from_pack(pack, spec.system, spec.max_specimen_overlap));
+  }
   app::make_output_dir(spec.out, spec.resume);
   const std::string ckpt = spec.out + "/checkpoint.bin";
   dem::RunHooks hooks;
   hooks.progress_every = spec.progress_every;
 
   // ---- the specimen (or the checkpoint) ----
-  Json genesis;
   dem::System sys = [&]() -> dem::System {
     if (spec.resume) {
       if (!std::filesystem::exists(ckpt)) throw dem::InputError("'--resume': no checkpoint.bin in '" + spec.out + "'");
@@ -99,18 +133,7 @@ Json run_compression(const RunSpec& spec) {
       s.set_producer(producer(nd));
     };
     if (!spec.genesis_path.empty()) {
-      // The bonded specimen of an earlier run, its genesis.json beside it: the same grains, bonds
-      // and strengths, tested under this run's settings.
-      const std::string gj = (std::filesystem::path(spec.genesis_path).parent_path() / "genesis.json").string();
-      std::ifstream g(gj);
-      if (!g) throw dem::InputError("'--genesis': no genesis.json beside '" + spec.genesis_path + "'");
-      try {
-        genesis = Json::parse(g);
-      } catch (const std::exception& e) {
-        throw dem::InputError("'--genesis': '" + gj + "' is not valid JSON: " + e.what());
-      }
-      dem::System s = dem::System::load_checkpoint(spec.genesis_path, producer(nd) + "-genesis");
-      genesis["from"] = spec.genesis_path;
+      dem::System s = std::move(*given);
       prepare_for_test(s);
       std::ostringstream o;
       o << genesis.dump(2) << "\n";
@@ -121,13 +144,7 @@ Json run_compression(const RunSpec& spec) {
     }
     dem::SpecimenReport rep;
     dem::System s = [&]() {
-      if (!spec.specimen_path.empty()) {
-        const dem::Pack pack = dem::read_pack_csv(spec.specimen_path);
-        if (pack.dimension != nd)
-          throw dem::InputError("'--specimen': a " + std::to_string(pack.dimension) + "D pack for a " + std::to_string(nd) +
-                                "D test");
-        return dem::specimen_from_pack(pack, spec.system, spec.max_specimen_overlap);
-      }
+      if (given) return std::move(*given);
       dem::RunHooks h = hooks;
       h.progress = [](const dem::Progress& p) {
         app::print_progress("specimen", p.step, "mean wall stress (Pa)", p.figure, p.target, p.elapsed_s, p.eta_s);

@@ -50,12 +50,13 @@ std::string gib(double bytes) {
 }
 
 /// Refuse work that needs more than the bound (the option, else 90% of the available memory).
-void check_memory(double needed, const FlowOptions& o, const std::string& what) {
+void check_memory(double needed, const FlowOptions& o, const std::string& what,
+                  const std::string& advice = "take a smaller --region or a coarser --voxel") {
   const double bound = o.max_memory_bytes > 0 ? o.max_memory_bytes : 0.9 * available_memory_bytes();
   if (bound > 0 && needed > bound)
     throw voxel::InputError("image: " + what + " needs about " + gib(needed) + ", more than the " + gib(bound) +
                             (o.max_memory_bytes > 0 ? " of 'flow.max_memory_bytes'" : " this machine has available") +
-                            "; take a smaller --region or a coarser --voxel");
+                            "; " + advice);
 }
 
 /// The label image of the stage, and which lateral axes are periodic (a pack's periodic axes that
@@ -249,32 +250,43 @@ bool flow_converged(const Json& s) {
   return true;
 }
 
+double flow_memory_bytes(const FlowOptions& o, const std::array<std::int64_t, 3>& dims, double porosity) {
+  const double n_vox = double(dims[0]) * double(dims[1]) * double(dims[2]);
+  // The largest solve (the reservoirs add their layers). The reservoirs are part of the geometry:
+  // `reservoir_layers` counts layers of the image's voxels, so that --refine splits them as it
+  // splits the sample and the reservoirs keep their thickness in metres (a reservoir that thins
+  // with the refinement changes the inflow's lateral spreading, and k with it: 1.6% between 4 and
+  // 16 layers at --refine 2 on the cemented rock). `dims` are the refined image's.
+  const int solve_layers = o.periodic ? 0 : o.reservoir_layers * o.refine;
+  double needed = 0;
+  for (int axis : o.axes) {
+    const double area = n_vox / double(dims[std::size_t(axis)]);
+    const double extra = 2.0 * solve_layers * area;
+    double bytes = double(voxel::stokes_memory_bytes(std::int64_t(porosity * n_vox + extra), std::int64_t(n_vox + extra)));
+    if (o.conduction_enabled)
+      bytes = std::max(bytes, double(voxel::conduction_memory_bytes(std::int64_t(porosity * n_vox), std::int64_t(n_vox))));
+    needed = std::max(needed, bytes);
+  }
+  return needed + n_vox * (o.write_velocity || o.write_png ? 13.0 : 1.0);  // the image, and the velocity field
+}
+
+void check_flow_memory(const FlowOptions& o, const std::array<std::int64_t, 3>& dims, double porosity,
+                       const std::string& advice) {
+  check_memory(flow_memory_bytes(o, dims, porosity), o,
+               "the flow solve of " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
+                   std::to_string(dims[2]) + " voxels",
+               advice);
+}
+
 Json run_flow(const FlowOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   Sample sample = load_sample(o);
   const voxel::LabelVolume& v = sample.volume;
   const double h = v.lattice.voxel_m;
-  const double n_vox = static_cast<double>(v.lattice.count());
   const double phi = voxel::porosity(v);
-  // Memory of the largest solve (the reservoirs add their layers), before any allocation.
-  // The reservoirs are part of the geometry: `reservoir_layers` counts layers of the image's
-  // voxels, so that --refine splits them as it splits the sample and the reservoirs keep their
-  // thickness in metres (a reservoir that thins with the refinement changes the inflow's lateral
-  // spreading, and k with it: 1.6% between 4 and 16 layers at --refine 2 on the cemented rock).
-  const int solve_layers = o.periodic ? 0 : o.reservoir_layers * o.refine;
-  double needed = 0;
-  for (int axis : o.axes) {
-    const double area = n_vox / static_cast<double>(v.lattice.dims[axis]);
-    const double extra = 2.0 * solve_layers * area;
-    double bytes = static_cast<double>(voxel::stokes_memory_bytes(std::int64_t(phi * n_vox + extra), std::int64_t(n_vox + extra)));
-    if (o.conduction_enabled)
-      bytes = std::max(bytes, double(voxel::conduction_memory_bytes(std::int64_t(phi * n_vox), std::int64_t(n_vox))));
-    needed = std::max(needed, bytes);
-  }
-  needed += n_vox * (o.write_velocity || o.write_png ? 13.0 : 1.0);  // the image, and the velocity field
-  check_memory(needed, o, "the flow solve of " + std::to_string(v.lattice.dims[0]) + " x " +
-                              std::to_string(v.lattice.dims[1]) + " x " + std::to_string(v.lattice.dims[2]) + " voxels");
+  check_flow_memory(o, v.lattice.dims, phi);  // before any allocation
+  const int solve_layers = o.periodic ? 0 : o.reservoir_layers * o.refine;  // layers of the refined voxels
   make_output_dir(o.out);
   std::cerr << "flow: " << v.lattice.dims[0] << "x" << v.lattice.dims[1] << "x" << v.lattice.dims[2] << " voxels of "
             << h * 1e6 << " um, porosity " << phi << ", " << (o.periodic ? "periodic cell" : "between reservoirs")

@@ -257,13 +257,29 @@ void check_chain_estimates(const ChainPlan& c) {
                             " lies outside the compacted bed these grains will make (" + bed_text.str() +
                             "); use more grains or another region");
   }
+  voxel::VoxelLattice lattice;
   try {
-    (void)voxel::make_lattice(voxel::box_from_region(reg), c.diagenesis.voxel_m);
+    lattice = voxel::make_lattice(voxel::box_from_region(reg), c.diagenesis.voxel_m);
   } catch (const voxel::InputError& e) {
     throw dem::InputError("'diagenesis.voxel_m' = " + std::to_string(c.diagenesis.voxel_m) + " m over the region " + key +
                           ": " + e.what());
   }
   if (c.triaxial) (void)app::triaxial_sub_volume(c.test, bed);
+  if (c.flow) {
+    // The flow stage's memory on the final image (the region's lattice, refined), at the least
+    // porosity it can have (the target's, else none: cement may close every pore), so that only a
+    // solve that could never fit is refused here; the stage checks again on the real image.
+    std::array<std::int64_t, 3> dims = lattice.dims;
+    for (auto& n : dims) n *= c.flow_options.refine;
+    try {
+      app::check_flow_memory(c.flow_options, dims, c.diagenesis.target_porosity.value_or(0.0),
+                             "take a smaller 'diagenesis.region', a coarser 'diagenesis.voxel_m' or a smaller 'flow.refine'");
+    } catch (const voxel::InputError& e) {
+      throw dem::InputError(std::string("stage 6-flow on the region ") + key + " at 'diagenesis.voxel_m' = " +
+                            std::to_string(c.diagenesis.voxel_m) + " m (refined " + std::to_string(c.flow_options.refine) +
+                            " times): " + e.what());
+    }
+  }
 }
 
 /// A stage's porosity in the chain's region, kept beside the stage's outputs (region.json) so that

@@ -9,8 +9,7 @@
 
 namespace sedrock::dem {
 
-std::vector<std::pair<double, double>> draw_bond_strengths(const BondStrengths& s, std::uint64_t seed,
-                                                           std::size_t n, long* redraws) {
+void check_bond_strengths(const BondStrengths& s) {
   auto check = [](double v, const char* field, bool positive) {
     if (!std::isfinite(v) || v < 0 || (positive && v == 0))
       throw InputError(std::string("'") + field + "' must be finite and " + (positive ? "> 0" : ">= 0") +
@@ -20,6 +19,11 @@ std::vector<std::pair<double, double>> draw_bond_strengths(const BondStrengths& 
   check(s.normal_sd_pa, "normal_strength_sd_pa", false);
   check(s.shear_mean_pa, "shear_strength_mean_pa", true);
   check(s.shear_sd_pa, "shear_strength_sd_pa", false);
+}
+
+std::vector<std::pair<double, double>> draw_bond_strengths(const BondStrengths& s, std::uint64_t seed,
+                                                           std::size_t n, long* redraws) {
+  check_bond_strengths(s);
   Random rng(seed);
   long redrawn = 0;
   auto draw = [&](double mean, double sd) {

@@ -18,8 +18,7 @@ void positive(double v, const char* field) {
 }
 }  // namespace
 
-CompressionTest::CompressionTest(System& sys, const CompressionPlan& plan) : sys_(sys), plan_(plan) {
-  nd_ = sys.config().dimension;
+void check_compression_plan(const CompressionPlan& plan) {
   positive(plan.confining_stress_pa, "confining_stress_pa");
   positive(plan.strain_rate_per_s, "strain_rate_per_s");
   if (!std::isfinite(plan.max_strain) || plan.max_strain >= 1) throw InputError("'max_strain' must be < 1");
@@ -33,6 +32,11 @@ CompressionTest::CompressionTest(System& sys, const CompressionPlan& plan) : sys
   if (plan.sample_every < 1) throw InputError("'sample_every' must be >= 1");
   if (plan.confine_hold_steps < 1 || plan.confine_max_steps < 1 || plan.max_steps < 1)
     throw InputError("'confine_hold_steps', 'confine_max_steps' and 'max_steps' must be >= 1");
+}
+
+CompressionTest::CompressionTest(System& sys, const CompressionPlan& plan) : sys_(sys), plan_(plan) {
+  nd_ = sys.config().dimension;
+  check_compression_plan(plan);
   if (sys.wall_count() != 2 * nd_) throw InputError("compression test: the system needs its " + std::to_string(2 * nd_) + " box walls");
 }
 

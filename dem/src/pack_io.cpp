@@ -29,6 +29,12 @@ std::string where(const std::string& source, size_t line) {
   return source + " line " + std::to_string(line) + ": ";
 }
 
+/// Where grain `i` of a pack came from: its line in a file, or (no lines: a pack built in memory)
+/// its position in the pack.
+std::string where_grain(const std::string& source, const std::vector<long>& lines, std::size_t i) {
+  return lines.empty() ? source + ": grain [" + std::to_string(i) + "]: " : where(source, std::size_t(lines[i]));
+}
+
 }  // namespace
 
 Box grain_bounds(const Pack& pack) {
@@ -54,7 +60,7 @@ namespace {
 /// What a pack file must not contradict in itself: ids are unique, and every centre lies in the
 /// `# box` it declares: on a walled axis in [x0, x1] (a grain may reach past a wall, its centre
 /// may not), on a periodic axis in [x0, x1), both to within 1e-9 of the extent (the rounding of a
-/// written centre). Errors name the file, the line and the grain.
+/// written centre). Errors name the file, the line (or, with no `lines`, the grain's index) and the grain.
 void check_consistency(const Pack& pack, const std::vector<long>& lines, const std::string& source) {
   std::vector<std::size_t> order(pack.grains.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -63,8 +69,10 @@ void check_consistency(const Pack& pack, const std::vector<long>& lines, const s
   });
   for (std::size_t k = 1; k < order.size(); ++k)
     if (pack.grains[order[k]].id == pack.grains[order[k - 1]].id)
-      throw InputError(where(source, lines[order[k]]) + "column 'id': grain id " + std::to_string(pack.grains[order[k]].id) +
-                       " repeats the id of line " + std::to_string(lines[order[k - 1]]) + " (ids must be unique)");
+      throw InputError(where_grain(source, lines, order[k]) + "column 'id': grain id " + std::to_string(pack.grains[order[k]].id) +
+                       (lines.empty() ? " repeats the id of grain [" + std::to_string(order[k - 1]) + "]"
+                                      : " repeats the id of line " + std::to_string(lines[order[k - 1]])) +
+                       " (ids must be unique)");
   if (!pack.has_box) return;
   static const char* names[3] = {"x", "y", "z"};
   for (std::size_t i = 0; i < pack.grains.size(); ++i) {
@@ -80,7 +88,7 @@ void check_consistency(const Pack& pack, const std::vector<long>& lines, const s
         m << std::setprecision(10) << "grain " << g.id << ": centre " << names[a] << " = " << c[a] << " m lies outside the '# box' ("
           << lo << " .. " << hi << " m along " << names[a] << (per ? ", a periodic axis: centres lie in [x0, x1)" : ", a walled axis")
           << ")";
-        throw InputError(where(source, lines[i]) + m.str());
+        throw InputError(where_grain(source, lines, i) + m.str());
       }
     }
   }
@@ -211,6 +219,24 @@ void validate_pack(const Pack& pack, const std::string& source) {
                          std::to_string(a) + ")");
     }
   }
+}
+
+void check_pack(const Pack& pack, const std::string& source) {
+  if (pack.dimension != 2 && pack.dimension != 3)
+    throw InputError(source + ": 'dimension' must be 2 or 3, got " + std::to_string(pack.dimension));
+  if ((pack.periodic[0] || pack.periodic[1] || pack.periodic[2]) && !pack.has_box)
+    throw InputError(source + ": a periodic axis needs a box (the box is the period)");
+  if (pack.periodic[2] && pack.dimension == 2) throw InputError(source + ": a 2D pack has no periodic z");
+  if (pack.has_box)
+    for (int a = 0; a < pack.dimension; ++a)
+      if (!std::isfinite(pack.box.lo[std::size_t(a)]) || !std::isfinite(pack.box.hi[std::size_t(a)]) ||
+          !(pack.box.hi[std::size_t(a)] > pack.box.lo[std::size_t(a)]))
+        throw InputError(source + ": 'box' must be finite with x1 > x0 along each axis of the pack");
+  for (std::size_t i = 0; i < pack.grains.size(); ++i)
+    if (pack.dimension == 2 && pack.grains[i].z != 0)
+      throw InputError(source + ": grain [" + std::to_string(i) + "]: a 2D pack has z = 0");
+  validate_pack(pack, source);
+  check_consistency(pack, {}, source);
 }
 
 Pack read_pack_csv(const std::string& path) {

@@ -63,8 +63,8 @@ long count_floaters(const System& s, int min_contacts, std::vector<int>* which =
 }
 }  // namespace
 
-System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, SpecimenReport& report,
-                     const RunHooks& hooks) {
+void check_specimen_plan(const SpecimenPlan& plan, const SystemConfig& config) {
+  System::validate_config(config);
   const int nd = plan.dimension;
   if (nd != 2 && nd != 3) throw InputError("'dimension' must be 2 or 3");
   for (int a = 0; a < nd; ++a) positive(plan.size_m[std::size_t(a)], a == 0 ? "width_m" : a == 1 ? (nd == 2 ? "height_m" : "depth_m") : "height_m");
@@ -101,6 +101,12 @@ System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, Speci
     throw InputError("'n_grains': " + std::to_string(plan.n_grains) + " grains at their drawn sizes fill only " +
                      format_g(plan.n_grains * grain_measure / box_measure) + " of the box (at least " + format_g(min_fill) +
                      " needed: the genesis would have to grow them far beyond r_max); use more grains or a smaller box");
+}
+
+System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, SpecimenReport& report,
+                     const RunHooks& hooks) {
+  check_specimen_plan(plan, config);
+  const int nd = plan.dimension;
 
   // 1. Draw the radii and place the grains at a reduced size.
   Random rng(plan.seed);
@@ -322,8 +328,13 @@ System specimen_from_pack(const Pack& pack, const SystemConfig& config, double m
   return sys;
 }
 
-BondReport install_bonds(System& sys, double gap_m, const BondStrengths& strengths, std::uint64_t seed) {
+void check_bond_plan(double gap_m, const BondStrengths& strengths) {
   if (!std::isfinite(gap_m) || gap_m < 0) throw InputError("'bonding_gap_m' must be finite and >= 0");
+  check_bond_strengths(strengths);
+}
+
+BondReport install_bonds(System& sys, double gap_m, const BondStrengths& strengths, std::uint64_t seed) {
+  check_bond_plan(gap_m, strengths);
   const auto pairs = sys.pairs_within_gap(gap_m);
   BondReport rep;
   const auto draws = draw_bond_strengths(strengths, seed, pairs.size(), &rep.strength_redraws);

@@ -234,6 +234,8 @@ TEST(Hardening, Class3TheChainChecksItsLaterStagesFirst) {
        "diagenesis.region_m"},
       {"--test triaxial --config " + write(d, "big.toml", "[triaxial]\nsize_m = [4.5e-3, 2e-3, 2e-3]\n"),
        "'triaxial.size_m': x extent 0.004500 m does not fit in the compacted bed"},
+      {"--flow --config " + write(d, "mem.toml", "[flow]\nmax_memory_bytes = 1e6\n"),
+       "stage 6-flow on the region 'diagenesis.region' (layer) at 'diagenesis.voxel_m' = "},
   };
   for (const auto& [args, want] : cases)
     for (const char* mode : {" --dry-run", ""}) {
@@ -245,4 +247,39 @@ TEST(Hardening, Class3TheChainChecksItsLaterStagesFirst) {
   fs::remove_all(d + "/out");
   const Outcome o = run_capture(kRec + " --dry-run --test triaxial --out " + d + "/out", d);
   EXPECT_EQ(o.rc, 0) << o.err;
+}
+
+// Class 3 in sedrock-biaxial: a --specimen or --genesis file that cannot be used, and a test key
+// that the compression test would refuse, stop the run before its output folder is taken; the
+// folder is not created (and an earlier run's folder is untouched).
+TEST(Hardening, Class3TheCompressionTestChecksBeforeItsFolder) {
+  const std::string d = golden::run_dir("hardening_biaxial_first");
+  const std::string out = d + "/out";
+  const std::string pack2d = write(d, "pack2d.csv", "# box 0 0.002 0 0.002 0 0\nid,x,y,r\n0,0.0005,0.0005,0.0004\n1,0.0006,0.0005,0.0004\n");
+  fs::create_directories(d + "/alone");
+  fs::create_directories(d + "/half");
+  const std::string ckpt = write(d, "alone/genesis.bin", "not a checkpoint\n");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      // a 3D pack for a 2D test, then two disks overlapping by most of a radius
+      {"--specimen " + write(d, "pack3d.csv", kPack), "'--specimen': a 3D pack for a 2D test"},
+      {"--specimen " + pack2d, "overlap"},
+      // a genesis checkpoint without its genesis.json, then one beside a genesis.json with no grains
+      {"--genesis " + ckpt, "'--genesis': no genesis.json beside"},
+      {"--genesis " + write(d, "half/genesis.bin", "x") + " ", "'--genesis': '"},
+      // keys of the compression test, checked when the test is built
+      {"--config " + write(d, "servo.toml", "[test]\nservo_alpha = 0.9\n"), "'servo_alpha' must lie in (0, 0.8]"},
+      {"--config " + write(d, "tol.toml", "[test]\nconfine_tolerance = -1\n"), "'confine_tolerance' must be finite and positive"},
+      // a key of the genesis, checked when the specimen is made
+      {"--config " + write(d, "relax.toml", "[specimen]\nrelax_max_steps = 0\n"), "'relax_max_steps' must be >= 1"},
+  };
+  write(d, "half/genesis.json", "{\"porosity\": 0.2}\n");
+  for (const auto& [args, want] : cases) {
+    fs::remove_all(out);
+    expect_error(kBiax + " " + args + " --out " + out, d, want);
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  // An earlier run's folder keeps its files.
+  const std::string kept = precious_out(d);
+  expect_error(kBiax + " --config " + d + "/servo.toml --out " + kept, d, "'servo_alpha'");
+  EXPECT_EQ(slurp(kept + "/summary.json"), "precious\n");
 }

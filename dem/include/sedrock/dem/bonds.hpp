@@ -53,6 +53,9 @@ struct BondStrengths {
   double shear_mean_pa = 130e6, shear_sd_pa = 20e6;
 };
 
+/// @brief Throws InputError naming the field on a negative or non-finite parameter or a mean <= 0.
+void check_bond_strengths(const BondStrengths& strengths);
+
 /// @brief Draw `n` (Sc, Ss) pairs from `strengths` with `seed` (portable draws, random.hpp).
 /// `redraws` returns how many draws were <= 0 and redrawn. Throws InputError on negative or
 /// non-finite parameters or a mean <= 0.

@@ -53,6 +53,10 @@ struct CrackEvent {
   std::int64_t grain_a = 0, grain_b = 0;
 };
 
+/// @brief The plan's checks alone (P3 > 0, rate > 0, ...; an InputError names the field), for an
+/// app to run before any work; the CompressionTest constructor runs them too.
+void check_compression_plan(const CompressionPlan& plan);
+
 enum class TestPhase { Confining = 0, Loading = 1, Done = 2 };
 
 class CompressionTest {

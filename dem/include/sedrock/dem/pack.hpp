@@ -49,4 +49,10 @@ void write_pack_csv(const std::string& path, const Pack& pack, const std::string
 /// Check radii finite and positive, centres finite, radius smaller than the box. Throws InputError.
 void validate_pack(const Pack& pack, const std::string& source);
 
+/// @brief Every check a pack read from a file gets, on a pack built in memory (the Python module's
+/// write_pack): dimension 2 or 3, a finite box with x1 > x0 if it has one, periodic axes only with
+/// a box (and no periodic z in 2D), z = 0 in 2D, validate_pack, unique ids and every centre inside
+/// the box. Errors name `source` and the grain's index. Throws InputError.
+void check_pack(const Pack& pack, const std::string& source);
+
 }  // namespace sedrock::dem

@@ -51,7 +51,11 @@ struct SpecimenReport {
   double porosity = 0;            ///< 1 − Σ grain area (volume) / box area (volume), overlaps ignored
 };
 
-/// @brief Validate `plan` (every field named in its error), draw the radii, place the grains and grow
+/// @brief The checks of make_specimen alone, before any work (an InputError names the field):
+/// the plan's sizes, radii, grain count against the box, genesis settings, and `config`.
+void check_specimen_plan(const SpecimenPlan& plan, const SystemConfig& config);
+
+/// @brief Validate `plan` (check_specimen_plan), draw the radii, place the grains and grow
 /// them (frictionless, walls frictionless) to the seating stress; deal with the floaters. Returns the
 /// system with its box walls (specimen-following areas), grains at rest, gravity off, friction
 /// still 0 (the test sets μ). `config` gives the material, time step and threads.
@@ -69,6 +73,9 @@ struct BondReport {
   long strength_redraws = 0;      ///< Gaussian draws <= 0 redrawn
   double bonds_per_grain = 0;
 };
+
+/// @brief The checks of install_bonds alone: `gap_m` finite and >= 0, the strengths (check_bond_strengths).
+void check_bond_plan(double gap_m, const BondStrengths& strengths);
 
 /// @brief Bond every pair closer than `gap_m` surface to surface, strengths drawn with `seed`.
 BondReport install_bonds(System& sys, double gap_m, const BondStrengths& strengths, std::uint64_t seed);
