@@ -17,6 +17,7 @@ set(CMAKE_CXX_FLAGS_ASAN "-O2 -g1 -fsanitize=address,undefined -fno-sanitize-rec
 option(SEDROCK_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SEDROCK_BUILD_APPS "Build the experiment apps" ON)
 option(SEDROCK_BUILD_BENCH "Build the benchmarks" ON)
+option(SEDROCK_BUILD_PYTHON "Build the Python package sedrock (pybind11; not in the Asan build type)" ON)
 option(SEDROCK_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
 option(SEDROCK_FUZZ "Build only the DEM and voxel libraries and the libFuzzer harnesses (clang; scripts/fuzz.sh)" OFF)
 if(SEDROCK_FUZZ)
@@ -68,6 +69,11 @@ endif()
 if(SEDROCK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# After enable_testing(): the package registers its pytest tier.
+# An extension built with ASan cannot be loaded by an uninstrumented python3: no module there.
+if(SEDROCK_BUILD_PYTHON AND NOT CMAKE_BUILD_TYPE STREQUAL "Asan")
+  add_subdirectory(python)
 endif()
 
 # Exported package config: find_package(sedrock) in a user's project.

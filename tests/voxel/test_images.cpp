@@ -3,6 +3,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <tiffio.h>
 
 #include "sedrock/voxel/errors.hpp"
@@ -41,6 +43,37 @@ TEST(ImagesUnit, TiffRoundTripWithScale) {
   EXPECT_NEAR(xres, 0.1, 1e-7);  // 10 µm voxels: 0.1 pixel per micron (ImageJ convention)
   EXPECT_EQ(unit, RESUNIT_NONE);
   fs::remove(path);
+}
+
+// A truncated multi-page TIFF is an error at every cut, never a shorter volume: libtiff's
+// TIFFReadDirectory returns 0 both at the end of the chain and for a directory it cannot read,
+// and a reader that stopped there read a TIFF cut in half as a volume of fewer pages.
+TEST(ImagesUnit, TruncatedTiffIsRefusedAtEveryCut) {
+  const auto v = sample();
+  const std::string path = (fs::temp_directory_path() / "sedrock_voxel_cut_src.tif").string();
+  const std::string cut = (fs::temp_directory_path() / "sedrock_voxel_cut.tif").string();
+  write_tiff(path, v);
+  std::string bytes;
+  {
+    std::ifstream f(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(f), {});
+  }
+  ASSERT_GT(v.lattice.dims[2], 3);
+  int cuts = 0;
+  for (std::size_t n = 16; n < bytes.size(); n += std::max<std::size_t>(1, bytes.size() / 97)) {
+    std::ofstream(cut, std::ios::binary).write(bytes.data(), std::streamsize(n));
+    try {
+      const auto r = read_tiff(cut);
+      ADD_FAILURE() << "a TIFF cut at byte " << n << " of " << bytes.size() << " was read as " << r.lattice.dims[2]
+                    << " pages of " << v.lattice.dims[2];
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(cut), std::string::npos) << e.what();
+    }
+    ++cuts;
+  }
+  EXPECT_GT(cuts, 90);
+  fs::remove(path);
+  fs::remove(cut);
 }
 
 TEST(ImagesUnit, VdbRoundTripWithTransformMetadata) {

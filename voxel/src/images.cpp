@@ -103,7 +103,12 @@ VoxelLattice tiff_lattice(TIFF* tif, const std::string& path) {
                     ", page 0 " + std::to_string(w) + " x " + std::to_string(hgt) + ": the pages of a volume must agree");
     }
     ++pages;
-  } while (TIFFReadDirectory(tif));
+    if (TIFFLastDirectory(tif)) break;
+    // Another page is announced: a directory that cannot be read is a truncated or corrupt file,
+    // not the end of the volume (libtiff's TIFFReadDirectory returns 0 for both).
+    if (!TIFFReadDirectory(tif))
+      throw IoError(path + ": page " + std::to_string(pages) + " is announced but its directory cannot be read (truncated or corrupt file)");
+  } while (true);
   TIFFSetDirectory(tif, 0);
   lattice.dims = {w, hgt, pages};
   // The voxel size: sedrock's own key, else ImageJ's spacing and unit (Fiji, tifffile), else 0
@@ -111,6 +116,7 @@ VoxelLattice tiff_lattice(TIFF* tif, const std::string& path) {
   std::istringstream in(description);
   std::string line, unit;
   double spacing = 0;
+  std::int64_t images = 0;
   auto number = [&](const std::string& text, const char* field) {
     try {
       std::size_t used = 0;
@@ -125,6 +131,7 @@ VoxelLattice tiff_lattice(TIFF* tif, const std::string& path) {
     if (line.rfind("sedrock_voxel_m=", 0) == 0) lattice.voxel_m = number(line.substr(16), "sedrock_voxel_m");
     if (line.rfind("spacing=", 0) == 0) spacing = number(line.substr(8), "spacing");
     if (line.rfind("unit=", 0) == 0) unit = line.substr(5);
+    if (line.rfind("images=", 0) == 0) images = std::int64_t(number(line.substr(7), "images"));
     if (line.rfind("sedrock_origin_m=", 0) == 0) {
       std::istringstream o(line.substr(17));
       char c1 = 0, c2 = 0;
@@ -133,6 +140,10 @@ VoxelLattice tiff_lattice(TIFF* tif, const std::string& path) {
         throw IoError(path + ": ImageDescription field 'sedrock_origin_m' is not three numbers x,y,z: '" + line.substr(17) + "'");
     }
   }
+  // ImageJ's header gives the page count (images=, slices=): fewer pages is a truncated file.
+  if (images > 0 && images != pages)
+    throw IoError(path + ": " + std::to_string(pages) + " pages, but its ImageJ header says images=" + std::to_string(images) +
+                  " (truncated or corrupt file)");
   if (lattice.voxel_m == 0 && spacing > 0) {
     const double scale = unit == "micron" || unit == "um" || unit == "\\u00B5m" ? 1e-6
                          : unit == "mm" ? 1e-3 : unit == "nm" ? 1e-9 : unit == "m" ? 1.0 : 0.0;
