@@ -72,7 +72,8 @@ if(SEDROCK_BUILD_TESTS)
 endif()
 # After enable_testing(): the package registers its pytest tier.
 # An extension built with ASan cannot be loaded by an uninstrumented python3: no module there.
-if(SEDROCK_BUILD_PYTHON AND NOT CMAKE_BUILD_TYPE STREQUAL "Asan")
+# It links the apps' stage runners (apps/common): it needs SEDROCK_BUILD_APPS.
+if(SEDROCK_BUILD_PYTHON AND SEDROCK_BUILD_APPS AND NOT CMAKE_BUILD_TYPE STREQUAL "Asan")
   add_subdirectory(python)
 endif()
 

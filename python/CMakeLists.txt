@@ -11,15 +11,18 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.6 CONFIG REQUIRED)
 
 pybind11_add_module(sedrock_python MODULE
-  src/module.cpp src/bind_pack.cpp src/bind_labels.cpp src/bind_cracks.cpp)
-target_link_libraries(sedrock_python PRIVATE sedrock::dem sedrock::voxel sedrock::analysis)
+  src/module.cpp src/bind_pack.cpp src/bind_labels.cpp src/bind_cracks.cpp src/bind_run.cpp)
+# sedrock_appcommon: the stage runners and config readers the apps use (their one copy).
+target_link_libraries(sedrock_python PRIVATE sedrock::dem sedrock::voxel sedrock::analysis sedrock_appcommon)
 set(SEDROCK_PYTHON_BUILD_DIR ${PROJECT_BINARY_DIR}/python/sedrock)
 set_target_properties(sedrock_python PROPERTIES OUTPUT_NAME _sedrock
   LIBRARY_OUTPUT_DIRECTORY ${SEDROCK_PYTHON_BUILD_DIR})
-# The pure-Python half beside the extension, copied at every build (an edit needs no re-configure).
-add_custom_command(TARGET sedrock_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/sedrock/__init__.py
-          ${SEDROCK_PYTHON_BUILD_DIR}/__init__.py)
+# The pure-Python half beside the extension, copied whenever it changes (no re-configure needed).
+add_custom_command(OUTPUT ${SEDROCK_PYTHON_BUILD_DIR}/__init__.py
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/sedrock/__init__.py ${SEDROCK_PYTHON_BUILD_DIR}/__init__.py
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sedrock/__init__.py)
+add_custom_target(sedrock_python_init ALL DEPENDS ${SEDROCK_PYTHON_BUILD_DIR}/__init__.py)
+add_dependencies(sedrock_python sedrock_python_init)
 
 set(SEDROCK_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "where cmake --install puts the package sedrock (relative to the prefix)")
@@ -34,5 +37,5 @@ if(SEDROCK_BUILD_TESTS)
   add_test(NAME python.pytest
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES LABELS "unit;python" TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SEDROCK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SEDROCK_SOURCE_DIR=${PROJECT_SOURCE_DIR};SEDROCK_SEDIMENT_EXE=$<TARGET_FILE:sedrock-sediment>")
 endif()

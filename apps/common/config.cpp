@@ -26,6 +26,13 @@ Config Config::parse(const std::string& text, const std::string& source) {
   return c;
 }
 
+Config Config::from_table(toml::table table, const std::string& source) {
+  Config c;
+  c.source_ = source;
+  c.table_ = std::move(table);
+  return c;
+}
+
 Config Config::load(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw InputError("cannot open config file '" + path + "'");

@@ -18,6 +18,9 @@ class Config {
   /// @brief Parse a TOML file. Throws dem::InputError with the file, line and message on error.
   static Config load(const std::string& path);
   static Config parse(const std::string& text, const std::string& source);
+  /// @brief A config from a table built in memory (the Python module's config dicts); `source`
+  /// names it in errors.
+  static Config from_table(toml::table table, const std::string& source);
 
   double number(const std::string& key, double fallback);
   long integer(const std::string& key, long fallback);

@@ -26,6 +26,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Taken {
+  int lock_fd = -1;  // the flock'd .sedrock-lock, open until release_output_folders or the process ends
   bool resume = false;
   bool finished = false;
   fs::file_time_type started;
@@ -120,7 +121,8 @@ void take_output_folder(const std::string& dir, bool resume) {
     if (!f || !(f << "probe") || !f.flush()) refuse(dir, "cannot write in the output folder");
   }
   fs::remove(p / ".sedrock-write-test", ec);
-  // The lock: held for the life of this process (the descriptor is never closed).
+  // The lock: held for the life of this process (an app), or until release_output_folders (a
+  // library caller that runs several stages into folders of its own, the Python module).
   const int fd = ::open((p / kLockName).c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) refuse(dir, "cannot create its lock file " + std::string(kLockName));
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
@@ -135,6 +137,7 @@ void take_output_folder(const std::string& dir, bool resume) {
     refuse(dir, "another sedrock run is writing into this folder" + who + "; wait for it or choose another folder");
   }
   Taken t;
+  t.lock_fd = fd;
   t.resume = resume;
   t.earlier = entries(p);
   if (!resume && !t.earlier.empty()) {
@@ -204,6 +207,25 @@ void finish_output_folder(const std::string& dir) {
   }
   t.finished = true;
   write_manifest(p, true, entries(p));
+}
+
+void release_output_folders() {
+  std::vector<std::string> finished;
+  {
+    std::lock_guard<std::mutex> l(g_mutex);
+    for (const auto& [d, t] : g_taken)
+      if (t.finished) finished.push_back(d);
+  }
+  for (const auto& d : finished) {
+    try {
+      finish_output_folder(d);  // files written after the summary join the manifest
+    } catch (...) {  // the folder is released all the same
+    }
+  }
+  std::lock_guard<std::mutex> l(g_mutex);
+  for (auto& [d, t] : g_taken)
+    if (t.lock_fd >= 0) ::close(t.lock_fd);  // closing the descriptor releases the flock
+  g_taken.clear();
 }
 
 }  // namespace sedrock::app

@@ -33,4 +33,10 @@ void check_output_path(const std::string& dir);
 /// now holds. Called by write_summary; again at exit for files written after the summary.
 void finish_output_folder(const std::string& dir);
 
+/// @brief Finish every folder whose run completed and release every folder this process took (its
+/// lock closed, its state forgotten), so that a later run in the same process takes it afresh.
+/// For callers that run several stages in one process (the Python module, after each run); an
+/// app's folders are released when it exits.
+void release_output_folders();
+
 }  // namespace sedrock::app

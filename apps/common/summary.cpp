@@ -23,8 +23,21 @@ void write_summary(const std::string& dir, Json summary) {
   finish_output_folder(dir);
 }
 
+namespace {
+std::function<void(const ProgressReport&)>& progress_sink() {
+  static std::function<void(const ProgressReport&)> sink;
+  return sink;
+}
+}  // namespace
+
+void set_progress_sink(std::function<void(const ProgressReport&)> sink) { progress_sink() = std::move(sink); }
+
 void print_progress(const std::string& stage, long step, const std::string& figure_name, double figure,
                     double target, double elapsed_s, double eta_s) {
+  if (const auto& sink = progress_sink()) {
+    sink(ProgressReport{stage, step, figure_name, figure, target, elapsed_s, eta_s});
+    return;
+  }
   char buf[256];
   if (eta_s >= 0)
     std::snprintf(buf, sizeof buf, "[%s] step %ld  %s %.4g (target %.4g)  elapsed %.0f s  left ~%.0f s",

@@ -9,6 +9,7 @@
 
 #include "cli_options.hpp"
 #include "config.hpp"
+#include "sedrock/dem/errors.hpp"
 #include "stage_compact.hpp"
 #include "summary.hpp"
 
@@ -20,7 +21,7 @@ int body(int argc, char** argv) {
   CLI::App cli{"sedrock-compact: compaction of a grain pack"};
   std::string pack_path, config_path, out = "out/compact", resume;
   app::CompactOverrides o;
-  cli.add_option("--pack", pack_path, "settled pack (pack.csv)")->required()->check(CLI::ExistingFile);
+  cli.add_option("--pack", pack_path, "settled pack (pack.csv; or 'compact.pack' in the config)")->check(CLI::ExistingFile);
   cli.add_option("--config", config_path, "TOML config file (keys: docs/config-reference.md)")->check(CLI::ExistingFile);
   cli.add_option("--out", out, "output folder");
   cli.add_option("--reduction", o.reduction, "bulk volume reduction 1 - V/V0, a fraction in (0, 1)")
@@ -36,6 +37,11 @@ int body(int argc, char** argv) {
     return *rc;
   }
   app::Config cfg = config_path.empty() ? app::Config{} : app::Config::load(config_path);
+  {  // the input pack: --pack, else the config's 'compact.pack' (read either way: a key with its flag)
+    const std::string cfg_pack = cfg.string("compact.pack", "");
+    if (pack_path.empty()) pack_path = cfg_pack;
+  }
+  if (pack_path.empty()) throw dem::InputError("'compact.pack' is required (--pack FILE or 'compact.pack' in the config)");
   const app::CompactPlan plan = app::read_compact_plan(cfg, o);
   cfg.reject_unknown();
   app::run_compact(plan, pack_path, out, resume);

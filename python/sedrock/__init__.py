@@ -11,13 +11,21 @@ array of grain structs, Python's one array per field).
 """
 from __future__ import annotations
 
+import json
+import os
 from dataclasses import dataclass
-from typing import Optional, Sequence, Tuple
+from typing import Callable, Optional, Sequence, Tuple
 
 import numpy as np
 
-from . import _sedrock
-from ._sedrock import InputError, __version__
+# OpenMP threads that wait spin for a few microseconds, not libgomp's default hundreds (the apps
+# set the same; docs/reliability.md, "Shared cores"). Read once, when libgomp loads with the
+# extension below; a user's own setting wins.
+if "GOMP_SPINCOUNT" not in os.environ and "OMP_WAIT_POLICY" not in os.environ:
+    os.environ["GOMP_SPINCOUNT"] = "2000"
+
+from . import _sedrock  # noqa: E402
+from ._sedrock import InputError, __version__  # noqa: E402
 
 __all__ = [
     "__version__",
@@ -38,7 +46,10 @@ __all__ = [
     "box_count_discs",
     "box_count_points",
     "fit_box_counting",
+    "run",
 ]
+
+STAGES = ("sediment", "compact", "diagenesis", "flow")
 
 _LABELS = {"pore": 0, "grain": 1, "cement": 2, "clay": 3}
 
@@ -217,3 +228,33 @@ def fit_box_counting(box_sizes_m, counts) -> dict:
     """D, the slope of ln N against ln(1/a), over all the sizes given, with its standard error, R²
     and the local slopes between neighbouring sizes (report D over the range where they are flat)."""
     return _sedrock._fit_box_counting([float(a) for a in box_sizes_m], [float(c) for c in counts])
+
+
+def run(stage: str, config: Optional[dict] = None, out=None, threads: Optional[int] = None,
+        progress: Optional[Callable] = None) -> dict:
+    """Run one of the apps' stages with the apps' own code; returns its summary as a dict.
+
+    stage: 'sediment', 'compact', 'diagenesis' or 'flow' (the stages of sedrock-sediment,
+    -compact, -diagenesis and -flow). config: a dict with the keys of the stage's TOML config
+    (docs/config-reference.md), sections as nested dicts, e.g. ``{"seed": 3, "pack": {"grains":
+    500}}``; the input file is a key (compact: ``{"compact": {"pack": "pack.csv"}}``, diagenesis:
+    ``"pack"``, flow: ``{"flow": {"image": ...}}``). out: the output folder, as the app's --out (the
+    same files, the same manifest). threads: the app's --threads. progress: called as
+    ``progress(step, figure_of_merit, seconds_left_or_None)`` at the DEM stages' progress reports
+    (``output.progress_every`` steps). The GIL is released while the stage runs; Ctrl-C (or an
+    exception in `progress`) stops it at the next report and is raised here.
+    """
+    if stage not in STAGES:
+        raise InputError(f"'stage': '{stage}' is not one of {', '.join(STAGES)}")
+    if out is None:
+        raise InputError("'out' is required: the output folder")
+    if config is None:
+        config = {}
+    if not isinstance(config, dict):
+        raise InputError("'config' must be a dict (sections as nested dicts)")
+    if progress is not None and not callable(progress):
+        raise InputError("'progress' must be callable(step, figure, seconds_left)")
+    _sedrock._run(stage, config, os.fspath(out), None if threads is None else int(threads), progress)
+    # The summary as the stage wrote it (with the version and everything write_summary adds).
+    with open(os.path.join(os.fspath(out), "summary.json"), encoding="utf-8") as f:
+        return json.load(f)

@@ -11,4 +11,7 @@ void bind_labels(pybind11::module_& m);
 /// Box counting of crack sets given as geometry (bind_cracks.cpp).
 void bind_cracks(pybind11::module_& m);
 
+/// The apps' stages run from Python: run(stage, config, out, threads, progress) (bind_run.cpp).
+void bind_run(pybind11::module_& m);
+
 }  // namespace sedrock::python

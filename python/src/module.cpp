@@ -28,4 +28,5 @@ PYBIND11_MODULE(_sedrock, m) {
   sedrock::python::bind_pack(m);
   sedrock::python::bind_labels(m);
   sedrock::python::bind_cracks(m);
+  sedrock::python::bind_run(m);
 }

@@ -283,3 +283,17 @@ TEST(Hardening, Class3TheCompressionTestChecksBeforeItsFolder) {
   expect_error(kBiax + " --config " + d + "/servo.toml --out " + kept, d, "'servo_alpha'");
   EXPECT_EQ(slurp(kept + "/summary.json"), "precious\n");
 }
+
+// sedrock-compact takes its input from --pack or the config's 'compact.pack' (the key the Python
+// module's config dicts use); neither is an error naming both, and the key is read (and its file
+// checked) even when --pack wins over it.
+TEST(Hardening, CompactTakesItsPackFromTheFlagOrTheConfig) {
+  const std::string d = golden::run_dir("hardening_compact_pack");
+  expect_error(kCompact + " --out " + d + "/out", d, "'compact.pack' is required (--pack FILE or 'compact.pack' in the config)");
+  EXPECT_FALSE(fs::exists(d + "/out"));
+  const std::string missing = write(d, "missing.toml", "[compact]\npack = \"" + d + "/nowhere.csv\"\n");
+  expect_error(kCompact + " --config " + missing + " --out " + d + "/out", d, "nowhere.csv");
+  const std::string typed = write(d, "typed.toml", "[compact]\npack = 3\n");
+  expect_error(kCompact + " --config " + typed + " --pack " + write(d, "p.csv", kPack) + " --out " + d + "/out", d,
+               "'compact.pack' must be a string");
+}

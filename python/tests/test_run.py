@@ -1,0 +1,114 @@
+"""sedrock.run: the apps' stages from Python, with the apps' own code and files."""
+import json
+import os
+import signal
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import sedrock
+
+SMALL = {
+    "seed": 11,
+    "pack": {"grains": 150, "box_m": [0, 1.4e-3, 0, 1.4e-3, 0, 6e-3]},
+    "settle": {"max_steps": 3000},
+    "output": {"progress_every": 500, "checkpoint_every": 1000},
+}
+
+TOML = """seed = 11
+[pack]
+grains = 150
+box_m = [0, 1.4e-3, 0, 1.4e-3, 0, 6e-3]
+[settle]
+max_steps = 3000
+[output]
+progress_every = 500
+checkpoint_every = 1000
+"""
+
+
+def test_sedimentation_equals_the_apps(tmp_path):
+    reports = []
+    s = sedrock.run("sediment", SMALL, tmp_path / "py", threads=1, progress=lambda *r: reports.append(r))
+    (tmp_path / "small.toml").write_text(TOML)
+    subprocess.run([os.environ["SEDROCK_SEDIMENT_EXE"], "--config", str(tmp_path / "small.toml"), "--out",
+                    str(tmp_path / "app"), "--threads", "1"], check=True, capture_output=True)
+    # The same grains to the last bit, the same summary but for the clock and the config's name.
+    assert (tmp_path / "py" / "pack.csv").read_bytes() == (tmp_path / "app" / "pack.csv").read_bytes()
+    app = json.loads((tmp_path / "app" / "summary.json").read_text())
+    assert s == json.loads((tmp_path / "py" / "summary.json").read_text())
+    for key in set(app) | set(s):
+        if key not in ("wall_seconds", "config"):
+            assert s.get(key) == app.get(key), key
+    assert s["config"]["file"] == "(config dict)"
+    assert {k: v for k, v in s["config"].items() if k != "file"} == {k: v for k, v in app["config"].items() if k != "file"}
+    assert s["seed"] == 11 and s["version"] == sedrock.__version__
+    # The folder is the app's: its manifest names the app and lists the files.
+    manifest = json.loads((tmp_path / "py" / ".sedrock-run.json").read_text())
+    assert manifest["writer"] == "sedrock-sediment" and manifest["complete"] and "pack.csv" in manifest["files"]
+    # progress(step, figure of merit, seconds left or None) at the stage's reports.
+    assert reports and all(len(r) == 3 and isinstance(r[0], int) for r in reports)
+
+
+def test_a_chain_of_stages(tmp_path):
+    sedrock.run("sediment", SMALL, tmp_path / "1", threads=1)
+    c = sedrock.run("compact", {"compact": {"pack": str(tmp_path / "1" / "pack.csv"), "reduction": 0.05},
+                                "output": {"progress_every": 0}}, tmp_path / "2", threads=1)
+    assert c["app"] == "sedrock-compact"
+    p = sedrock.read_pack(tmp_path / "2" / "pack.csv")
+    d = sedrock.run("diagenesis", {"pack": str(tmp_path / "2" / "pack.csv"), "voxel_m": 10e-6,
+                                   "region_m": [0.5e-3, 0.9e-3, 0.5e-3, 0.9e-3, 0.2e-3, 0.6e-3], "kappa": 0.0},
+                    tmp_path / "3", threads=1)
+    labels, h, origin = sedrock.read_labels(tmp_path / "3" / "labels.tif")
+    assert labels.shape == (40, 40, 40) and h == pytest.approx(10e-6)
+    # The stage's porosity is the module's measure of its image.
+    assert d["porosity_after"] == pytest.approx(sedrock.porosity(labels), abs=1e-12)
+    assert d["connected_porosity"]["z"] == pytest.approx(sedrock.connected_porosity(labels, "z"), abs=1e-12)
+    assert len(p) == 150
+
+
+@pytest.mark.parametrize(
+    "stage, config, message",
+    [
+        ("sediment", {"settle": {"critrion": 1e-3}}, "unknown config key 'settle.critrion'"),
+        ("sediment", {"pack": {"grains": "many"}}, "'pack.grains'"),
+        ("sediment", {"pack.grains": 10}, "nest sections as dicts"),
+        ("sediment", {"seed": None}, "'seed': NoneType is not a config value"),
+        ("sediment", {"seed": 2**70}, "'seed': the integer does not fit in 64 bits"),
+        ("compact", {}, "'compact.pack' is required"),
+        ("biaxial", {}, "'stage': 'biaxial' is not one of"),
+    ],
+)
+def test_bad_configs_name_the_key(tmp_path, stage, config, message):
+    with pytest.raises(sedrock.InputError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        sedrock.run(stage, config, tmp_path / "out")
+
+
+def test_an_exception_in_progress_stops_the_run_and_the_folder_is_free_again(tmp_path):
+    class Enough(Exception):
+        pass
+
+    def stop(step, figure, left):
+        raise Enough(step)
+
+    with pytest.raises(Enough):
+        sedrock.run("sediment", SMALL, tmp_path / "out", threads=1, progress=stop)
+    manifest = json.loads((tmp_path / "out" / ".sedrock-run.json").read_text())
+    assert manifest["complete"] is False
+    # Released: the same process runs into the folder again.
+    s = sedrock.run("sediment", SMALL, tmp_path / "out", threads=1)
+    assert s["steps"] == 3000
+
+
+def test_ctrl_c_stops_a_long_run(tmp_path):
+    long = json.loads(json.dumps(SMALL))
+    long["settle"]["max_steps"] = 10_000_000  # minutes: only Ctrl-C ends it
+    long["output"]["progress_every"] = 200
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        sedrock.run("sediment", long, tmp_path / "out", threads=1)
+    timer.join()
+    assert not (tmp_path / "out" / "summary.json").exists()
