@@ -38,4 +38,11 @@ if(SEDROCK_BUILD_TESTS)
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES LABELS "unit;python" TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SEDROCK_SOURCE_DIR=${PROJECT_SOURCE_DIR};SEDROCK_SEDIMENT_EXE=$<TARGET_FILE:sedrock-sediment>")
+  # The examples of examples/python end to end (a 2,000-grain sedimentation and compaction, its
+  # cement, a synthetic crack record): their own tier, about half a minute.
+  add_test(NAME python.examples
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_examples.sh ${PROJECT_BINARY_DIR}/python/examples-out
+                   $<TARGET_FILE:make_synthetic_cracks>)
+  set_tests_properties(python.examples PROPERTIES LABELS "examples;python" TIMEOUT 600 PROCESSORS 1
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHON=${Python3_EXECUTABLE}")
 endif()

@@ -9,11 +9,12 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake git pkg-config \
   libeigen3-dev libopenvdb-dev libboost-iostreams-dev libcgal-dev libfftw3-dev libgsl-dev libtbb-dev \
   libgtest-dev libgmock-dev libtiff-dev libpng-dev nlohmann-json3-dev libtomlplusplus-dev libcli11-dev \
-  libfmt-dev python3 python3-dev python3-numpy python3-pytest pybind11-dev \
+  libfmt-dev python3 python3-dev python3-numpy python3-pytest python3-matplotlib pybind11-dev \
   clang libfuzzer-14-dev libomp-14-dev >/dev/null
-# The studies (not CI): `bash scripts/install-deps.sh --studies` adds matplotlib for the k–φ plot
-# (scripts/transport-k-phi.sh) and Debian's OpenFOAM for the independent flow check
-# (sedrock-flow --export-openfoam, docs/transport.md).
+# The Python package (python/, docs/python.md) needs python3-dev, pybind11-dev and NumPy; its
+# examples and the k–φ plot matplotlib. The studies (not CI): `bash scripts/install-deps.sh
+# --studies` adds Debian's OpenFOAM for the independent flow check (sedrock-flow
+# --export-openfoam, docs/transport.md).
 if [ "${1:-}" = "--studies" ]; then
-  $SUDO apt-get install -y -qq --no-install-recommends python3-matplotlib openfoam >/dev/null
+  $SUDO apt-get install -y -qq --no-install-recommends openfoam >/dev/null
 fi

@@ -121,7 +121,9 @@ void Config::reject_unknown() const {
       }
       if (!used_.count(key)) {
         std::ostringstream s;
-        s << source_ << " line " << v.source().begin.line << ": unknown config key '" << key << "'";
+        s << source_;
+        if (v.source().begin.line > 0) s << " line " << v.source().begin.line;  // none for a table built in memory
+        s << ": unknown config key '" << key << "'";
         throw InputError(s.str());
       }
     }

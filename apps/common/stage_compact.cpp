@@ -150,6 +150,18 @@ Json run_compact(const CompactPlan& p, const std::string& pack_path, const std::
   const auto region = paper_region(box0);
   const auto layer = paper_layer(box0, input.periodic);
   result.seed = input.seed;
+  // A grain pushed more than its radius into a wall leaves its centre outside the box: a pack
+  // that every reader refuses (dem::check_pack). Found here, with its cause, not by the next stage.
+  try {
+    dem::check_pack(result, "the compacted pack");
+  } catch (const dem::InputError& e) {
+    throw dem::SimulationError(std::string(e.what()) + ". The grains interpenetrate instead of rearranging: the largest overlap is " +
+                               std::to_string(ov.max_overlap_m / dem::radius_quantiles(dem::radii(result), {0.0})[0]) +
+                               " of the smallest radius and the wall stress " + std::to_string(cres.wall_stress_pa) +
+                               " Pa with 'material.kn_N_m' = " + std::to_string(sc.material.kn_N_m) + " N/m. A narrow box (few grains) carries the load on its side walls and "
+                               "needs far more stress for the same reduction; raise 'material.kn_N_m', use more grains, or "
+                               "lower 'compact.reduction' (the checkpoint is kept; no pack.csv was written)");
+  }
   dem::write_pack_csv(out + "/pack.csv", result, "sedrock-compact method " + method);  // before the measures
   dem::write_vtp(out + "/final.vtp", result);
   const Json phi_region = porosity_or_null(result, region, voxel_m, "paper's region");

@@ -32,7 +32,7 @@ std::string where(const std::string& source, size_t line) {
 /// Where grain `i` of a pack came from: its line in a file, or (no lines: a pack built in memory)
 /// its position in the pack.
 std::string where_grain(const std::string& source, const std::vector<long>& lines, std::size_t i) {
-  return lines.empty() ? source + ": grain [" + std::to_string(i) + "]: " : where(source, std::size_t(lines[i]));
+  return lines.empty() ? source + ": [" + std::to_string(i) + "] " : where(source, std::size_t(lines[i]));
 }
 
 }  // namespace

@@ -297,3 +297,17 @@ TEST(Hardening, CompactTakesItsPackFromTheFlagOrTheConfig) {
   expect_error(kCompact + " --config " + typed + " --pack " + write(d, "p.csv", kPack) + " --out " + d + "/out", d,
                "'compact.pack' must be a string");
 }
+
+// A compaction that pushes a grain more than its radius into the platen would write a pack whose
+// centre lies outside its own '# box', which every reader refuses (class 7): the next stage failed
+// on it ("sedrock-reconstruct --grains 800"). The compaction now stops there with the cause (the
+// softened contacts interpenetrate in a narrow box) and writes no pack.csv.
+TEST(Hardening, CompactionThatPushesAGrainThroughTheWallStopsWithItsCause) {
+  const std::string d = golden::run_dir("hardening_compact_through");
+  ASSERT_EQ(golden::run(kSed + " --grains 800 --out " + d + "/settled 2> " + d + "/settled.log"), 0);
+  const Outcome o = run_capture(kCompact + " --pack " + d + "/settled/pack.csv --out " + d + "/compacted", d);
+  EXPECT_EQ(o.rc, 3) << o.err;
+  EXPECT_NE(o.err.find("lies outside the '# box'"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("raise 'material.kn_N_m'"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(d + "/compacted/pack.csv"));
+}
