@@ -32,13 +32,21 @@ namespace {
 struct Stopped : std::exception {};
 
 /// A config dict to a TOML table: dicts are tables, bool/int/float/str values, lists arrays.
-toml::table table_of(const py::dict& d, const std::string& where);
+/// Sections nest at most kMaxDepth deep (the configs use two levels).
+constexpr int kMaxDepth = 16;
+toml::table table_of(const py::dict& d, const std::string& where, int depth = 0);
 
 toml::array array_of(const py::handle& seq, const std::string& key) {
   toml::array a;
   for (const py::handle item : seq) {
     if (py::isinstance<py::bool_>(item)) a.push_back(item.cast<bool>());
-    else if (py::isinstance<py::int_>(item)) a.push_back(item.cast<std::int64_t>());
+    else if (py::isinstance<py::int_>(item)) {
+      try {
+        a.push_back(item.cast<std::int64_t>());
+      } catch (const py::cast_error&) {
+        throw dem::InputError("config key '" + key + "': an integer in the list does not fit in 64 bits");
+      }
+    }
     else if (py::isinstance<py::float_>(item)) a.push_back(item.cast<double>());
     else if (py::isinstance<py::str>(item)) a.push_back(item.cast<std::string>());
     else throw dem::InputError("config key '" + key + "': a list holds numbers, booleans or strings only");
@@ -46,7 +54,9 @@ toml::array array_of(const py::handle& seq, const std::string& key) {
   return a;
 }
 
-toml::table table_of(const py::dict& d, const std::string& where) {
+toml::table table_of(const py::dict& d, const std::string& where, int depth) {
+  if (depth > kMaxDepth)
+    throw dem::InputError("config key '" + where + "': sections nest more than " + std::to_string(kMaxDepth) + " deep");
   toml::table t;
   for (const auto& [k, v] : d) {
     if (!py::isinstance<py::str>(k)) throw dem::InputError("config: every key must be a string (in '" + where + "')");
@@ -54,7 +64,7 @@ toml::table table_of(const py::dict& d, const std::string& where) {
     const std::string path = where.empty() ? key : where + "." + key;
     if (key.empty() || key.find('.') != std::string::npos)
       throw dem::InputError("config key '" + path + "': nest sections as dicts, not dotted names");
-    if (py::isinstance<py::dict>(v)) t.insert(key, table_of(v.cast<py::dict>(), path));
+    if (py::isinstance<py::dict>(v)) t.insert(key, table_of(v.cast<py::dict>(), path, depth + 1));
     else if (py::isinstance<py::bool_>(v)) t.insert(key, v.cast<bool>());
     else if (py::isinstance<py::int_>(v)) {
       try {

@@ -77,6 +77,8 @@ def test_a_chain_of_stages(tmp_path):
         ("sediment", {"pack.grains": 10}, "nest sections as dicts"),
         ("sediment", {"seed": None}, "'seed': NoneType is not a config value"),
         ("sediment", {"seed": 2**70}, "'seed': the integer does not fit in 64 bits"),
+        # found by test_config_fuzz.py: a huge integer inside a list escaped as a RuntimeError
+        ("sediment", {"pack": {"box_m": [0, 2**70]}}, "'pack.box_m': an integer in the list does not fit in 64 bits"),
         ("compact", {}, "'compact.pack' is required"),
         ("biaxial", {}, "'stage': 'biaxial' is not one of"),
     ],
