@@ -309,7 +309,7 @@ TEST(BondedAssembly, RigidlyRotatedItFeelsNoForce) {
   // a disk here, five million times below a bond's strength Sc·A ≈ 5e4 N. (The check is of the
   // outcome, not of each term: the stiff bonds correct a small kinematic error of the law, such as
   // lever arms of R instead of the distance to the contact point, within a few steps; with that
-  // error the largest force here is 0.05 N.)
+  // error the forces here are 0.034 N normal and 0.048 N shear.)
   SystemConfig c;
   c.dimension = 2;
   c.gravity_m_s2 = Vec3::Zero();
@@ -352,6 +352,11 @@ TEST(BondedAssembly, RigidlyRotatedItFeelsNoForce) {
     max_normal_N = std::max(max_normal_N, c.material.kn_N_m * std::abs(centre_distance(b) - d0[b]));
     max_shear_N = std::max(max_shear_N, c.material.kt_N_m * s.bonds().shear[b].norm() * length_m);
   }
-  EXPECT_LT(max_normal_N, 1.0);  // measured 0.010 N: the centripetal tension
-  EXPECT_LT(max_shear_N, 1.0);   // measured 0.001 N
+  // The normal force is the centripetal tension (m ω² ρ of a rim disk is 7.8e-3 N; a bond of the
+  // inner ring carries part of the outer ring's): measured 0.0104 N. The shear: measured 0.00097 N.
+  // With the lever arms put back to R (the bug this test is named after) they are 0.034 N and
+  // 0.048 N, so both bounds fail on it (checked by hand, 2026-12-23) and hold with a margin of
+  // 1.4x and 5x on the law as it is.
+  EXPECT_LT(max_normal_N, 0.015);
+  EXPECT_LT(max_shear_N, 0.005);
 }
