@@ -67,6 +67,8 @@ void write_manifest(const fs::path& dir, bool complete, const std::set<std::stri
   dem::write_file_atomic((dir / kManifestName).string(), j.dump(2) + "\n");
 }
 
+/// Finish every folder whose run completed (files written after the summary join its manifest);
+/// errors are ignored: at exit, or on release, there is nothing more to do about them.
 void finish_all_at_exit() {
   std::vector<std::string> dirs;
   {
@@ -77,7 +79,7 @@ void finish_all_at_exit() {
   for (const auto& d : dirs) {
     try {
       finish_output_folder(d);
-    } catch (...) {  // at exit: nothing more to do about it
+    } catch (...) {
     }
   }
 }
@@ -210,18 +212,7 @@ void finish_output_folder(const std::string& dir) {
 }
 
 void release_output_folders() {
-  std::vector<std::string> finished;
-  {
-    std::lock_guard<std::mutex> l(g_mutex);
-    for (const auto& [d, t] : g_taken)
-      if (t.finished) finished.push_back(d);
-  }
-  for (const auto& d : finished) {
-    try {
-      finish_output_folder(d);  // files written after the summary join the manifest
-    } catch (...) {  // the folder is released all the same
-    }
-  }
+  finish_all_at_exit();
   std::lock_guard<std::mutex> l(g_mutex);
   for (auto& [d, t] : g_taken)
     if (t.lock_fd >= 0) ::close(t.lock_fd);  // closing the descriptor releases the flock

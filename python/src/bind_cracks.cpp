@@ -86,6 +86,22 @@ py::dict counts_dict(const std::vector<voxel::BoxCountAt>& counts) {
   return d;
 }
 
+/// The part every count shares: the options and the work bound checked, the specimen's box, the
+/// count itself with the GIL released (`count(box, options)`), the result as arrays.
+template <class Count>
+py::dict counted(const std::vector<std::array<double, 3>>& extents, int nd, const std::vector<double>& specimen,
+                 const std::vector<double>& sizes, int offsets, const std::string& statistic, Count count) {
+  const auto o = options_of(sizes, offsets, statistic);
+  check_work(extents, nd, o);
+  const auto b = box_of(specimen, nd);
+  std::vector<voxel::BoxCountAt> c;
+  {
+    py::gil_scoped_release release;
+    c = count(b, o);
+  }
+  return counts_dict(c);
+}
+
 py::dict count_segments(const Array& seg, const std::vector<double>& specimen, const std::vector<double>& sizes, int offsets,
                         const std::string& statistic) {
   need_shape(seg, -1, 4, "segments");
@@ -96,15 +112,8 @@ py::dict count_segments(const Array& seg, const std::vector<double>& specimen, c
     s[std::size_t(i)] = {{v(i, 0), v(i, 1)}, {v(i, 2), v(i, 3)}};
     ext[std::size_t(i)] = {std::abs(v(i, 2) - v(i, 0)), std::abs(v(i, 3) - v(i, 1)), 0.0};
   }
-  const auto o = options_of(sizes, offsets, statistic);
-  check_work(ext, 2, o);
-  const auto b = box_of(specimen, 2);
-  std::vector<voxel::BoxCountAt> c;
-  {
-    py::gil_scoped_release release;
-    c = voxel::box_count_segments_2(s, b, o);
-  }
-  return counts_dict(c);
+  return counted(ext, 2, specimen, sizes, offsets, statistic,
+                 [&](const voxel::AlignedBox& b, const voxel::CrackBoxCountOptions& o) { return voxel::box_count_segments_2(s, b, o); });
 }
 
 py::dict count_discs(const Array& centres, const Array& normals, const Array& radii, const std::vector<double>& specimen,
@@ -122,15 +131,8 @@ py::dict count_discs(const Array& centres, const Array& normals, const Array& ra
     d[std::size_t(i)] = {{c(i, 0), c(i, 1), c(i, 2)}, {n(i, 0), n(i, 1), n(i, 2)}, r(i)};
     ext[std::size_t(i)] = {2 * r(i), 2 * r(i), 2 * r(i)};
   }
-  const auto o = options_of(sizes, offsets, statistic);
-  check_work(ext, 3, o);
-  const auto b = box_of(specimen, 3);
-  std::vector<voxel::BoxCountAt> out;
-  {
-    py::gil_scoped_release release;
-    out = voxel::box_count_discs_3(d, b, o);
-  }
-  return counts_dict(out);
+  return counted(ext, 3, specimen, sizes, offsets, statistic,
+                 [&](const voxel::AlignedBox& b, const voxel::CrackBoxCountOptions& o) { return voxel::box_count_discs_3(d, b, o); });
 }
 
 py::dict count_points(const Array& pts, const std::vector<double>& specimen, const std::vector<double>& sizes, int offsets,
@@ -141,15 +143,8 @@ py::dict count_points(const Array& pts, const std::vector<double>& specimen, con
   std::vector<std::array<double, 3>> p(std::size_t(pts.shape(0)));
   auto v = pts.unchecked<2>();
   for (py::ssize_t i = 0; i < pts.shape(0); ++i) p[std::size_t(i)] = {v(i, 0), v(i, 1), nd == 3 ? v(i, 2) : 0.0};
-  const auto o = options_of(sizes, offsets, statistic);
-  check_work(std::vector<std::array<double, 3>>(p.size()), nd, o);
-  const auto b = box_of(specimen, nd);
-  std::vector<voxel::BoxCountAt> out;
-  {
-    py::gil_scoped_release release;
-    out = voxel::box_count_points(p, b, nd, o);
-  }
-  return counts_dict(out);
+  return counted(std::vector<std::array<double, 3>>(p.size()), nd, specimen, sizes, offsets, statistic,
+                 [&](const voxel::AlignedBox& b, const voxel::CrackBoxCountOptions& o) { return voxel::box_count_points(p, b, nd, o); });
 }
 
 py::dict fit_dimension(const std::vector<double>& sizes, const std::vector<double>& counts) {
