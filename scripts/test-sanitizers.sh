@@ -19,6 +19,9 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 #   driver and servo run in CompressionTest.ServoHoldsTheConfiningStress, its checkpoints in
 #   Verification.RestartIsBitwiseIdentical and KillResume.*;
 # - Protocols.CompactionH0RulesMeasureFromTheirOwnHeight (80 s): the wall compaction runs in
-#   Protocols.CompactionAlongTwoAxesReachesReduction.
-slow='^(Reconstruct\.|HexLattice\.ModuliMatchTheClosedForm$|CompressionTest\.RestartInTheMiddleEqualsTheUninterruptedRun$|Protocols\.CompactionH0RulesMeasureFromTheirOwnHeight$)'
+#   Protocols.CompactionAlongTwoAxesReachesReduction;
+# - Hardening.CompactionThatPushesAGrainThroughTheWallStopsWithItsCause (an 800-grain sedimentation
+#   and compaction, 11 s in Release): the pack check it reaches runs in
+#   PackIO.CheckPackGivesAPackInMemoryTheReadersChecks, the compaction in Protocols.*.
+slow='^(Reconstruct\.|HexLattice\.ModuliMatchTheClosedForm$|CompressionTest\.RestartInTheMiddleEqualsTheUninterruptedRun$|Protocols\.CompactionH0RulesMeasureFromTheirOwnHeight$|Hardening\.CompactionThatPushesAGrainThroughTheWallStopsWithItsCause$)'
 ctest --test-dir build-asan -L "unit|verification" -E "$slow" --output-on-failure -j"$(nproc)" "$@"

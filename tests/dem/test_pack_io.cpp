@@ -116,3 +116,38 @@ TEST(PackIO, RefusesPacksThatContradictThemselves) {
   // Without '# box' the box is the grains' bounds: nothing can lie outside it.
   EXPECT_EQ(error_of("x,y,z,r\n5,5,5,0.1\n-5,0,0,0.1\n"), "");
 }
+
+// dem::check_pack: a pack built in memory (the Python module's write_pack, the compaction's result
+// before it is written) gets the checks of a pack read from a file, its errors naming the grain's
+// index in place of a line.
+TEST(PackIO, CheckPackGivesAPackInMemoryTheReadersChecks) {
+  Pack p;
+  p.has_box = true;
+  p.box.hi = {1, 1, 1};
+  p.grains = {{7, 0.5, 0.5, 0.5, 0.1}, {8, 0.2, 0.2, 0.2, 0.1}};
+  EXPECT_NO_THROW(check_pack(p, "mem"));
+  auto error_of = [](const Pack& q) {
+    try {
+      check_pack(q, "mem");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  Pack dup = p;
+  dup.grains[1].id = 7;
+  EXPECT_EQ(error_of(dup), "mem: [1] column 'id': grain id 7 repeats the id of grain [0] (ids must be unique)");
+  Pack out = p;
+  out.grains[1].z = 1.2;
+  EXPECT_NE(error_of(out).find("mem: [1] grain 8: centre z = 1.2 m lies outside the '# box'"), std::string::npos) << error_of(out);
+  Pack flat = p;
+  flat.dimension = 2;
+  EXPECT_NE(error_of(flat).find("a 2D pack has z = 0"), std::string::npos);
+  Pack inverted = p;
+  inverted.box.hi[0] = -1;
+  EXPECT_NE(error_of(inverted).find("'box' must be finite with x1 > x0"), std::string::npos);
+  Pack periodic = p;
+  periodic.has_box = false;
+  periodic.periodic[0] = true;
+  EXPECT_NE(error_of(periodic).find("a periodic axis needs a box"), std::string::npos);
+}
