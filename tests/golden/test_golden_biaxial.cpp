@@ -86,7 +86,12 @@ TEST(TriaxialRun, CiScaleSphereSpecimenShowsAPeak) {
   EXPECT_EQ(s.at("dimension").get<int>(), 3);
   EXPECT_TRUE(s.at("peak_found").get<bool>());
   EXPECT_GT(s.at("broken_bonds_at_peak").get<long>(), 0);
-  EXPECT_GT(s.at("youngs_modulus_pa").get<double>(), 0);
+  // E and the peak, pinned to what the physics allows: three realizations of this specimen
+  // (--seed 1, 2, 3; this test runs seed 1) gave E = 18.78, 19.26, 19.56 GPa and a peak sigma1 of
+  // 162.1, 164.9, 165.3 MPa (2026-12-23), a spread of +-2% and +-1% about their means; the bounds
+  // are four and five times that, so a law that halved the modulus or the strength fails (issue 18).
+  EXPECT_NEAR(s.at("youngs_modulus_pa").get<double>(), 19.2e9, 0.08 * 19.2e9);
+  EXPECT_NEAR(s.at("peak_stress_pa").get<double>(), 164.1e6, 0.05 * 164.1e6);
   EXPECT_LT(s.at("confining_stress_max_deviation").get<double>(), 0.01);  // 1%, as in 2D: the servo's job
 }
 
