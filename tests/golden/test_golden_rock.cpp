@@ -2,7 +2,8 @@
 // CI scale — 3,000 grains through the whole chain (2 threads from the config's solver.threads) (the footprint scaled to 2.3 mm, the paper's
 // cementation placement ξ = ζ = 1 and κ = 0.435), then the triaxial test of a central sub-volume of
 // about 500 grains bonded by their cement at P3 = 28 MPa. The issue asks for a peak, broken bonds,
-// and E and the peak stress reported; the rock has no number in the paper to hold it to.
+// and E and the peak stress reported; the rock has no number in the paper to hold it to, so E and
+// the peak are held to this chain's own realizations.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -41,6 +42,12 @@ TEST(GoldenRock, TheCementedRockPeaksBreaksBondsAndReportsItsModulus) {
   EXPECT_GT(t["broken_bonds_at_peak"].get<long>(), 0);
   EXPECT_GT(t["broken_fraction_final"].get<double>(), t["broken_fraction_at_peak"].get<double>());
   EXPECT_GT(t["youngs_modulus_pa"].get<double>(), 0.0);
+  // E and the peak, pinned to what the realizations allow: the chain with --seed 1 (this test),
+  // 2 and 3 gave E = 13.00, 13.68, 12.32 GPa and a peak sigma1 of 72.1, 71.4, 65.9 MPa
+  // (2026-12-23), +-5.2% and +-4.5% about their means; the bounds are four times that, so a law
+  // that halved the cemented rock's modulus or strength fails (issue 18).
+  EXPECT_NEAR(t["youngs_modulus_pa"].get<double>(), 13.0e9, 0.20 * 13.0e9);
+  EXPECT_NEAR(t["peak_stress_pa"].get<double>(), 69.8e6, 0.18 * 69.8e6);
   EXPECT_GT(t["youngs_fit_r2"].get<double>(), 0.99);  // the pre-peak curve is straight where E is fitted
   // Quasi-static at the default rate (halving it moved E and the peak by < 0.01% on this specimen).
   EXPECT_GT(t["loading_to_wave_time_ratio"].get<double>(), 100.0);
