@@ -130,7 +130,7 @@ void plot_crack_map(const std::string& path, const dem::CompressionTest& test, c
                     const std::string& title) {
   const double w = box.extent(0), h = box.extent(1);
   const int ph = 900, pw = std::max(200, int(std::lround(ph * w / h)));
-  Canvas c(pw + 40, ph + 60);
+  Canvas c(pw + 40, ph + 100);
   std::vector<MapSegment> segs;
   long n = 0;
   for (const auto& k : test.cracks()) {
@@ -142,10 +142,13 @@ void plot_crack_map(const std::string& path, const dem::CompressionTest& test, c
     segs.push_back(MapSegment{cx - dx, cy - dy, cx + dx, cy + dy,
                               k.event.mode == dem::BondBreak::Tension ? colours::red : colours::blue});
   }
-  draw_segment_map(c, 20, 40, 20 + pw, 40 + ph, {box.lo[0], box.hi[0], box.lo[1], box.hi[1]}, segs, 2.0);
+  const double px_per_m = draw_segment_map(c, 20, 40, 20 + pw, 40 + ph, {box.lo[0], box.hi[0], box.lo[1], box.hi[1]}, segs, 2.0);
   std::ostringstream t;
-  t << title << ": " << n << " cracks (red tension, blue shear, as sedrock-cracks draws them)";
-  c.text(20, 12, t.str(), colours::black, 1);
+  t << title << ": " << n << " cracks";
+  c.text(20, 10, t.str(), colours::black, Canvas::fit_scale(t.str(), 1.5, pw));
+  const std::vector<LegendEntry> legend{{"tension", colours::red}, {"shear", colours::blue}};
+  draw_legend(c, 20, 40 + ph + 12, legend, 1.2);
+  draw_scale_bar(c, 40 + legend_size(legend, 1.2)[0], 40 + ph + 24, px_per_m, pw / 3.0, 1.2);
   c.write(path);
 }
 
@@ -168,7 +171,8 @@ void plot_shear_band(const std::string& path, const dem::Pack& start, const dem:
   if (!(umax > 0)) umax = 1;
   const double w = b0.extent(0), h = b0.extent(1);
   const int ph = 900, pw = std::max(200, int(std::lround(ph * w / h)));
-  Canvas c(pw + 40, ph + 60);
+  const int bar_w = 130;
+  Canvas c(pw + 40 + bar_w, ph + 100);
   const double sx = pw / w, sy = ph / h;
   for (std::size_t i = 0; i < n; ++i) {
     const auto& g = end.grains[i];
@@ -182,10 +186,14 @@ void plot_shear_band(const std::string& path, const dem::Pack& start, const dem:
     c.line(20 + (cx - dx - b0.lo[0]) * sx, 40 + ph - (cy - dy - b0.lo[1]) * sy, 20 + (cx + dx - b0.lo[0]) * sx,
            40 + ph - (cy + dy - b0.lo[1]) * sy, colours::black, 2.0);
   }
+  c.rect(19, 39, 20 + pw, 40 + ph, colours::black);
   std::ostringstream t;
-  t << "Shear band (Fig. 16): non-affine displacement (colour, max " << std::setprecision(3) << umax * 1e6
-    << " um), post-peak cracks black";
-  c.text(20, 12, t.str(), colours::black, 1);
+  t << "Shear band (Fig. 16): non-affine displacement, post-peak cracks black";
+  c.text(20, 10, t.str(), colours::black, Canvas::fit_scale(t.str(), 1.5, pw + bar_w));
+  draw_colour_bar(c, 40 + pw, 70, 40 + pw + 20, 40 + ph, 0, umax * 1e6, AxisScale::Linear,
+                  "|u| (µm), 98th pct", 1.2);
+  draw_legend(c, 20, 40 + ph + 12, {{"post-peak crack", colours::black}}, 1.2);
+  draw_scale_bar(c, 60 + legend_size({{"post-peak crack", colours::black}}, 1.2)[0], 40 + ph + 24, sx, pw / 3.0, 1.2);
   c.write(path);
 }
 

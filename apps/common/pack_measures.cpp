@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <iostream>
+#include <sstream>
+
+#include "section_picture.hpp"
 
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/dem/pack_stats.hpp"
@@ -87,7 +90,8 @@ Region paper_layer(const dem::Box& b, const std::array<bool, 3>& periodic) {
   return {b.lo[0] + ix, b.hi[0] - ix, b.lo[1] + iy, b.hi[1] - iy, b.lo[2] + 2.2e-3, b.lo[2] + 2.8e-3};
 }
 
-void write_section_png(const dem::Pack& pack, const Region& region, int axis, double voxel_m, const std::string& path) {
+void write_section_png(const dem::Pack& pack, const Region& region, int axis, double voxel_m, const std::string& path,
+                       const std::string& what) {
   Region slab = region;
   const double mid = 0.5 * (region[std::size_t(2 * axis)] + region[std::size_t(2 * axis + 1)]);
   slab[std::size_t(2 * axis)] = mid - 0.5 * voxel_m;
@@ -97,7 +101,11 @@ void write_section_png(const dem::Pack& pack, const Region& region, int axis, do
   std::int64_t smallest = 1 << 30;
   for (int a = 0; a < 3; ++a)
     if (a != axis) smallest = std::min(smallest, lattice.dims[std::size_t(a)]);
-  voxel::write_png(path, voxel::cross_section(vol, axis, 0, smallest < 200 ? 3 : smallest < 400 ? 2 : 1));
+  static constexpr const char* kAxis[3] = {"x", "y", "z"};
+  std::ostringstream t;
+  t.precision(4);
+  t << what << ": section " << kAxis[axis] << " = " << mid * 1e3 << " mm";
+  write_label_section(path, vol, axis, 0, t.str(), section_zoom(smallest));
 }
 
 Json region_json(const Region& r) { return Json::array({r[0], r[1], r[2], r[3], r[4], r[5]}); }

@@ -49,8 +49,10 @@ Json region_json(const Region& r);
 
 /// @brief A picture of the pack: the section through the middle of `region` normal to `axis`
 /// (0 x, 1 y, 2 z), rasterized at `voxel_m` (grains and their periodic images), written as a PNG
-/// (pore black, grain grey) to `path`, atomically.
-void write_section_png(const dem::Pack& pack, const Region& region, int axis, double voxel_m, const std::string& path);
+/// (pore white, grain grey, with a scale bar and a legend) to `path`, atomically, titled
+/// "`what`: section <axis> = <position> mm".
+void write_section_png(const dem::Pack& pack, const Region& region, int axis, double voxel_m, const std::string& path,
+                       const std::string& what = "grains");
 
 /// @brief The vertical strain the grains starting in `region` (centres inside it in `before`) saw:
 /// 1 - b, with b the least-squares slope of their final heights (`after`, matched by id) against

@@ -7,7 +7,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "plot_font.hpp"
+#include <cairo.h>
+
+#include <cstring>
 
 namespace sedrock::app {
 
@@ -34,203 +36,371 @@ Colour ramp(double t) {
 }
 }  // namespace colours
 
-namespace {
-double clamp01(double v) { return v < 0 ? 0 : (v > 1 ? 1 : v); }
-
-/// Interval [lo, hi] of x where a <= c0 + c1·x <= b (empty: lo > hi).
-void linear_interval(double c0, double c1, double a, double b, double& lo, double& hi) {
-  if (std::abs(c1) < 1e-12) {
-    if (c0 >= a && c0 <= b) {
-      lo = -std::numeric_limits<double>::infinity();
-      hi = std::numeric_limits<double>::infinity();
-    } else {
-      lo = 1;
-      hi = 0;
-    }
-    return;
-  }
-  double x0 = (a - c0) / c1, x1 = (b - c0) / c1;
-  if (x0 > x1) std::swap(x0, x1);
-  lo = x0;
-  hi = x1;
-}
-}  // namespace
-
 // ---------------------------------------------------------------- Canvas
 
-Canvas::Canvas(int width, int height, Colour background) {
-  if (width < 1 || height < 1) throw std::invalid_argument("Canvas: width and height must be positive");
-  image_.width = width;
-  image_.height = height;
-  image_.rgb.resize(3 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
-  for (std::size_t i = 0; i < image_.rgb.size(); i += 3) {
-    image_.rgb[i] = background[0];
-    image_.rgb[i + 1] = background[1];
-    image_.rgb[i + 2] = background[2];
+namespace {
+
+constexpr const char* kFontFamily = "DejaVu Sans";
+
+void select_font(cairo_t* cr, double scale) {
+  cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, kFontPixels * scale);
+  cairo_font_options_t* fo = cairo_font_options_create();
+  cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
+  cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+  cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+  cairo_set_font_options(cr, fo);
+  cairo_font_options_destroy(fo);
+}
+
+/// A 1 × 1 surface for measuring text, one per thread. The first use checks that the font
+/// exists: with no font installed cairo draws nothing and says nothing.
+cairo_t* measuring_context() {
+  thread_local struct Scratch {
+    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
+    cairo_t* cr = cairo_create(surface);
+    Scratch() {
+      select_font(cr, 1);
+      cairo_text_extents_t e;
+      cairo_text_extents(cr, "M", &e);
+      if (!(e.width > 0))
+        throw std::runtime_error(std::string("pictures: no font found for \"") + kFontFamily +
+                                 "\" (install the Debian package fonts-dejavu-core)");
+    }
+    ~Scratch() {
+      cairo_destroy(cr);
+      cairo_surface_destroy(surface);
+    }
+  } scratch;
+  return scratch.cr;
+}
+
+bool finite(double a, double b, double c = 0, double d = 0) {
+  return std::isfinite(a) && std::isfinite(b) && std::isfinite(c) && std::isfinite(d);
+}
+
+}  // namespace
+
+struct Canvas::Cairo {
+  cairo_surface_t* surface = nullptr;
+  cairo_t* cr = nullptr;
+  ~Cairo() {
+    if (cr) cairo_destroy(cr);
+    if (surface) cairo_surface_destroy(surface);
   }
+};
+
+Canvas::Canvas(int width, int height, Colour background) : width_(width), height_(height) {
+  if (width < 1 || height < 1) throw std::invalid_argument("Canvas: width and height must be positive");
+  if (width > 32767 || height > 32767) throw std::invalid_argument("Canvas: width and height must be at most 32767");
+  cairo_ = std::make_unique<Cairo>();
+  cairo_->surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
+  if (cairo_surface_status(cairo_->surface) != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(std::string("Canvas: ") + cairo_status_to_string(cairo_surface_status(cairo_->surface)));
+  cairo_->cr = cairo_create(cairo_->surface);
+  // Pixel (i, j) is centred on (i, j): cairo's pixel i spans [i, i + 1].
+  cairo_translate(cairo_->cr, 0.5, 0.5);
+  cairo_set_source_rgb(cairo_->cr, background[0] / 255.0, background[1] / 255.0, background[2] / 255.0);
+  cairo_paint(cairo_->cr);
   reset_clip();
 }
 
+Canvas::~Canvas() = default;
+Canvas::Canvas(Canvas&&) noexcept = default;
+Canvas& Canvas::operator=(Canvas&&) noexcept = default;
+
 Colour Canvas::pixel(int x, int y) const {
   if (x < 0 || y < 0 || x >= width() || y >= height()) throw std::out_of_range("Canvas::pixel outside the canvas");
-  const std::size_t o = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width()) + static_cast<std::size_t>(x));
-  return {image_.rgb[o], image_.rgb[o + 1], image_.rgb[o + 2]};
+  cairo_surface_flush(cairo_->surface);
+  const unsigned char* data = cairo_image_surface_get_data(cairo_->surface);
+  const int stride = cairo_image_surface_get_stride(cairo_->surface);
+  std::uint32_t v;
+  std::memcpy(&v, data + static_cast<std::size_t>(y) * stride + 4 * static_cast<std::size_t>(x), 4);
+  return {static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v)};
+}
+
+voxel::RgbImage Canvas::image() const {
+  voxel::RgbImage im;
+  im.width = width();
+  im.height = height();
+  im.rgb.resize(3 * static_cast<std::size_t>(width()) * static_cast<std::size_t>(height()));
+  cairo_surface_flush(cairo_->surface);
+  const unsigned char* data = cairo_image_surface_get_data(cairo_->surface);
+  const int stride = cairo_image_surface_get_stride(cairo_->surface);
+  for (int y = 0; y < height(); ++y)
+    for (int x = 0; x < width(); ++x) {
+      std::uint32_t v;
+      std::memcpy(&v, data + static_cast<std::size_t>(y) * stride + 4 * static_cast<std::size_t>(x), 4);
+      im.set(x, y, {static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v)});
+    }
+  return im;
 }
 
 void Canvas::set_clip(int x0, int y0, int x1, int y1) {
   clip_ = {std::max(0, x0), std::max(0, y0), std::min(width() - 1, x1), std::min(height() - 1, y1)};
-}
-
-void Canvas::reset_clip() { clip_ = {0, 0, width() - 1, height() - 1}; }
-
-void Canvas::set_pixel(int x, int y, Colour c) {
-  if (x < clip_[0] || y < clip_[1] || x > clip_[2] || y > clip_[3]) return;
-  image_.set(x, y, c);
-}
-
-void Canvas::blend_pixel(int x, int y, Colour c, double alpha) {
-  if (x < clip_[0] || y < clip_[1] || x > clip_[2] || y > clip_[3]) return;
-  alpha = clamp01(alpha);
-  if (alpha <= 0) return;
-  const std::size_t o = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width()) + static_cast<std::size_t>(x));
-  for (int a = 0; a < 3; ++a) {
-    const double v = image_.rgb[o + a] * (1 - alpha) + c[a] * alpha;
-    image_.rgb[o + a] = static_cast<std::uint8_t>(std::lround(v));
+  cairo_t* cr = cairo_->cr;
+  cairo_reset_clip(cr);
+  if (clip_[2] < clip_[0] || clip_[3] < clip_[1]) {
+    cairo_rectangle(cr, -0.5, -0.5, 0, 0);  // nothing may be drawn
+  } else {
+    cairo_rectangle(cr, clip_[0] - 0.5, clip_[1] - 0.5, clip_[2] - clip_[0] + 1, clip_[3] - clip_[1] + 1);
   }
+  cairo_clip(cr);
 }
 
-// Distance-based coverage: without anti-aliasing a pixel is in when its centre is within the
-// shape (signed distance <= 0); with it, coverage ramps over one pixel across the edge.
-void Canvas::cover(int x, int y, Colour c, double signed_distance) {
-  if (antialias_) {
-    blend_pixel(x, y, c, clamp01(0.5 - signed_distance));
-  } else if (signed_distance <= 1e-9) {
-    set_pixel(x, y, c);
-  }
+void Canvas::reset_clip() { set_clip(0, 0, width() - 1, height() - 1); }
+
+void Canvas::begin(Colour c, bool antialias) const {
+  cairo_t* cr = cairo_->cr;
+  cairo_new_path(cr);
+  cairo_set_source_rgb(cr, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
+  cairo_set_antialias(cr, antialias ? CAIRO_ANTIALIAS_GRAY : CAIRO_ANTIALIAS_NONE);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
 }
 
 void Canvas::line(double x0, double y0, double x1, double y1, Colour c, double width) {
-  if (!std::isfinite(x0) || !std::isfinite(y0) || !std::isfinite(x1) || !std::isfinite(y1)) return;
-  const double r = std::max(0.0, width / 2);
-  const double reach = r + 1.0;  // pixels beyond this distance are never touched
-  double dx = x1 - x0, dy = y1 - y0;
-  const double len = std::hypot(dx, dy);
-  double tx = 1, ty = 0;
-  if (len > 0) {
-    tx = dx / len;
-    ty = dy / len;
-  }
-  const int ylo = std::max(clip_[1], static_cast<int>(std::floor(std::min(y0, y1) - reach)));
-  const int yhi = std::min(clip_[3], static_cast<int>(std::ceil(std::max(y0, y1) + reach)));
-  for (int y = ylo; y <= yhi; ++y) {
-    // The capsule of radius `reach` cut by this row is one interval: the union of the cuts of
-    // its two end discs and of its middle rectangle.
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const auto& e : {std::array<double, 2>{x0, y0}, std::array<double, 2>{x1, y1}}) {
-      const double h = reach * reach - (y - e[1]) * (y - e[1]);
-      if (h >= 0) {
-        lo = std::min(lo, e[0] - std::sqrt(h));
-        hi = std::max(hi, e[0] + std::sqrt(h));
-      }
-    }
-    double a0, a1, b0, b1;
-    linear_interval(tx * (-x0) + ty * (y - y0), tx, 0, len, a0, a1);       // along the segment
-    linear_interval(-ty * (-x0) + tx * (y - y0), -ty, -reach, reach, b0, b1);  // across it
-    const double m0 = std::max(a0, b0), m1 = std::min(a1, b1);
-    if (m0 <= m1) {
-      lo = std::min(lo, m0);
-      hi = std::max(hi, m1);
-    }
-    if (!(lo <= hi)) continue;
-    const int xa = std::max(clip_[0], static_cast<int>(std::floor(lo)));
-    const int xb = std::min(clip_[2], static_cast<int>(std::ceil(hi)));
-    for (int x = xa; x <= xb; ++x) {
-      const double px = x - x0, py = y - y0;
-      const double t = std::clamp(px * tx + py * ty, 0.0, len);
-      const double d = std::hypot(px - t * tx, py - t * ty);
-      cover(x, y, c, d - r);
-    }
-  }
+  if (!finite(x0, y0, x1, y1) || !(width > 0)) return;
+  begin(c, antialias_);
+  cairo_t* cr = cairo_->cr;
+  cairo_set_line_width(cr, width);
+  cairo_move_to(cr, x0, y0);
+  cairo_line_to(cr, x1, y1);
+  cairo_stroke(cr);
 }
 
-void Canvas::polyline(const std::vector<std::array<double, 2>>& p, Colour c, double width) {
-  for (std::size_t i = 1; i < p.size(); ++i) line(p[i - 1][0], p[i - 1][1], p[i][0], p[i][1], c, width);
-  if (p.size() == 1) line(p[0][0], p[0][1], p[0][0], p[0][1], c, width);
+void Canvas::polyline(const std::vector<std::array<double, 2>>& points, Colour c, double width) {
+  if (points.size() < 2 || !(width > 0)) return;
+  begin(c, antialias_);
+  cairo_t* cr = cairo_->cr;
+  cairo_set_line_width(cr, width);
+  bool open = false;
+  for (const auto& p : points) {
+    if (!finite(p[0], p[1])) {  // a gap
+      open = false;
+      continue;
+    }
+    if (open) cairo_line_to(cr, p[0], p[1]);
+    else cairo_move_to(cr, p[0], p[1]);
+    open = true;
+  }
+  cairo_stroke(cr);
 }
 
 void Canvas::circle(double cx, double cy, double r, Colour c, double width) {
-  const double hw = std::max(0.0, width / 2), reach = r + hw + 1;
-  const int x0 = std::max(clip_[0], static_cast<int>(std::floor(cx - reach)));
-  const int x1 = std::min(clip_[2], static_cast<int>(std::ceil(cx + reach)));
-  const int y0 = std::max(clip_[1], static_cast<int>(std::floor(cy - reach)));
-  const int y1 = std::min(clip_[3], static_cast<int>(std::ceil(cy + reach)));
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) cover(x, y, c, std::abs(std::hypot(x - cx, y - cy) - r) - hw);
+  if (!finite(cx, cy, r) || !(r > 0) || !(width > 0)) return;
+  begin(c, antialias_);
+  cairo_t* cr = cairo_->cr;
+  cairo_set_line_width(cr, width);
+  cairo_arc(cr, cx, cy, r, 0, 2 * M_PI);
+  cairo_stroke(cr);
 }
 
 void Canvas::disc(double cx, double cy, double r, Colour c) {
-  const double reach = r + 1;
-  const int x0 = std::max(clip_[0], static_cast<int>(std::floor(cx - reach)));
-  const int x1 = std::min(clip_[2], static_cast<int>(std::ceil(cx + reach)));
-  const int y0 = std::max(clip_[1], static_cast<int>(std::floor(cy - reach)));
-  const int y1 = std::min(clip_[3], static_cast<int>(std::ceil(cy + reach)));
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) cover(x, y, c, std::hypot(x - cx, y - cy) - r);
-}
-
-void Canvas::fill_rect(int x0, int y0, int x1, int y1, Colour c) {
-  if (x0 > x1) std::swap(x0, x1);
-  if (y0 > y1) std::swap(y0, y1);
-  for (int y = std::max(y0, clip_[1]); y <= std::min(y1, clip_[3]); ++y)
-    for (int x = std::max(x0, clip_[0]); x <= std::min(x1, clip_[2]); ++x) image_.set(x, y, c);
+  if (!finite(cx, cy, r) || !(r > 0)) return;
+  begin(c, antialias_);
+  cairo_t* cr = cairo_->cr;
+  cairo_arc(cr, cx, cy, r, 0, 2 * M_PI);
+  cairo_fill(cr);
 }
 
 void Canvas::rect(int x0, int y0, int x1, int y1, Colour c, int width) {
-  if (x0 > x1) std::swap(x0, x1);
-  if (y0 > y1) std::swap(y0, y1);
-  const int w = std::max(1, width), a = (w - 1) / 2, b = w - 1 - a;
+  if (width < 1) return;
+  if (x1 < x0) std::swap(x0, x1);
+  if (y1 < y0) std::swap(y0, y1);
+  // Four filled bands, so that a width-w outline covers exactly w pixel rows and columns.
+  const int a = (width - 1) / 2, b = width - 1 - a;
   fill_rect(x0 - a, y0 - a, x1 + b, y0 + b, c);
   fill_rect(x0 - a, y1 - a, x1 + b, y1 + b, c);
   fill_rect(x0 - a, y0 - a, x0 + b, y1 + b, c);
   fill_rect(x1 - a, y0 - a, x1 + b, y1 + b, c);
 }
 
-int Canvas::text_width(const std::string& s, int scale) {
-  const auto n = static_cast<int>(font::decode_utf8(s).size());
-  return n == 0 ? 0 : (n * font::kAdvance - (font::kAdvance - font::kGlyphWidth)) * std::max(1, scale);
+void Canvas::fill_rect(int x0, int y0, int x1, int y1, Colour c) {
+  if (x1 < x0 || y1 < y0) return;
+  begin(c, false);
+  cairo_t* cr = cairo_->cr;
+  cairo_rectangle(cr, x0 - 0.5, y0 - 0.5, x1 - x0 + 1.0, y1 - y0 + 1.0);
+  cairo_fill(cr);
 }
 
-void Canvas::text(int x, int y, const std::string& s, Colour c, int scale, HAlign h, VAlign v, bool vertical) {
-  scale = std::max(1, scale);
-  const auto codes = font::decode_utf8(s);
-  const int w = text_width(s, scale), ht = text_height(scale);
-  const int bw = vertical ? ht : w, bh = vertical ? w : ht;  // the drawn bounding box
-  int left = x, top = y;
-  if (h == HAlign::Centre) left -= bw / 2;
-  else if (h == HAlign::Right) left -= bw - 1;
-  if (v == VAlign::Middle) top -= bh / 2;
-  else if (v == VAlign::Bottom) top -= bh - 1;
-  for (std::size_t k = 0; k < codes.size(); ++k) {
-    const font::Glyph g = font::glyph(codes[k]);
-    for (int r = 0; r < font::kGlyphHeight; ++r)
-      for (int col = 0; col < font::kGlyphWidth; ++col) {
-        if (!(g.rows[r] & (1u << col))) continue;
-        // (gx, gy): the ink's position in the horizontal text's box, in font pixels.
-        const int gx = static_cast<int>(k) * font::kAdvance + col, gy = r;
-        int px, py;
-        if (vertical) {  // a quarter turn counter-clockwise: text reads upwards
-          px = left + gy * scale;
-          py = top + (w / scale - 1 - gx) * scale;
-        } else {
-          px = left + gx * scale;
-          py = top + gy * scale;
-        }
-        fill_rect(px, py, px + scale - 1, py + scale - 1, c);
-      }
+void Canvas::draw_image(int x, int y, const voxel::RgbImage& im, int zoom) {
+  if (im.width < 1 || im.height < 1) return;
+  if (im.rgb.size() != 3 * static_cast<std::size_t>(im.width) * static_cast<std::size_t>(im.height))
+    throw std::invalid_argument("Canvas::draw_image: the image's pixels do not match its size");
+  if (zoom < 1) zoom = 1;
+  cairo_surface_t* src = cairo_image_surface_create(CAIRO_FORMAT_RGB24, im.width, im.height);
+  unsigned char* data = cairo_image_surface_get_data(src);
+  const int stride = cairo_image_surface_get_stride(src);
+  for (int j = 0; j < im.height; ++j)
+    for (int i = 0; i < im.width; ++i) {
+      const std::size_t o = 3 * (static_cast<std::size_t>(j) * im.width + i);
+      const std::uint32_t v = (std::uint32_t(im.rgb[o]) << 16) | (std::uint32_t(im.rgb[o + 1]) << 8) | im.rgb[o + 2];
+      std::memcpy(data + static_cast<std::size_t>(j) * stride + 4 * static_cast<std::size_t>(i), &v, 4);
+    }
+  cairo_surface_mark_dirty(src);
+  cairo_t* cr = cairo_->cr;
+  cairo_save(cr);
+  cairo_new_path(cr);
+  cairo_translate(cr, x - 0.5, y - 0.5);
+  cairo_scale(cr, zoom, zoom);
+  cairo_set_source_surface(cr, src, 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_rectangle(cr, 0, 0, im.width, im.height);
+  cairo_fill(cr);
+  cairo_restore(cr);
+  cairo_surface_destroy(src);
+}
+
+double Canvas::text_width(const std::string& s, double scale) {
+  cairo_t* cr = measuring_context();
+  cairo_set_font_size(cr, kFontPixels * scale);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  return e.x_advance;
+}
+
+double Canvas::text_height(double scale) {
+  cairo_t* cr = measuring_context();
+  cairo_set_font_size(cr, kFontPixels * scale);
+  cairo_font_extents_t f;
+  cairo_font_extents(cr, &f);
+  return f.ascent + f.descent;
+}
+
+double Canvas::fit_scale(const std::string& s, double scale, double max_width) {
+  const double w = text_width(s, scale);
+  if (!(w > max_width) || !(max_width > 0)) return scale;
+  return std::max(scale / 3, scale * max_width / w);
+}
+
+void Canvas::text(double x, double y, const std::string& s, Colour c, double scale, HAlign h, VAlign v,
+                  bool vertical) {
+  if (s.empty() || !finite(x, y, scale) || !(scale > 0)) return;
+  measuring_context();  // the font check
+  cairo_t* cr = cairo_->cr;
+  cairo_save(cr);
+  cairo_new_path(cr);
+  select_font(cr, scale);
+  cairo_set_source_rgb(cr, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
+  cairo_font_extents_t f;
+  cairo_font_extents(cr, &f);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  const double w = e.x_advance, hgt = f.ascent + f.descent;
+  // (x, y) is a pixel centre; the box's edges run along pixel edges: shift back by half a pixel.
+  cairo_translate(cr, x - 0.5, y - 0.5);
+  if (vertical) cairo_rotate(cr, -M_PI / 2);
+  // In the text's own frame (x along the reading direction, y down the glyphs), the box's anchor.
+  const double ax = h == HAlign::Left ? 0 : (h == HAlign::Centre ? -w / 2 : -w);
+  const double ay = v == VAlign::Top ? 0 : (v == VAlign::Middle ? -hgt / 2 : -hgt);
+  double ox = ax, oy = ay;
+  if (vertical) {  // the anchor refers to the rotated box as it lies on the canvas
+    const double bx = h == HAlign::Left ? 0 : (h == HAlign::Centre ? -hgt / 2 : -hgt);
+    const double by = v == VAlign::Top ? 0 : (v == VAlign::Middle ? -w / 2 : -w);
+    // Canvas (X, Y) = (fy, -fx) in the rotated frame: the box spans X in [0, hgt], Y in [-w, 0].
+    ox = -(by + w);
+    oy = bx;
   }
+  cairo_move_to(cr, ox, oy + f.ascent);
+  cairo_show_text(cr, s.c_str());
+  cairo_restore(cr);
 }
 
-void Canvas::write(const std::string& path) const { voxel::write_png(path, image_); }
+void Canvas::write(const std::string& path) const { voxel::write_png(path, image()); }
+
+// ---------------------------------------------------------------- legend, colour bar, scale bar
+
+namespace {
+/// The legend's layout: its size and the top-left corner of each swatch, from (x, y).
+std::array<int, 2> legend_layout(int x, int y, const std::vector<LegendEntry>& entries, double scale, bool horizontal,
+                                 std::vector<std::array<int, 2>>* at) {
+  if (entries.empty()) return {0, 0};
+  const double th = Canvas::text_height(scale);
+  const int pad = static_cast<int>(std::lround(0.5 * th)), sw = static_cast<int>(std::lround(th));
+  int w = pad, cx = x + pad, cy = y + pad;
+  for (const auto& e : entries) {
+    const int ew = sw + pad / 2 + static_cast<int>(std::ceil(Canvas::text_width(e.label, scale)));
+    if (at) at->push_back(horizontal ? std::array<int, 2>{cx, y + pad} : std::array<int, 2>{x + pad, cy});
+    if (horizontal) {
+      cx += ew + pad;
+      w += ew + pad;
+    } else {
+      cy += sw + pad / 2;
+      w = std::max(w, pad + ew + pad);
+    }
+  }
+  const int h = horizontal ? pad + sw + pad : cy - y - pad / 2 + pad;
+  return {w, h};
+}
+}  // namespace
+
+std::array<int, 2> legend_size(const std::vector<LegendEntry>& entries, double scale, bool horizontal) {
+  return legend_layout(0, 0, entries, scale, horizontal, nullptr);
+}
+
+std::array<int, 2> draw_legend(Canvas& cv, int x, int y, const std::vector<LegendEntry>& entries, double scale,
+                               bool horizontal) {
+  std::vector<std::array<int, 2>> at;
+  const auto size = legend_layout(x, y, entries, scale, horizontal, &at);
+  if (entries.empty()) return size;
+  const int sw = static_cast<int>(std::lround(Canvas::text_height(scale)));
+  const int pad = static_cast<int>(std::lround(0.5 * Canvas::text_height(scale)));
+  cv.fill_rect(x, y, x + size[0], y + size[1], colours::white);
+  cv.rect(x, y, x + size[0], y + size[1], colours::grey);
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const int sx = at[i][0], sy = at[i][1];
+    cv.fill_rect(sx, sy, sx + sw - 1, sy + sw - 1, entries[i].colour);
+    cv.rect(sx, sy, sx + sw - 1, sy + sw - 1, colours::black);
+    cv.text(sx + sw + pad / 2, sy + sw / 2.0, entries[i].label, colours::black, scale, HAlign::Left, VAlign::Middle);
+  }
+  return size;
+}
+
+void draw_colour_bar(Canvas& cv, int x0, int y0, int x1, int y1, double lo, double hi, AxisScale scale,
+                     const std::string& label, double text_scale) {
+  if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi))
+    throw std::invalid_argument("draw_colour_bar: the range must be finite with lo < hi");
+  if (scale == AxisScale::Log10 && !(lo > 0))
+    throw std::invalid_argument("draw_colour_bar: a log10 bar needs lo > 0");
+  if (x1 < x0 || y1 <= y0) throw std::invalid_argument("draw_colour_bar: empty pixel rectangle");
+  auto f = [&](double v) { return scale == AxisScale::Log10 ? std::log10(v) : v; };
+  for (int y = y0; y <= y1; ++y) cv.fill_rect(x0, y, x1, y, colours::ramp(double(y1 - y) / double(y1 - y0)));
+  cv.rect(x0 - 1, y0 - 1, x1 + 1, y1 + 1, colours::black);
+  const auto ticks = nice_ticks(lo, hi, scale, std::max(3, (y1 - y0) / 60));
+  const auto labels = tick_labels(ticks, scale);
+  const bool aa = cv.antialias();
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    const double t = (f(ticks[i]) - f(lo)) / (f(hi) - f(lo));
+    const int y = y1 - static_cast<int>(std::lround(t * (y1 - y0)));
+    cv.fill_rect(x1 + 1, y, x1 + 5, y, colours::black);
+    cv.text(x1 + 8, y, labels[i], colours::black, text_scale, HAlign::Left, VAlign::Middle);
+  }
+  cv.set_antialias(aa);
+  if (!label.empty()) cv.text(x0, y0 - 4, label, colours::black, text_scale, HAlign::Left, VAlign::Bottom);
+}
+
+double draw_scale_bar(Canvas& cv, int x, int y, double px_per_m, double max_px, double text_scale) {
+  if (!(px_per_m > 0) || !std::isfinite(px_per_m) || !(max_px > 0))
+    throw std::invalid_argument("draw_scale_bar: px_per_m and max_px must be positive");
+  const double max_m = max_px / px_per_m;
+  double len = std::pow(10.0, std::floor(std::log10(max_m)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * len <= max_m * (1 + 1e-12)) {
+      len *= m;
+      break;
+    }
+  const int px = std::max(1, static_cast<int>(std::lround(len * px_per_m)));
+  cv.fill_rect(x, y - 2, x + px - 1, y + 2, colours::black);
+  cv.fill_rect(x, y - 6, x + 1, y + 6, colours::black);
+  cv.fill_rect(x + px - 2, y - 6, x + px - 1, y + 6, colours::black);
+  char buf[64];
+  const double um = len * 1e6;
+  if (um >= 1000) std::snprintf(buf, sizeof buf, "%g mm", um / 1000);
+  else std::snprintf(buf, sizeof buf, "%g µm", um);
+  cv.text(x + px / 2.0, y + 8, buf, colours::black, text_scale, HAlign::Centre, VAlign::Top);
+  return len;
+}
 
 // ---------------------------------------------------------------- ticks
 
@@ -438,8 +608,10 @@ void draw_marker(Canvas& cv, Marker m, double x, double y, double r, Colour c) {
 
 Canvas Plot::render() const {
   Canvas cv(width_, height_);
-  const int s = width_ >= 500 && height_ >= 350 ? 2 : 1;  // font scale
-  const int th = Canvas::text_height(s), tick_len = 3 * s + 2, pad = 4 * s;
+  const double s = width_ >= 500 && height_ >= 350 ? 2 : 1;  // font scale
+  const int si = static_cast<int>(s);
+  const int th = static_cast<int>(std::ceil(Canvas::text_height(s))), tick_len = 3 * si + 2, pad = 4 * si;
+  auto tw = [&](const std::string& t) { return static_cast<int>(std::ceil(Canvas::text_width(t, s))); };
 
   // Ranges and ticks first: the tick labels set the margins.
   Axis xa{x_scale_, x_lo_, x_hi_, 0, 0}, ya{y_scale_, y_lo_, y_hi_, 0, 0};
@@ -455,12 +627,12 @@ Canvas Plot::render() const {
     if (!x_fixed_) auto_range(x_scale_, xs, xa.lo, xa.hi);
     if (!y_fixed_) auto_range(y_scale_, ys, ya.lo, ya.hi);
   }
-  const auto xt = nice_ticks(xa.lo, xa.hi, x_scale_, std::max(3, width_ / (60 * s)));
-  const auto yt = nice_ticks(ya.lo, ya.hi, y_scale_, std::max(3, height_ / (50 * s)));
+  const auto xt = nice_ticks(xa.lo, xa.hi, x_scale_, std::max(3, width_ / (60 * si)));
+  const auto yt = nice_ticks(ya.lo, ya.hi, y_scale_, std::max(3, height_ / (50 * si)));
   const auto xl = tick_labels(xt, x_scale_), yl = tick_labels(yt, y_scale_);
   int ylw = 0, xlw_last = 0;
-  for (const auto& l : yl) ylw = std::max(ylw, Canvas::text_width(l, s));
-  if (!xl.empty()) xlw_last = Canvas::text_width(xl.back(), s);
+  for (const auto& l : yl) ylw = std::max(ylw, tw(l));
+  if (!xl.empty()) xlw_last = tw(xl.back());
 
   const int top = pad + (title_.empty() ? th / 2 : th + 2 * pad);
   const int left = pad + (y_label_.empty() ? 0 : th + 2 * pad) + ylw + tick_len + pad;
@@ -492,7 +664,12 @@ Canvas Plot::render() const {
     cv.fill_rect(left, p, left + tick_len, p, colours::black);
     cv.text(left - pad, p, yl[i], colours::black, s, HAlign::Right, VAlign::Middle);
   }
-  if (!title_.empty()) cv.text((left + right) / 2, pad, title_, colours::black, s, HAlign::Centre, VAlign::Top);
+  if (!title_.empty()) {  // centred on the frame, shrunk if it would not fit the canvas
+    const double ts = Canvas::fit_scale(title_, s, width_ - 2 * pad);
+    const double half = Canvas::text_width(title_, ts) / 2;
+    const double cx = std::clamp((left + right) / 2.0, pad + half, width_ - 1 - pad - half);
+    cv.text(cx, pad, title_, colours::black, ts, HAlign::Centre, VAlign::Top);
+  }
   if (!x_label_.empty())
     cv.text((left + right) / 2, height_ - 1 - pad, x_label_, colours::black, s, HAlign::Centre, VAlign::Bottom);
   if (!y_label_.empty())
@@ -510,7 +687,7 @@ Canvas Plot::render() const {
       if (!r.label.empty()) {
         // Right of the line, or left of it where it would run past the frame's right edge. Two
         // lines close together: the later label goes one line lower instead of over the first.
-        const int w = Canvas::text_width(r.label, s);
+        const int w = tw(r.label);
         int x0 = static_cast<int>(p) + pad;
         if (x0 + w > right - pad) x0 = std::max(left + pad, static_cast<int>(p) - pad - w);
         const int x1 = x0 + w;
@@ -567,11 +744,11 @@ Canvas Plot::render() const {
   for (const auto& se : series_)
     if (!se.label.empty()) {
       entries.push_back(&se);
-      lw = std::max(lw, Canvas::text_width(se.label, s));
+      lw = std::max(lw, tw(se.label));
     }
   if (!entries.empty()) {
-    const int sample = 12 * s, row = th + 2 * s;
-    const int bw = pad + sample + pad + lw + pad, bh = pad + static_cast<int>(entries.size()) * row - 2 * s + pad;
+    const int sample = 12 * si, row = th + 2 * si;
+    const int bw = pad + sample + pad + lw + pad, bh = pad + static_cast<int>(entries.size()) * row - 2 * si + pad;
     const int inset = 2 * pad;
     const std::array<std::array<int, 2>, 4> corners = {{{right - inset - bw, top + inset},
                                                          {left + inset, top + inset},
@@ -595,7 +772,7 @@ Canvas Plot::render() const {
     cv.set_antialias(true);
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const Series& se = *entries[i];
-      const int cy = by + pad + static_cast<int>(i) * row + th / 2 - s;  // the middle of the glyphs' body
+      const int cy = by + pad + static_cast<int>(i) * row + th / 2 - si;  // the middle of the glyphs' body
       if (se.draw_line) cv.line(bx + pad, cy, bx + pad + sample, cy, se.colour, se.line_width);
       if (se.marker != Marker::None) draw_marker(cv, se.marker, bx + pad + sample / 2.0, cy, se.marker_size, se.colour);
       cv.text(bx + pad + sample + pad, by + pad + static_cast<int>(i) * row, se.label, colours::black, s);

@@ -1,15 +1,19 @@
-// PNG pictures for the apps: a raster Canvas (lines, circles, rectangles, bitmap text), an XY Plot
-// (linear or log10 axes, nice ticks, series, legend, reference lines) and a map of line segments
-// in physical coordinates (crack maps). Pixels go through voxel::RgbImage and voxel::write_png
-// (atomic), so there is one PNG writer in the project.
+// PNG pictures for the apps, drawn with cairo: a Canvas (lines, circles, rectangles, text in
+// DejaVu Sans), an XY Plot (linear or log10 axes, nice ticks, series, legend, reference lines), a
+// map of line segments in physical coordinates (crack maps), and the furniture every picture
+// needs: a colour bar, a legend of swatches, a scale bar. Pixels are written through
+// voxel::write_png (atomic), so there is one PNG writer in the project.
 //
 // Coordinates: pixel (i, j) is the unit square whose centre is (i, j); x to the right, y down.
-// A shape covers the pixels whose centre lies inside it; with anti-aliasing, edge pixels are
-// blended by the covered fraction (a one-pixel ramp across the edge).
+// Without anti-aliasing a shape covers the pixels whose centre lies inside it; with it (cairo's
+// grey anti-aliasing) edge pixels are blended by the covered fraction. Text is always
+// anti-aliased, unhinted (its metrics scale linearly with its size).
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sedrock/voxel/images.hpp"
@@ -36,22 +40,24 @@ Colour ramp(double t);
 enum class HAlign { Left, Centre, Right };
 enum class VAlign { Top, Middle, Bottom };
 
-/// @brief Font metrics of the built-in 5×7 bitmap font (plus two descender rows), in pixels at
-/// scale 1: each glyph is 5 wide and 9 tall, advanced by 6.
-struct FontMetrics {
-  static constexpr int glyph_width = 5;
-  static constexpr int glyph_height = 9;  ///< 7 rows above the baseline, 2 below
-  static constexpr int advance = 6;
-};
+/// The text size at scale 1: the font's em in pixels. Scale 2 is twice that.
+inline constexpr double kFontPixels = 10.0;
 
-/// @brief An RGB raster with simple drawing primitives. Drawing outside the canvas (or outside
-/// the clip rectangle) is silently clipped.
+/// @brief An RGB raster drawn by cairo. Drawing outside the canvas (or outside the clip
+/// rectangle) is clipped. Movable, not copyable.
 class Canvas {
  public:
   Canvas(int width, int height, Colour background = colours::white);
-  int width() const { return image_.width; }
-  int height() const { return image_.height; }
-  const voxel::RgbImage& image() const { return image_; }
+  ~Canvas();
+  Canvas(Canvas&&) noexcept;
+  Canvas& operator=(Canvas&&) noexcept;
+  Canvas(const Canvas&) = delete;
+  Canvas& operator=(const Canvas&) = delete;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  /// The pixels drawn so far, as an RGB image (a copy).
+  voxel::RgbImage image() const;
   Colour pixel(int x, int y) const;
 
   /// Anti-aliased edges for lines, circles and discs (off by default: exact pixel sets).
@@ -63,14 +69,10 @@ class Canvas {
   /// The clip rectangle {x0, y0, x1, y1}.
   std::array<int, 4> clip() const { return clip_; }
 
-  void set_pixel(int x, int y, Colour c);
-  /// Blend `c` over the pixel with weight alpha in [0, 1].
-  void blend_pixel(int x, int y, Colour c, double alpha);
-
   /// @brief Segment of width `width` px with round caps: the pixels whose centre lies within
   /// width/2 of the segment. A 1-px line from (0,0) to (10,0) sets the 11 pixels (0..10, 0).
   void line(double x0, double y0, double x1, double y1, Colour c, double width = 1.0);
-  /// Polyline through consecutive points.
+  /// Polyline through consecutive points (round joins).
   void polyline(const std::vector<std::array<double, 2>>& points, Colour c, double width = 1.0);
   /// Circle outline of radius r (px) and stroke width `width`.
   void circle(double cx, double cy, double r, Colour c, double width = 1.0);
@@ -80,29 +82,62 @@ class Canvas {
   void rect(int x0, int y0, int x1, int y1, Colour c, int width = 1);
   /// Filled rectangle: pixels x in [x0, x1], y in [y0, y1] (inclusive).
   void fill_rect(int x0, int y0, int x1, int y1, Colour c);
+  /// @brief Draw `image` with its top-left pixel at (x, y), each of its pixels a `zoom` × `zoom`
+  /// block (nearest neighbour, no smoothing).
+  void draw_image(int x, int y, const voxel::RgbImage& image, int zoom = 1);
 
-  /// @brief Text in the built-in font at integer `scale`, anchored at (x, y) by (h, v) of its
-  /// bounding box (Top = the top of the tallest glyph, Bottom = the bottom of the descenders).
-  /// Covers digits, letters, space and . , - + = ( ) [ ] % / : ; _ < > * ' " ! ? ^ |, and the
-  /// UTF-8 characters σ ε · − ²; other characters are drawn as '?'. `vertical` rotates it a
-  /// quarter turn counter-clockwise (reading upwards), for a y-axis label.
-  void text(int x, int y, const std::string& s, Colour c, int scale = 1, HAlign h = HAlign::Left,
+  /// @brief Text in DejaVu Sans at `scale` (scale 1: kFontPixels px em), anchored at (x, y) by
+  /// (h, v) of its box: width text_width, from the font's ascent (Top) to its descent (Bottom).
+  /// UTF-8 (σ, ε, ·, −, ², µ, ζ … are in the font). `vertical` rotates it a quarter turn
+  /// counter-clockwise (reading upwards), for a y-axis label.
+  void text(double x, double y, const std::string& s, Colour c, double scale = 1, HAlign h = HAlign::Left,
             VAlign v = VAlign::Top, bool vertical = false);
-  /// Width and height (px) of the horizontal text's bounding box.
-  static int text_width(const std::string& s, int scale = 1);
-  static int text_height(int scale = 1) { return FontMetrics::glyph_height * scale; }
+  /// Width (px) of the horizontal text's box: its advance.
+  static double text_width(const std::string& s, double scale = 1);
+  /// Height (px) of a line of text: the font's ascent plus descent.
+  static double text_height(double scale = 1);
+  /// @brief The largest scale, at most `scale`, at which `s` is at most `max_width` px wide
+  /// (never below a third of `scale`: a title then overruns rather than vanishes).
+  static double fit_scale(const std::string& s, double scale, double max_width);
 
   /// @brief Write the canvas as a PNG (atomically). Throws voxel::IoError.
   void write(const std::string& path) const;
 
  private:
-  void cover(int x, int y, Colour c, double coverage);
-  voxel::RgbImage image_;
+  struct Cairo;  // the cairo surface and context
+  std::unique_ptr<Cairo> cairo_;
+  int width_ = 0, height_ = 0;
   bool antialias_ = false;
-  std::array<int, 4> clip_;
+  std::array<int, 4> clip_{};
+  void begin(Colour c, bool antialias) const;
 };
 
 enum class AxisScale { Linear, Log10 };
+
+/// One entry of a legend of swatches.
+struct LegendEntry {
+  std::string label;
+  Colour colour;
+};
+
+/// @brief A legend box at (x, y) (its top-left corner): a filled swatch and the label per entry,
+/// in one row (`horizontal`) or one column. Returns its {width, height} in px.
+std::array<int, 2> draw_legend(Canvas& canvas, int x, int y, const std::vector<LegendEntry>& entries,
+                               double scale = 1, bool horizontal = true);
+/// The {width, height} in px that draw_legend would take.
+std::array<int, 2> legend_size(const std::vector<LegendEntry>& entries, double scale = 1, bool horizontal = true);
+
+/// @brief A vertical colour bar in the pixel rectangle [x0, x1] × [y0, y1], colours::ramp from
+/// `lo` (bottom) to `hi` (top) on a linear or log10 scale, with nice ticks and their values to its
+/// right and `label` above it. Throws std::invalid_argument if !(lo < hi) (or lo <= 0 on log10).
+void draw_colour_bar(Canvas& canvas, int x0, int y0, int x1, int y1, double lo, double hi, AxisScale scale,
+                     const std::string& label, double text_scale = 1);
+
+/// @brief A scale bar whose left end is at (x, y): the longest 1-2-5 × 10^k micrometres not over
+/// `max_px` pixels at `px_per_m`, a black bar with end ticks and its length written under it.
+/// Returns its length in metres. Throws std::invalid_argument if px_per_m or max_px is not positive.
+double draw_scale_bar(Canvas& canvas, int x, int y, double px_per_m, double max_px, double text_scale = 1);
+
 enum class Marker { None, Disc, Circle, Square, Triangle, Cross, Plus };
 
 /// One data series of a Plot.

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "pack_measures.hpp"
+#include "section_picture.hpp"
 #include "sedrock/dem/atomic_file.hpp"
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/dem/pack.hpp"
@@ -175,12 +176,9 @@ Json run_diagenesis(const DiagenesisOptions& o) {
     files.push_back("labels.vdb");
   }
   if (o.write_png) {
-    const auto& d = lattice.dims;
-    const std::int64_t smallest = std::min({d[0], d[1], d[2]});
-    const int scale = smallest < 200 ? 3 : (smallest < 400 ? 2 : 1);
-    voxel::write_png((out / "section_xy.png").string(), voxel::cross_section(vol, 2, d[2] / 2, scale));
-    voxel::write_png((out / "section_xz.png").string(), voxel::cross_section(vol, 1, d[1] / 2, scale));
-    voxel::write_png((out / "section_yz.png").string(), voxel::cross_section(vol, 0, d[0] / 2, scale));
+    write_middle_section((out / "section_xy.png").string(), vol, 2, "labels");
+    write_middle_section((out / "section_xz.png").string(), vol, 1, "labels");
+    write_middle_section((out / "section_yz.png").string(), vol, 0, "labels");
     files.push_back("section_xy.png");
     files.push_back("section_xz.png");
     files.push_back("section_yz.png");

@@ -177,6 +177,7 @@ Sample load_sample_voxels(const FlowOptions& o) {
 void write_speed_png(const voxel::LabelVolume& v, const std::vector<float>& velocity, double scale_m_s, int axis,
                      const std::string& path) {
   const int a = axis == 0 ? 1 : 0, b = axis == 2 ? 1 : 2;
+  constexpr Colour kSolid{150, 150, 150};
   const auto& d = v.lattice.dims;
   const std::int64_t mid = d[axis] / 2;
   const int w = static_cast<int>(d[a]), hgt = static_cast<int>(d[b]);
@@ -198,43 +199,37 @@ void write_speed_png(const voxel::LabelVolume& v, const std::vector<float>& velo
       speed[static_cast<std::size_t>(y) * w + x] = s;
       vmax = std::max(vmax, s);
     }
-  const int margin = 40, bar = 24, label_w = 90;
+  const int margin = 40, bar = 24, bar_labels = 110;
   std::ostringstream title;
   title.precision(3);
   title << "speed |u|, flow along " << kAxis[axis] << ", section " << kAxis[axis] << " = "
-        << (v.lattice.origin_m[axis] + (mid + 0.5) * v.lattice.voxel_m) * 1e3 << " mm (grey: solid)";
+        << (v.lattice.origin_m[axis] + (mid + 0.5) * v.lattice.voxel_m) * 1e3 << " mm";
   std::ostringstream axes;
   axes << kAxis[a] << " right, " << kAxis[b] << " up; " << w << " x " << hgt << " voxels of "
-       << v.lattice.voxel_m * 1e6 << " um";
-  const int width = std::max({margin + w * px + 20 + bar + label_w, 2 * margin + Canvas::text_width(title.str()),
-                              2 * margin + Canvas::text_width(axes.str())});
-  Canvas cv(width, margin + hgt * px + 50);
+       << v.lattice.voxel_m * 1e6 << " µm";
+  const int map_w = w * px, map_h = hgt * px;
+  const int width = std::max(margin + map_w + 20 + bar + bar_labels, 360);
+  Canvas cv(width, margin + map_h + 90);
   const double lo = std::log10(std::max(vmax, 1e-300)) - 3.0;
   for (int y = 0; y < hgt; ++y)
     for (int x = 0; x < w; ++x) {
       const std::uint8_t label = labels[static_cast<std::size_t>(y) * w + x];
       const double s = speed[static_cast<std::size_t>(y) * w + x];
-      const Colour col = label != 0 ? Colour{150, 150, 150}
+      const Colour col = label != 0 ? kSolid
                                     : (s <= 0 ? colours::white : colours::ramp((std::log10(s) - lo) / 3.0));
       const int y0 = margin + (hgt - 1 - y) * px;  // b points up
       cv.fill_rect(margin + x * px, y0, margin + x * px + px - 1, y0 + px - 1, col);
     }
-  cv.rect(margin - 1, margin - 1, margin + w * px, margin + hgt * px, colours::black);
-  cv.text(margin, 12, title.str(), colours::black);
-  cv.text(margin, margin + hgt * px + 12, axes.str(), colours::black);
-  const int bx = margin + w * px + 20, by0 = margin, by1 = margin + hgt * px - 1;
-  for (int y = by0; y <= by1; ++y)
-    cv.fill_rect(bx, y, bx + bar - 1, y, colours::ramp(1.0 - double(y - by0) / std::max(1, by1 - by0)));
-  cv.rect(bx - 1, by0 - 1, bx + bar, by1 + 1, colours::black);
-  for (int dec = 0; dec <= 3; ++dec) {
-    const int y = by1 - static_cast<int>(std::lround(dec / 3.0 * (by1 - by0)));
-    std::ostringstream t;
-    t.precision(2);
-    t << std::scientific << std::pow(10.0, lo + dec);
-    cv.line(bx + bar, y, bx + bar + 4, y, colours::black);
-    cv.text(bx + bar + 7, y, t.str(), colours::black, 1, HAlign::Left, VAlign::Middle);
-  }
-  cv.text(bx, by1 + 14, "m/s (log)", colours::black);
+  cv.rect(margin - 1, margin - 1, margin + map_w, margin + map_h, colours::black);
+  cv.text(margin, 12, title.str(), colours::black, Canvas::fit_scale(title.str(), 1.3, width - margin - 10));
+  cv.text(margin, margin + map_h + 8, axes.str(), colours::black, Canvas::fit_scale(axes.str(), 1, width - margin - 10));
+  draw_scale_bar(cv, margin, margin + map_h + 38, px / v.lattice.voxel_m, map_w / 3.0);
+  const int lx = margin + map_w / 2;
+  const std::vector<LegendEntry> legend{{"solid", kSolid}, {"pore, no flow", colours::white}};
+  if (lx + legend_size(legend)[0] < width) draw_legend(cv, lx, margin + map_h + 28, legend);
+  if (vmax > 0)
+    draw_colour_bar(cv, margin + map_w + 20, margin + 8, margin + map_w + 20 + bar - 1, margin + map_h - 1,
+                    std::pow(10.0, lo), vmax, AxisScale::Log10, "|u| (m/s)");
   cv.write(path);
 }
 

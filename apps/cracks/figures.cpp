@@ -307,10 +307,11 @@ std::vector<std::string> write_figures(const std::string& out, const FigureInput
       for (std::size_t i = 0; i < n; ++i) pick.push_back(v[n == 1 ? v.size() - 1 : i * (v.size() - 1) / (n - 1)]);
     }
     const auto& b = in.specimen.box;
-    const int panel_w = 300, gap = 20, top = 50, bottom = 60;
+    const int panel_w = 300, gap = 20, top = 50, bottom = 90;
     const double aspect = b.extent(1) / b.extent(0);
     const int panel_h = std::clamp(static_cast<int>(panel_w * aspect), 150, 900);
     app::Canvas c(static_cast<int>(pick.size()) * (panel_w + gap) + gap, top + panel_h + bottom);
+    double px_per_m = 0;
     for (std::size_t i = 0; i < pick.size(); ++i) {
       const StateResult& s = *pick[i];
       std::vector<app::MapSegment> segs;
@@ -321,7 +322,7 @@ std::vector<std::string> write_figures(const std::string& out, const FigureInput
                         cr.mode == dem::CrackMode::Tension ? app::colours::red : app::colours::blue});
       }
       const int x0 = gap + static_cast<int>(i) * (panel_w + gap);
-      app::draw_segment_map(c, x0, top, x0 + panel_w, top + panel_h, {b.lo[0], b.hi[0], b.lo[1], b.hi[1]}, segs, 1.5);
+      px_per_m = app::draw_segment_map(c, x0, top, x0 + panel_w, top + panel_h, {b.lo[0], b.hi[0], b.lo[1], b.hi[1]}, segs, 1.5);
       const std::string label = "(" + std::string(1, static_cast<char>('a' + i)) + ") " +
                                 fmt("%.3f", 100 * s.state.strain) + "%" +
                                 (have_peak && std::abs(s.state.strain - peak) < 1e-12 ? " peak" : "");
@@ -329,7 +330,9 @@ std::vector<std::string> write_figures(const std::string& out, const FigureInput
       c.text(x0 + panel_w / 2, top + panel_h + 10, std::to_string(segs.size()) + " cracks", app::colours::black, 2,
              app::HAlign::Centre);
     }
-    c.text(gap, top + panel_h + 36, "red: tension, blue: shear", app::colours::black, 2);
+    const std::vector<app::LegendEntry> legend{{"tension", app::colours::red}, {"shear", app::colours::blue}};
+    app::draw_legend(c, gap, top + panel_h + 40, legend, 1.5);
+    app::draw_scale_bar(c, 2 * gap + app::legend_size(legend, 1.5)[0], top + panel_h + 52, px_per_m, panel_w / 2.0, 1.5);
     c.write(out + "/crack_maps.png");
     written.push_back("crack_maps.png");
   }

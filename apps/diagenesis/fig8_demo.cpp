@@ -18,6 +18,7 @@
 #include <string>
 
 #include "cli_options.hpp"
+#include "plot.hpp"
 #include "sedrock/voxel/cement.hpp"
 #include "sedrock/voxel/images.hpp"
 
@@ -136,18 +137,20 @@ int main(int argc, char** argv) {
   for (const Pixel& q : px)
     if (!q.label && q.gap <= sedrock::voxel::cement_increment_mm(q.r, mean_r, q.l, ref)) ++need;
   const std::array<CementParams, 6> panels{CementParams{2, 0, 0}, {0, 0, 0}, {-2, 0, 0}, {0, 1, 0}, {0, 0, 0}, {0, -1, 0}};
-  const char* names[6] = {"(a) xi=2", "(b) xi=0", "(c) xi=-2", "(d) zeta=1", "(e) zeta=0", "(f) zeta=-1"};
-  const int gap = 8;
-  sedrock::voxel::RgbImage im;
-  im.width = 3 * n + 4 * gap;
-  im.height = 2 * n + 3 * gap;
-  im.rgb.assign(3 * static_cast<std::size_t>(im.width) * im.height, 255);
+  const char* names[6] = {"(a) ξ = 2", "(b) ξ = 0", "(c) ξ = −2", "(d) ζ = 1", "(e) ζ = 0", "(f) ζ = −1"};
+  const int gap = 8, head = 24;
+  namespace app = sedrock::app;
+  app::Canvas cv(3 * n + 4 * gap, 2 * (n + head) + 3 * gap + 40);
   std::size_t pore = 0;
   for (const Pixel& q : px) pore += q.label == 0;
   for (int k = 0; k < 6; ++k) {
     CementParams p = panels[k];
     p.kappa = solve_kappa(px, mean_r, p, need);
-    const int ox = gap + (k % 3) * (n + gap), oy = gap + (k / 3) * (n + gap);
+    const int ox = gap + (k % 3) * (n + gap), oy = gap + head + (k / 3) * (n + head + gap);
+    sedrock::voxel::RgbImage im;
+    im.width = n;
+    im.height = n;
+    im.rgb.assign(3 * static_cast<std::size_t>(n) * n, 255);
     std::size_t cement = 0;
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) {
@@ -158,12 +161,21 @@ int main(int argc, char** argv) {
           if (q.gap <= f * q.l && q.gap / (f * std::pow(q.l, p.zeta)) <= p.kappa) label = 2;
         }
         cement += label == 2;
-        im.set(ox + x, oy + (n - 1 - y), sedrock::voxel::label_colour(label));
+        im.set(x, n - 1 - y, sedrock::voxel::label_colour(label));
       }
+    cv.draw_image(ox, oy, im);
+    cv.rect(ox - 1, oy - 1, ox + n, oy + n, app::colours::black);
+    cv.text(ox + n / 2.0, oy - 4, names[k], app::colours::black, 1.4, app::HAlign::Centre, app::VAlign::Bottom);
     std::printf("%s: kappa=%.4g mm^(1-zeta), porosity %.4f -> %.4f\n", names[k], p.kappa,
                 double(pore) / (n * n), double(pore - cement) / (n * n));
   }
-  sedrock::voxel::write_png(out_png, im);
+  const int ly = 2 * (n + head) + 3 * gap;
+  const std::vector<app::LegendEntry> legend{{"pore", sedrock::voxel::label_colour(0)},
+                                             {"grain", sedrock::voxel::label_colour(1)},
+                                             {"cement", sedrock::voxel::label_colour(2)}};
+  app::draw_legend(cv, gap, ly, legend);
+  app::draw_scale_bar(cv, 3 * gap + app::legend_size(legend)[0], ly + 8, n / (w * 1e-3), n / 2.0);
+  cv.write(out_png);
   std::printf("%zu disks, mean radius %.4f mm; wrote %s\n", disks.size(), mean_r, out_png.c_str());
   return 0;
 }

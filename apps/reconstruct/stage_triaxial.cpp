@@ -16,6 +16,7 @@
 //    disk); springs kn_b = factor · kn · A / (π R̄²) (the paper's contact bond of area π R̄² as stiff
 //    as a contact), kt_b = kn_b · kt / kn, in parallel with the contact's; strengths Sc·A, Ss·A
 //    from the paper's Gaussians. Clay carries no load (rays end at clay; the image is cement only).
+#include "section_picture.hpp"
 #include "stage_triaxial.hpp"
 
 #include <tbb/global_control.h>
@@ -265,7 +266,7 @@ Json run_triaxial(const TriaxialPlan& plan, const dem::Pack& compacted, const vo
     const voxel::LabelVolume vol = grid.to_volume();
     const double image_porosity = voxel::porosity(vol);
     voxel::write_tiff(out + "/specimen_labels.tif", vol);
-    voxel::write_png(out + "/specimen_section_xz.png", voxel::cross_section(vol, 1, lattice.dims[1] / 2, 2));
+    app::write_middle_section(out + "/specimen_section_xz.png", vol, 1, "triaxial specimen, cemented");
 
     dem::System sys = dem::specimen_from_pack(spec_pack, sc, 1.0);
     // Bonds: each pair that overlaps, or whose neck the cement closes across a gap.
