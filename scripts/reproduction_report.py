@@ -199,9 +199,21 @@ else:
 # ---- pictures ----
 LAYER_NOTE = ("What differs: sedrock shows the section through the middle of the golden layer (4 × 0.6 mm, "
               "5 µm voxels; grain grey, cement black, pore white, as Fig. 8; clay ochre), where the paper shows its 0.6 mm "
-              "cube in 3D (Fig. 10) and its central section (Fig. 11); open the run's labels.vdb in ParaView for "
-              "the 3D view.")
+              "cube in 3D (Fig. 10) and its central section (Fig. 11); the 3D views of the central 0.6 mm are "
+              "below the sections.")
+RENDER_NOTE = ("Rendered offscreen by ParaView (`scripts/render-3d.py` under `xvfb-run -a pvbatch`, run by "
+               "`scripts/reproduce-paper` when ParaView is installed: `bash scripts/install-deps.sh --pictures`).")
 pictures = [
+    ("render", "fig4-pack3d.png", "Fig. 4 — the pack after sedimentation, in 3D",
+     "The paper: 14,000 grains settled in the 5 × 5 × 6 mm box, bed surface at 4.63 mm."),
+    ("render", "fig5-pack3d.png", "Fig. 5 — the pack after compaction, in 3D",
+     "The paper: the same pack after 18.8% bulk volume reduction by the top wall."),
+    ("render", "fig10b-image3d.png", "Fig. 10b — the compacted pack's image, in 3D (0.6 mm cube)",
+     "The paper: its 0.6 mm cube after compaction, φ = 28.7%."),
+    ("render", "fig9-image3d.png", "Fig. 10c — cementation 1 in 3D (0.6 mm cube)",
+     "The paper: its 0.6 mm cube after cementation 1, φ = 18.0%."),
+    ("render", "fig10e-image3d.png", "Fig. 10e — cementation 3 (ζ = −1) in 3D (0.6 mm cube)",
+     "The paper: the cement of cementation 3 in its 0.6 mm cube."),
     ("fig10a", "section_xz.png", "Fig. 10a / 11a — after sedimentation",
      "The paper: grains barely interpenetrate after sedimentation, φ = 40.0%."),
     ("fig10b", "section_xz.png", "Fig. 10b / 11b — after compaction",
@@ -253,7 +265,8 @@ for run, name, title, paper_says in pictures:
         continue
     dst_name = f"{run}-{name}"
     shutil.copyfile(src, os.path.join(FIG_DIR, dst_name))
-    differs = LAYER_NOTE if name.startswith("section") else DIFFERS.get((run, name), "")
+    differs = (LAYER_NOTE if name.startswith("section") else
+               RENDER_NOTE if run == "render" else DIFFERS.get((run, name), ""))
     pic_lines.append(f"### {title}\n{paper_says} {differs} (The paper's images are not in this repository, only "
                      f"its text: the comparison is with its captions.)\n\n![{title}](figures/reproduction/{dst_name})\n")
 

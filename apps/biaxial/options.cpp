@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <set>
 #include <iostream>
 
 #include "cli_options.hpp"
@@ -14,24 +15,20 @@ namespace sedrock::app {
 
 bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   CLI::App cli{"sedrock-biaxial: bonded-grain compression test at constant lateral stress (paper Sec. IV)"};
-  std::string damping_cli, resume_cli;
-  double scale = -1, rate = -1, p3 = -1, max_strain = -1, checkpoint_wall = -1;
-  long long seed = -1;
-  long checkpoint_every = -1;
-  int threads = -1, dim = -1;
+  BiaxialFlags f;
   cli.add_option("--config", spec.config_path, "TOML config (the paper's case: configs/paper/fig13-17-biaxial.toml)")
       ->check(CLI::ExistingFile);
   cli.add_option("--out", spec.out, "output folder")->required();
-  cli.add_option("--seed", seed, "random seed (grains, placement, bond strengths)")->check(CLI::NonNegativeNumber);
-  cli.add_option("--threads", threads, "threads (1..256)")->check(CLI::Range(1, 256));
-  cli.add_option("--scale", scale, "specimen width and height x S, grains x S^d (same grain sizes)")
+  cli.add_option("--seed", f.seed, "random seed (grains, placement, bond strengths)")->check(CLI::NonNegativeNumber);
+  cli.add_option("--threads", f.threads, "threads (1..256)")->check(CLI::Range(1, 256));
+  cli.add_option("--scale", f.scale, "specimen width and height x S, grains x S^d (same grain sizes)")
       ->check(CLI::Range(0.05, 4.0));
-  cli.add_option("--rate", rate, "axial strain rate (1/s)")->check(CLI::PositiveNumber);
-  cli.add_option("--confining-stress", p3, "confining stress P3 (Pa)")->check(CLI::PositiveNumber);
-  cli.add_option("--max-strain", max_strain, "stop loading at this axial strain (fraction)")->check(CLI::Range(1e-6, 0.5));
-  cli.add_option("--damping", damping_cli, "local (PFC local damping 0.5, default) or viscous (drag alpha = alpha_bar/T*)")
+  cli.add_option("--rate", f.rate, "axial strain rate (1/s)")->check(CLI::PositiveNumber);
+  cli.add_option("--confining-stress", f.p3, "confining stress P3 (Pa)")->check(CLI::PositiveNumber);
+  cli.add_option("--max-strain", f.max_strain, "stop loading at this axial strain (fraction)")->check(CLI::Range(1e-6, 0.5));
+  cli.add_option("--damping", f.damping, "local (PFC local damping 0.5, default) or viscous (drag alpha = alpha_bar/T*)")
       ->check(CLI::IsMember({"local", "viscous"}));
-  cli.add_option("--dim", dim, "2: disks, biaxial (default); 3: spheres, triaxial")->check(CLI::IsMember({2, 3}));
+  cli.add_option("--dim", f.dim, "2: disks, biaxial (default); 3: spheres, triaxial")->check(CLI::IsMember({2, 3}));
   cli.add_flag("--no-break", spec.no_break, "bonds never break (the elastic check)");
   cli.add_option("--specimen", spec.specimen_path, "run on this pack (pack.csv, its '# box' gives the walls)")
       ->check(CLI::ExistingFile);
@@ -39,16 +36,34 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
                  "test the bonded specimen an earlier run saved (its genesis.bin), e.g. at another rate or P3")
       ->check(CLI::ExistingFile);
   cli.add_flag("--resume", spec.resume, "continue the run in --out from its checkpoint.bin");
-  add_checkpoint_options(cli, checkpoint_every, checkpoint_wall);
+  add_checkpoint_options(cli, f.checkpoint_every, f.checkpoint_wall);
   cli.add_flag("--force", spec.force, "run although the quasi-static check fails");
   if (const auto rc = parse_command_line(cli, argc, argv)) {
     exit_code = *rc;
     return false;
   }
+  for (const CLI::Option* opt : cli.get_options())
+    if (opt->count() > 0) f.given.insert(opt->get_name());
   if (spec.out.empty()) throw dem::InputError("'--out' must not be empty");
   if (int(!spec.genesis_path.empty()) + int(!spec.specimen_path.empty()) + int(spec.resume) > 1)
     throw dem::InputError("'--genesis', '--specimen' and '--resume' exclude each other");
   Config c = spec.config_path.empty() ? Config{} : Config::load(spec.config_path);
+  read_run_spec_config(c, f, spec);
+  return true;
+}
+
+namespace {
+/// The command line's value where its flag was given, else the config's.
+template <class T>
+T given_or(const std::set<std::string>& given, const char* flag, const T& value, const T& otherwise) {
+  return given.count(flag) > 0 ? value : otherwise;
+}
+}  // namespace
+
+void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
+  const auto& cli = f.given;
+  const auto& [damping_cli, scale, rate, p3, max_strain, checkpoint_wall, seed, checkpoint_every, threads, dim, given_] = f;
+  (void)given_;
   { const int cfg_dim = int(c.integer("dimension", 2)); spec.dimension = given_or(cli, "--dim", dim, cfg_dim); }
   if (spec.dimension != 2 && spec.dimension != 3) throw dem::InputError("'dimension' must be 2 or 3");
   const int nd = spec.dimension;
@@ -209,7 +224,6 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
     throw dem::InputError("'output.checkpoint_every' and 'output.progress_every' must be >= 0");
   sp.seed = spec.seed;
   c.reject_unknown();
-  return true;
 }
 
 Json run_spec_json(const RunSpec& s) {

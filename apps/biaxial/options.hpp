@@ -2,6 +2,7 @@
 // line, merged and validated before any work, into one RunSpec (SI units).
 #pragma once
 #include <cstdint>
+#include <set>
 #include <string>
 
 #include "config.hpp"
@@ -38,9 +39,25 @@ struct RunSpec {
   bool max_strain_given = false;
 };
 
+/// The command line's values that override config keys, and which flags were given.
+struct BiaxialFlags {
+  std::string damping;
+  double scale = -1, rate = -1, p3 = -1, max_strain = -1, checkpoint_wall = -1;
+  long long seed = -1;
+  long checkpoint_every = -1;
+  int threads = -1, dim = -1;
+  std::set<std::string> given;  ///< the flags given ("--seed", …); the others take the config's value
+};
+
 /// @brief Parse the command line and the config; throws InputError naming the field. Returns
 /// false if CLI11 handled --help (exit code in `exit_code`).
 bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code);
+
+/// @brief Fill `spec` from the config `c` and the flags `f` (a flag given wins over its key; an
+/// empty BiaxialFlags takes everything from the config): every key read, checked and unknown keys
+/// refused, as read_run_spec does. spec's paths and switches (out, specimen_path, genesis_path,
+/// resume, force, no_break) are the caller's. Throws InputError naming the field.
+void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec);
 
 /// The spec as JSON for summary.json ("config").
 Json run_spec_json(const RunSpec& spec);

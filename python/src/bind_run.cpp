@@ -12,6 +12,8 @@
 
 #include "bindings.hpp"
 #include "config.hpp"
+#include "options.hpp"
+#include "run.hpp"
 #include "diagenesis_options.hpp"
 #include "flow_options.hpp"
 #include "output_folder.hpp"
@@ -87,9 +89,10 @@ const char* app_of(const std::string& stage) {
   if (stage == "compact") return "sedrock-compact";
   if (stage == "diagenesis") return "sedrock-diagenesis";
   if (stage == "flow") return "sedrock-flow";
+  if (stage == "biaxial") return "sedrock-biaxial";
   throw dem::InputError("'stage': '" + stage +
-                        "' is not a stage this module runs (sediment, compact, diagenesis, flow; the others "
-                        "through their apps for now)");
+                        "' is not a stage this module runs (sediment, compact, diagenesis, flow, biaxial; cracks, "
+                        "calibrate and reconstruct through their apps for now)");
 }
 
 /// Read the stage's config (every key checked, unknown keys refused) and run it into `out`.
@@ -120,6 +123,17 @@ app::Json run_stage(const std::string& stage, app::Config& cfg, const std::strin
     if (threads) o.threads = *threads;
     app::check_diagenesis_options(o);
     return app::run_diagenesis(o);
+  }
+  if (stage == "biaxial") {  // the config's 'dimension' picks the biaxial (2) or triaxial (3) test
+    app::RunSpec spec;
+    spec.out = out;
+    app::BiaxialFlags f;
+    if (threads) {
+      f.threads = *threads;
+      f.given.insert("--threads");
+    }
+    app::read_run_spec_config(cfg, f, spec);
+    return app::run_compression(spec);
   }
   app::FlowOptions o;  // "flow"
   if (cfg.has("flow.out")) throw dem::InputError("config key 'flow.out': give the output folder as run()'s 'out'");

@@ -69,10 +69,44 @@ def test_a_chain_of_stages(tmp_path):
     assert len(p) == 150
 
 
+BIAXIAL = {"seed": 5, "specimen": {"scale": 0.15}, "test": {"strain_rate_per_s": 4.0, "max_strain": 0.004},
+           "output": {"progress_every": 2000}}
+BIAXIAL_TOML = """seed = 5
+[specimen]
+scale = 0.15
+[test]
+strain_rate_per_s = 4.0
+max_strain = 0.004
+[output]
+progress_every = 2000
+"""
+
+
+def test_a_compression_test_equals_the_apps(tmp_path):
+    # A 6 x 9 mm specimen of about 270 disks loaded to 0.4% (7 s): the same curve to the last bit
+    # and the same summary as sedrock-biaxial on the same config, but for the clock and the name.
+    s = sedrock.run("biaxial", BIAXIAL, tmp_path / "py", threads=1)
+    (tmp_path / "b.toml").write_text(BIAXIAL_TOML)
+    subprocess.run([os.environ["SEDROCK_BIAXIAL_EXE"], "--config", str(tmp_path / "b.toml"), "--out",
+                    str(tmp_path / "app"), "--threads", "1"], check=True, capture_output=True)
+    for f in ("stress_strain.csv", "specimen.csv", "bonds.csv"):
+        assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "app" / f).read_bytes(), f
+    app = json.loads((tmp_path / "app" / "summary.json").read_text())
+    for key in set(app) | set(s):
+        if key not in ("wall_seconds", "config"):
+            assert s.get(key) == app.get(key), key
+    assert {k: v for k, v in s["config"].items() if k != "file"} == {k: v for k, v in app["config"].items() if k != "file"}
+    assert s["app"] == "sedrock-biaxial" and s["youngs_modulus_pa"] > 0
+    manifest = json.loads((tmp_path / "py" / ".sedrock-run.json").read_text())
+    assert manifest["writer"] == "sedrock-biaxial" and manifest["complete"]
+
+
 @pytest.mark.parametrize(
     "stage, config, message",
     [
         ("sediment", {"settle": {"critrion": 1e-3}}, "unknown config key 'settle.critrion'"),
+        ("biaxial", {"test": {"strain_rat_per_s": 1.0}}, "unknown config key 'test.strain_rat_per_s'"),
+        ("biaxial", {"dimension": 4}, "'dimension' must be 2 or 3"),
         ("sediment", {"pack": {"grains": "many"}}, "'pack.grains'"),
         ("sediment", {"pack.grains": 10}, "nest sections as dicts"),
         ("sediment", {"seed": None}, "'seed': NoneType is not a config value"),
@@ -80,7 +114,7 @@ def test_a_chain_of_stages(tmp_path):
         # found by test_config_fuzz.py: a huge integer inside a list escaped as a RuntimeError
         ("sediment", {"pack": {"box_m": [0, 2**70]}}, "'pack.box_m': an integer in the list does not fit in 64 bits"),
         ("compact", {}, "'compact.pack' is required"),
-        ("biaxial", {}, "'stage': 'biaxial' is not one of"),
+        ("cracks", {}, "'stage': 'cracks' is not one of"),
     ],
 )
 def test_bad_configs_name_the_key(tmp_path, stage, config, message):
