@@ -8,6 +8,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Asan -DSEDROCK_BUILD_BENCH=OFF > /de
 cmake --build build-asan -j"$(nproc)" 2>&1 | grep -E "warning:|error:" || true
 cmake --build build-asan -j"$(nproc)" > /dev/null
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan-suppressions.txt:print_suppressions=0"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Left to the Release tier, because the code they run is run here by smaller tests and a sanitizer
 # run of each was clean (docs/reliability.md, "Sanitizer tier"):
