@@ -13,7 +13,7 @@ find_package(pybind11 2.6 CONFIG REQUIRED)
 pybind11_add_module(sedrock_python MODULE
   src/module.cpp src/bind_pack.cpp src/bind_labels.cpp src/bind_cracks.cpp src/bind_run.cpp)
 # sedrock_appcommon: the stage runners and config readers the apps use (their one copy).
-target_link_libraries(sedrock_python PRIVATE sedrock::dem sedrock::voxel sedrock::analysis sedrock_appcommon sedrock_biaxial_run)
+target_link_libraries(sedrock_python PRIVATE sedrock::dem sedrock::voxel sedrock::analysis sedrock_appcommon sedrock_biaxial_run sedrock_cracks_run)
 set(SEDROCK_PYTHON_BUILD_DIR ${PROJECT_BINARY_DIR}/python/sedrock)
 set_target_properties(sedrock_python PROPERTIES OUTPUT_NAME _sedrock
   LIBRARY_OUTPUT_DIRECTORY ${SEDROCK_PYTHON_BUILD_DIR})
@@ -37,7 +37,7 @@ if(SEDROCK_BUILD_TESTS)
   add_test(NAME python.pytest
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES LABELS "unit;python" TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SEDROCK_SOURCE_DIR=${PROJECT_SOURCE_DIR};SEDROCK_SEDIMENT_EXE=$<TARGET_FILE:sedrock-sediment>;SEDROCK_BIAXIAL_EXE=$<TARGET_FILE:sedrock-biaxial>")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SEDROCK_SOURCE_DIR=${PROJECT_SOURCE_DIR};SEDROCK_SEDIMENT_EXE=$<TARGET_FILE:sedrock-sediment>;SEDROCK_BIAXIAL_EXE=$<TARGET_FILE:sedrock-biaxial>;SEDROCK_CRACKS_EXE=$<TARGET_FILE:sedrock-cracks>")
   # The examples of examples/python end to end (a 2,000-grain sedimentation and compaction, its
   # cement, a synthetic crack record): their own tier, about half a minute.
   add_test(NAME python.examples

@@ -14,6 +14,7 @@
 #include "config.hpp"
 #include "options.hpp"
 #include "run.hpp"
+#include "run_cracks.hpp"
 #include "diagenesis_options.hpp"
 #include "flow_options.hpp"
 #include "output_folder.hpp"
@@ -90,8 +91,9 @@ const char* app_of(const std::string& stage) {
   if (stage == "diagenesis") return "sedrock-diagenesis";
   if (stage == "flow") return "sedrock-flow";
   if (stage == "biaxial") return "sedrock-biaxial";
+  if (stage == "cracks") return "sedrock-cracks";
   throw dem::InputError("'stage': '" + stage +
-                        "' is not a stage this module runs (sediment, compact, diagenesis, flow, biaxial; cracks, "
+                        "' is not a stage this module runs (sediment, compact, diagenesis, flow, biaxial, cracks; "
                         "calibrate and reconstruct through their apps for now)");
 }
 
@@ -134,6 +136,13 @@ app::Json run_stage(const std::string& stage, app::Config& cfg, const std::strin
     }
     app::read_run_spec_config(cfg, f, spec);
     return app::run_compression(spec);
+  }
+  if (stage == "cracks") {  // no threads: the box counting is serial
+    if (cfg.has("out")) throw dem::InputError("config key 'out': give the output folder as run()'s 'out'");
+    cracks::CracksOptions o;
+    cracks::read_cracks_config(cfg, {}, o);
+    o.out = out;
+    return cracks::run_cracks(o);
   }
   app::FlowOptions o;  // "flow"
   if (cfg.has("flow.out")) throw dem::InputError("config key 'flow.out': give the output folder as run()'s 'out'");

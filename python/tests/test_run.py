@@ -101,6 +101,28 @@ def test_a_compression_test_equals_the_apps(tmp_path):
     assert manifest["writer"] == "sedrock-biaxial" and manifest["complete"]
 
 
+def test_a_crack_analysis_equals_the_apps(tmp_path):
+    # The crack record of the small compression test above, loaded on to 0.8% so that bonds break,
+    # analysed from Python and by sedrock-cracks with the same keys: the same tables and summary.
+    cfg = json.loads(json.dumps(BIAXIAL))
+    cfg["test"]["max_strain"] = 0.008
+    sedrock.run("biaxial", cfg, tmp_path / "b", threads=1)
+    keys = {"cracks": str(tmp_path / "b" / "cracks.csv"), "stress_strain": str(tmp_path / "b" / "stress_strain.csv"),
+            "box_factor": 1.5, "box_max_m": 3e-3}
+    s = sedrock.run("cracks", keys, tmp_path / "py")
+    subprocess.run([os.environ["SEDROCK_CRACKS_EXE"], "--cracks", keys["cracks"], "--stress-strain",
+                    keys["stress_strain"], "--box-factor", "1.5", "--box-max", "3e-3", "--out", str(tmp_path / "app")],
+                   check=True, capture_output=True)
+    for f in ("table.csv", "local_slopes.csv", "fits.csv"):
+        assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "app" / f).read_bytes(), f
+    app = json.loads((tmp_path / "app" / "summary.json").read_text())
+    for key in set(app) | set(s):
+        if key != "wall_seconds":
+            assert s.get(key) == app.get(key), key
+    assert s["app"] == "sedrock-cracks" and s["box_factor"] == 1.5
+    assert s["table"] and s["n_cracks"] > 0, "the record has cracks and states to count"
+
+
 @pytest.mark.parametrize(
     "stage, config, message",
     [
@@ -114,7 +136,9 @@ def test_a_compression_test_equals_the_apps(tmp_path):
         # found by test_config_fuzz.py: a huge integer inside a list escaped as a RuntimeError
         ("sediment", {"pack": {"box_m": [0, 2**70]}}, "'pack.box_m': an integer in the list does not fit in 64 bits"),
         ("compact", {}, "'compact.pack' is required"),
-        ("cracks", {}, "'stage': 'cracks' is not one of"),
+        ("calibrate", {}, "'stage': 'calibrate' is not one of"),
+        ("cracks", {}, "'--cracks' (config key 'cracks') is required"),
+        ("cracks", {"cracks": "x.csv", "box_factr": 2}, "unknown config key 'box_factr'"),
     ],
 )
 def test_bad_configs_name_the_key(tmp_path, stage, config, message):
