@@ -60,6 +60,7 @@ if(SEDROCK_FUZZ)
 endif()
 add_subdirectory(analysis)
 add_subdirectory(voxel)
+add_subdirectory(stages)
 if(SEDROCK_BUILD_APPS)
   add_subdirectory(apps)
 endif()
@@ -72,7 +73,7 @@ if(SEDROCK_BUILD_TESTS)
 endif()
 # After enable_testing(): the package registers its pytest tier.
 # An extension built with ASan cannot be loaded by an uninstrumented python3: no module there.
-# It links the apps' stage runners (apps/common): it needs SEDROCK_BUILD_APPS.
+# It links sedrock::stages; its tests compare it with the apps: it needs SEDROCK_BUILD_APPS.
 if(SEDROCK_BUILD_PYTHON AND SEDROCK_BUILD_APPS AND NOT CMAKE_BUILD_TYPE STREQUAL "Asan")
   add_subdirectory(python)
 endif()

@@ -1,17 +1,13 @@
-# One small executable per experiment. apps/common holds config parsing, summaries, progress.
-find_package(tomlplusplus REQUIRED)
-find_package(nlohmann_json REQUIRED)
+# One small executable per experiment: its command line around a stage of sedrock::stages.
+# apps/common holds what only a command line needs: the option parsing rules (cli_options), the
+# apps' command lines whose flags are also config keys (command_lines), and the entry and exit
+# every app shares (run_app, the OpenMP wait setting).
 find_package(CLI11 REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # the apps' pictures
-file(GLOB SEDROCK_APPCOMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
-if(NOT SEDROCK_APPCOMMON_SOURCES)
-  return()
-endif()
-add_library(sedrock_appcommon STATIC ${SEDROCK_APPCOMMON_SOURCES})
+add_library(sedrock_appcommon STATIC ${CMAKE_CURRENT_SOURCE_DIR}/common/cli_options.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/common/command_lines.cpp ${CMAKE_CURRENT_SOURCE_DIR}/common/omp_wait_policy.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/common/run_app.cpp)
 target_include_directories(sedrock_appcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(sedrock_appcommon PUBLIC sedrock::dem sedrock::voxel tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11
-                      PRIVATE PkgConfig::CAIRO)
+target_link_libraries(sedrock_appcommon PUBLIC sedrock::stages CLI11::CLI11)
 
 # Each app folder with a CMakeLists.txt adds its own executable(s).
 file(GLOB SEDROCK_APP_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "config.hpp"
+#include "sedrock/stages/config.hpp"
 #include "sedrock/dem/errors.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -10,7 +10,8 @@
 #include <fstream>
 #include <string>
 
-#include "options.hpp"
+#include "command_lines.hpp"
+#include "sedrock/stages/compression_options.hpp"
 #include "sedrock/dem/errors.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "config.hpp"
-#include "dem_config.hpp"
+#include "sedrock/stages/config.hpp"
+#include "sedrock/stages/dem_config.hpp"
 #include "sedrock/dem/errors.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -14,7 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "diagenesis_options.hpp"
+#include "command_lines.hpp"
+#include "sedrock/stages/diagenesis_options.hpp"
 #include "command_line_input.hpp"
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/voxel/errors.hpp"

@@ -13,7 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "flow_options.hpp"
+#include "command_lines.hpp"
+#include "sedrock/stages/flow_options.hpp"
 #include "command_line_input.hpp"
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/voxel/errors.hpp"

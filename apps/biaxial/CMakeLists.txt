@@ -1,9 +1,7 @@
-add_library(sedrock_biaxial_run STATIC options.cpp outputs.cpp run.cpp)
-target_link_libraries(sedrock_biaxial_run PUBLIC sedrock_appcommon sedrock::analysis)
-target_include_directories(sedrock_biaxial_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# sedrock-biaxial (the compression test, sedrock::stages' run_compression) and sedrock-calibrate.
 add_executable(sedrock-biaxial main.cpp)
-target_link_libraries(sedrock-biaxial PRIVATE sedrock_biaxial_run)
+target_link_libraries(sedrock-biaxial PRIVATE sedrock_appcommon)
 install(TARGETS sedrock-biaxial RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_executable(sedrock-calibrate calibrate.cpp)
-target_link_libraries(sedrock-calibrate PRIVATE sedrock_biaxial_run)
+target_link_libraries(sedrock-calibrate PRIVATE sedrock_appcommon)
 install(TARGETS sedrock-calibrate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

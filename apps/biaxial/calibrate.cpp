@@ -13,13 +13,15 @@
 #include <iostream>
 #include <sstream>
 
+#include "command_lines.hpp"
+#include "run_app.hpp"
 #include "cli_options.hpp"
-#include "options.hpp"
-#include "run.hpp"
+#include "sedrock/stages/compression_options.hpp"
+#include "sedrock/stages/compression_run.hpp"
 #include "sedrock/analysis/root_solve.hpp"
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/dem/specimen.hpp"
-#include "summary.hpp"
+#include "sedrock/stages/summary.hpp"
 
 using namespace sedrock;
 using app::Json;

@@ -7,9 +7,11 @@
 //   sedrock-biaxial --out DIR [--config configs/paper/fig13-17-biaxial.toml] [--scale S] [--rate 1/s]
 //                   [--seed N] [--threads N] [--confining-stress PA] [--max-strain E] [--damping local|viscous]
 //                   [--no-break] [--specimen PACK.csv] [--dim 2|3] [--resume] [--force]
-#include "options.hpp"
-#include "run.hpp"
-#include "summary.hpp"
+#include "command_lines.hpp"
+#include "run_app.hpp"
+#include "sedrock/stages/compression_options.hpp"
+#include "sedrock/stages/compression_run.hpp"
+#include "sedrock/stages/summary.hpp"
 
 using namespace sedrock;
 

@@ -7,11 +7,12 @@
 //                   [--method wall|shift] [--axes z|x,y|x,y,z] [--threads N] [--resume CKPT] [--force]
 #include <CLI/CLI.hpp>
 
+#include "run_app.hpp"
 #include "cli_options.hpp"
-#include "config.hpp"
+#include "sedrock/stages/config.hpp"
 #include "sedrock/dem/errors.hpp"
-#include "stage_compact.hpp"
-#include "summary.hpp"
+#include "sedrock/stages/stage_compact.hpp"
+#include "sedrock/stages/summary.hpp"
 
 using namespace sedrock;
 

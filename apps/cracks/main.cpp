@@ -11,10 +11,11 @@
 #include <set>
 #include <string>
 
+#include "run_app.hpp"
 #include "cli_options.hpp"
-#include "config.hpp"
-#include "run_cracks.hpp"
-#include "summary.hpp"
+#include "sedrock/stages/config.hpp"
+#include "sedrock/stages/run_cracks.hpp"
+#include "sedrock/stages/summary.hpp"
 
 using namespace sedrock;
 

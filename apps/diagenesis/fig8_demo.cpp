@@ -18,7 +18,7 @@
 #include <string>
 
 #include "cli_options.hpp"
-#include "plot.hpp"
+#include "sedrock/stages/plot.hpp"
 #include "sedrock/voxel/cement.hpp"
 #include "sedrock/voxel/images.hpp"
 

@@ -3,9 +3,11 @@
 //                      [--xi X] [--zeta Z] [--kappa K | --target-porosity P] [--no-cement]
 //                      [--clay-lining F] [--clay-filling F] [...] [--seed N] [--threads N] [--out DIR]
 // Keys and flags: docs/config-reference.md; the stage itself: apps/common/stage_diagenesis.cpp.
-#include "diagenesis_options.hpp"
-#include "stage_diagenesis.hpp"
-#include "summary.hpp"
+#include "command_lines.hpp"
+#include "run_app.hpp"
+#include "sedrock/stages/diagenesis_options.hpp"
+#include "sedrock/stages/stage_diagenesis.hpp"
+#include "sedrock/stages/summary.hpp"
 
 using namespace sedrock;
 

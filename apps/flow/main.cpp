@@ -6,9 +6,11 @@
 // which). Keys and flags: docs/config-reference.md; the method: docs/transport.md.
 #include <iostream>
 
-#include "flow_options.hpp"
-#include "stage_flow.hpp"
-#include "summary.hpp"
+#include "command_lines.hpp"
+#include "run_app.hpp"
+#include "sedrock/stages/flow_options.hpp"
+#include "sedrock/stages/stage_flow.hpp"
+#include "sedrock/stages/summary.hpp"
 
 using namespace sedrock;
 

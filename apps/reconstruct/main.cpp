@@ -36,24 +36,25 @@
 #include <sstream>
 #include <thread>
 
+#include "run_app.hpp"
 #include "cli_options.hpp"
-#include "config.hpp"
-#include "diagenesis_options.hpp"
-#include "flow_options.hpp"
-#include "pack_measures.hpp"
+#include "sedrock/stages/config.hpp"
+#include "sedrock/stages/diagenesis_options.hpp"
+#include "sedrock/stages/flow_options.hpp"
+#include "sedrock/stages/pack_measures.hpp"
 #include "sedrock/dem/atomic_file.hpp"
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/dem/pack.hpp"
 #include "sedrock/dem/pack_stats.hpp"
 #include "sedrock/voxel/errors.hpp"
 #include "sedrock/voxel/geometry.hpp"
-#include "stage_compact.hpp"
-#include "stage_diagenesis.hpp"
-#include "stage_flow.hpp"
-#include "stage_sediment.hpp"
-#include "stage_triaxial.hpp"
-#include "output_folder.hpp"
-#include "summary.hpp"
+#include "sedrock/stages/stage_compact.hpp"
+#include "sedrock/stages/stage_diagenesis.hpp"
+#include "sedrock/stages/stage_flow.hpp"
+#include "sedrock/stages/stage_sediment.hpp"
+#include "sedrock/stages/stage_triaxial.hpp"
+#include "sedrock/stages/output_folder.hpp"
+#include "sedrock/stages/summary.hpp"
 
 using namespace sedrock;
 using app::Json;

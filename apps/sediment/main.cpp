@@ -8,10 +8,11 @@
 // Defaults are the paper's Fig. 4 case; every config key: docs/config-reference.md.
 #include <CLI/CLI.hpp>
 
+#include "run_app.hpp"
 #include "cli_options.hpp"
-#include "config.hpp"
-#include "stage_sediment.hpp"
-#include "summary.hpp"
+#include "sedrock/stages/config.hpp"
+#include "sedrock/stages/stage_sediment.hpp"
+#include "sedrock/stages/summary.hpp"
 
 using namespace sedrock;
 

@@ -9,12 +9,13 @@
 #include <fstream>
 #include <iostream>
 
+#include "run_app.hpp"
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/dem/pack.hpp"
 #include "sedrock/dem/system.hpp"
 #include "cli_options.hpp"
 #include "omp_wait_policy.hpp"
-#include "summary.hpp"
+#include "sedrock/stages/summary.hpp"
 
 using namespace sedrock;
 

@@ -11,19 +11,19 @@
 #include <string>
 
 #include "bindings.hpp"
-#include "config.hpp"
-#include "options.hpp"
-#include "run.hpp"
-#include "run_cracks.hpp"
-#include "diagenesis_options.hpp"
-#include "flow_options.hpp"
-#include "output_folder.hpp"
+#include "sedrock/stages/config.hpp"
+#include "sedrock/stages/compression_options.hpp"
+#include "sedrock/stages/compression_run.hpp"
+#include "sedrock/stages/run_cracks.hpp"
+#include "sedrock/stages/diagenesis_options.hpp"
+#include "sedrock/stages/flow_options.hpp"
+#include "sedrock/stages/output_folder.hpp"
 #include "sedrock/dem/errors.hpp"
-#include "stage_compact.hpp"
-#include "stage_diagenesis.hpp"
-#include "stage_flow.hpp"
-#include "stage_sediment.hpp"
-#include "summary.hpp"
+#include "sedrock/stages/stage_compact.hpp"
+#include "sedrock/stages/stage_diagenesis.hpp"
+#include "sedrock/stages/stage_flow.hpp"
+#include "sedrock/stages/stage_sediment.hpp"
+#include "sedrock/stages/summary.hpp"
 
 namespace py = pybind11;
 

@@ -1,9 +1,10 @@
-# Tests of apps/common (plotting) and of the crack-analysis app (sedrock-cracks).
+# Tests of the stage layer (pictures, pack measures, the compression test's reader), of the apps'
+# command-line rules, and of the crack-analysis app (sedrock-cracks).
 find_package(PNG REQUIRED)
-sedrock_add_test(NAME test_apps_plot LABEL unit SOURCES test_plot.cpp LIBS sedrock_appcommon PNG::PNG)
-sedrock_add_test(NAME test_apps_pack_measures LABEL unit SOURCES test_pack_measures.cpp LIBS sedrock_appcommon)
+sedrock_add_test(NAME test_apps_plot LABEL unit SOURCES test_plot.cpp LIBS sedrock::stages PNG::PNG)
+sedrock_add_test(NAME test_apps_pack_measures LABEL unit SOURCES test_pack_measures.cpp LIBS sedrock::stages)
 sedrock_add_test(NAME test_apps_cli_numbers LABEL unit SOURCES test_cli_numbers.cpp LIBS sedrock_appcommon)
-sedrock_add_test(NAME test_apps_biaxial_spec LABEL unit SOURCES test_biaxial_spec.cpp LIBS sedrock_biaxial_run)
+sedrock_add_test(NAME test_apps_biaxial_spec LABEL unit SOURCES test_biaxial_spec.cpp LIBS sedrock_appcommon)
 add_executable(make_synthetic_cracks make_synthetic_cracks.cpp)
 target_link_libraries(make_synthetic_cracks PRIVATE sedrock::dem)
 find_package(nlohmann_json REQUIRED)

@@ -10,7 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "options.hpp"
+#include "command_lines.hpp"
+#include "sedrock/stages/compression_options.hpp"
 
 namespace {
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "pack_measures.hpp"
+#include "sedrock/stages/pack_measures.hpp"
 #include "sedrock/dem/random.hpp"
 
 using namespace sedrock;

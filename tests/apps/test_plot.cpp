@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <set>
 
-#include "plot.hpp"
-#include "section_picture.hpp"
+#include "sedrock/stages/plot.hpp"
+#include "sedrock/stages/section_picture.hpp"
 
 using namespace sedrock::app;
 namespace fs = std::filesystem;

@@ -1,0 +1,406 @@
+// sedrock-cracks' config reader and run (run_cracks.hpp).
+#include "sedrock/stages/run_cracks.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "sedrock/stages/crack_analysis.hpp"
+#include "sedrock/stages/crack_figures.hpp"
+#include "sedrock/dem/atomic_file.hpp"
+#include "sedrock/dem/errors.hpp"
+
+namespace sedrock::cracks {
+
+using app::Json;
+
+namespace {
+
+std::string g(double v, int digits = 6) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+Json opt_json(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+
+std::string opt_csv(const std::optional<double>& v) { return v ? g(*v, 10) : ""; }
+
+std::string mm(double m) { return g(1e3 * m, 4); }
+
+std::vector<double> parse_strains(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string tok;
+  while (std::getline(ss, tok, ',')) {
+    const auto a = tok.find_first_not_of(" \t"), b = tok.find_last_not_of(" \t");
+    const std::string t = a == std::string::npos ? "" : tok.substr(a, b - a + 1);
+    const double v = app::parse_number(t, "--strains");
+    if (v < 0) throw dem::InputError("'--strains': " + t + " is negative (strains are fractions, compression positive)");
+    out.push_back(v);
+  }
+  if (out.empty()) throw dem::InputError("'--strains' needs a comma-separated list of axial strains (fractions)");
+  return out;
+}
+
+template <class T>
+T given_or(const std::set<std::string>& given, const char* flag, const T& value, const T& otherwise) {
+  return given.count(flag) > 0 ? value : otherwise;
+}
+
+}  // namespace
+
+void read_cracks_config(app::Config& c, const std::set<std::string>& given, CracksOptions& o) {
+  // Keys of the same meaning as the options; an option given on the command line wins. Every key
+  // is read (and checked) whether or not its option overrides it (given_or evaluates both).
+  o.cracks_path = given_or(given, "--cracks", o.cracks_path, c.string("cracks", o.cracks_path));
+  o.ss_path = given_or(given, "--stress-strain", o.ss_path, c.string("stress_strain", o.ss_path));
+  o.out = given_or(given, "--out", o.out, c.string("out", o.out));
+  if (c.has("strains")) {
+    std::ostringstream list;
+    list.precision(17);
+    for (double e : c.numbers("strains", {})) list << (list.tellp() > 0 ? "," : "") << e;
+    if (list.str().empty()) throw dem::InputError(c.source() + ": config key 'strains' is an empty list");
+    o.strains = given_or(given, "--strains", o.strains, list.str());
+  }
+  o.all = given_or(given, "--all", o.all, c.boolean("all", o.all));
+  if (c.has("box_min_m")) {
+    o.box_min = given_or(given, "--box-min", o.box_min, c.number("box_min_m", 0));
+    o.have_box_min = true;
+  }
+  if (c.has("box_max_m")) {
+    o.box_max = given_or(given, "--box-max", o.box_max, c.number("box_max_m", 0));
+    o.have_box_max = true;
+  }
+  o.box_factor = given_or(given, "--box-factor", o.box_factor, c.number("box_factor", o.box_factor));
+  o.offsets = given_or(given, "--offsets", o.offsets, int(c.integer("offsets", o.offsets)));
+  o.stat = given_or(given, "--offset-stat", o.stat, c.string("offset_stat", o.stat));
+  o.count = given_or(given, "--count", o.count, c.string("count", o.count));
+  o.keep_saturated = given_or(given, "--keep-saturated", o.keep_saturated, c.boolean("keep_saturated", o.keep_saturated));
+  c.reject_unknown();
+}
+
+Json run_cracks(const CracksOptions& opt) {
+  if (opt.cracks_path.empty()) throw dem::InputError("'--cracks' (config key 'cracks') is required: the crack record");
+  app::Stopwatch clock;
+  BoxOptions bo;
+  if (opt.count == "segments") bo.count = CountMode::Segments;
+  else if (opt.count == "centres" || opt.count == "centers") bo.count = CountMode::Centres;
+  else throw dem::InputError("'--count' must be segments or centres, not '" + opt.count + "'");
+  if (opt.stat == "min") bo.statistic = voxel::OffsetStatistic::Minimum;
+  else if (opt.stat == "mean") bo.statistic = voxel::OffsetStatistic::Mean;
+  else throw dem::InputError("'--offset-stat' must be min or mean, not '" + opt.stat + "'");
+  if (opt.have_box_min) bo.box_min_m = opt.box_min;
+  if (opt.have_box_max) bo.box_max_m = opt.box_max;
+  bo.factor = opt.box_factor;
+  bo.offsets = opt.offsets;
+  bo.keep_saturated = opt.keep_saturated;
+  if (opt.bonds_given && opt.bonds <= 0) throw dem::InputError("'--bonds' must be a positive whole number");
+  if (opt.strains_given && opt.strains.find_first_not_of(" \t,") == std::string::npos)
+    throw dem::InputError("'--strains' is empty: give a comma-separated list of axial strains (fractions)");
+  if (opt.all && !opt.strains.empty()) throw dem::InputError("'--all' and '--strains' exclude each other");
+
+  // Inputs.
+  const dem::CrackRecord rec = dem::read_cracks_csv(opt.cracks_path);
+  if (rec.cracks.empty()) throw dem::InputError("'--cracks' " + opt.cracks_path + ": the record holds no cracks");
+  const std::vector<long> row_lines = data_row_lines(opt.cracks_path);
+  for (std::size_t k = 0; k < rec.cracks.size(); ++k)
+    if (!(rec.cracks[k].axial_strain >= 0))
+      throw dem::InputError("'--cracks' " + opt.cracks_path + (k < row_lines.size() ? " line " + std::to_string(row_lines[k]) : "") +
+                            ": crack " + std::to_string(rec.cracks[k].id) + " has axial_strain " + g(rec.cracks[k].axial_strain) +
+                            ", before the loading began (strains are fractions from the start of loading, compression positive)");
+  const Specimen sp = specimen_of(rec, row_lines, opt.cracks_path);
+  const std::vector<double> series = box_series(sp, rec, bo);
+  std::optional<LoadCurve> curve;
+  if (!opt.ss_path.empty()) curve = load_curve_of(dem::read_stress_strain_csv(opt.ss_path), opt.ss_path);
+  long bonds = rec.n_bonds;
+  std::string bonds_source = rec.n_bonds >= 0 ? "# n_bonds" : "none";
+  if (opt.bonds_given) {
+    if (rec.n_bonds >= 0 && rec.n_bonds != opt.bonds)
+      std::cerr << "warning: '--bonds' " << opt.bonds << " overrides the record's '# n_bonds " << rec.n_bonds << "'\n";
+    bonds = opt.bonds;
+    bonds_source = "--bonds";
+  }
+  if (bonds >= 0 && bonds < static_cast<long>(rec.cracks.size()))
+    throw dem::InputError(std::string(bonds_source == "--bonds" ? "'--bonds' " : "'# n_bonds' ") + std::to_string(bonds) +
+                          " is smaller than the record's " + std::to_string(rec.cracks.size()) + " broken bonds");
+  if (bonds <= 0) std::cerr << "warning: no bond count ('# n_bonds' in the record or '--bonds'): DP is not computed\n";
+  double last_crack = 0;
+  for (const auto& c : rec.cracks) last_crack = std::max(last_crack, c.axial_strain);
+  const double end_strain = curve ? std::max(curve->end_strain, last_crack) : last_crack;
+
+  // States.
+  std::vector<StrainState> states;
+  if (opt.all) {
+    states.push_back({end_strain, "all", -1});
+  } else if (!opt.strains.empty()) {
+    for (double e : parse_strains(opt.strains)) {
+      if (e > end_strain * (1 + 1e-9))
+        throw dem::InputError("'--strains': " + g(e) + " lies beyond the record, which ends at axial strain " +
+                              g(end_strain) + (curve ? " (stress_strain.csv)" : " (its last crack)"));
+      states.push_back({e, "user", -1});
+    }
+  } else {
+    for (int i = 0; i < 10; ++i) {
+      if (kPaperStrains[std::size_t(i)] <= end_strain * (1 + 1e-9))
+        states.push_back({kPaperStrains[std::size_t(i)], "paper", i});
+      else
+        std::cerr << "warning: the paper's strain " << kPaperStrains[std::size_t(i)]
+                  << " lies beyond the record (it ends at " << g(end_strain) << "); skipped\n";
+    }
+    if (curve) {
+      for (int i = 0; i < 10; ++i) {
+        const double e = kPaperStrains[std::size_t(i)] / kPaperPeakStrain * curve->peak_strain;
+        if (e <= end_strain * (1 + 1e-9)) states.push_back({e, "peak", i});
+        else
+          std::cerr << "warning: " << g(kPaperStrains[std::size_t(i)] / kPaperPeakStrain, 4)
+                    << " of the peak strain (" << g(e) << ") lies beyond the record; skipped\n";
+      }
+    }
+    if (states.empty())
+      throw dem::InputError("no default state lies within the record (it ends at axial strain " + g(end_strain) +
+                            "); use '--strains' or '--all'");
+  }
+
+  std::vector<StateResult> results;
+  for (const auto& st : states) results.push_back(analyse_state(rec, sp, series, bo, st, bonds, curve));
+  const auto fits = fit_equations(results, curve);
+  int spearman_states = 0;
+  const auto rho = spearman_d_strain(results, 20, &spearman_states);
+  const auto cross = d_crosses_one(results);
+  std::optional<BondCheck> check;
+  if (curve && !curve->broken_bonds.empty()) check = check_broken_bonds(rec, *curve);
+
+  // Outputs.
+  app::make_output_dir(opt.out);
+  {
+    std::ostringstream t;
+    t << "# sedrock-cracks table: one state a row; N_at_<a>mm = boxes met at box size a (all sizes of the series;"
+         " D fitted over the unsaturated ones, see summary.json)\n";
+    t << "state,set,strain,stress_pa,sigma_bar,broken_bonds,DP,D,D_error,r2,n_fitted,fit_a_max_m,fit_a_min_m";
+    for (double a : series) t << ",N_at_" << mm(a) << "mm";
+    t << "\n";
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      const auto& r = results[i];
+      double amax = 0, amin = 0;
+      int nf = 0;
+      for (std::size_t k = 0; k < r.fitted.size(); ++k)
+        if (r.fitted[k]) {
+          if (nf++ == 0) amax = series[k];
+          amin = series[k];
+        }
+      t << i << ',' << r.state.set << ',' << g(r.state.strain, 10) << ',' << opt_csv(r.stress_pa) << ','
+        << opt_csv(r.sigma_bar) << ',' << r.broken_bonds << ',' << opt_csv(r.dp) << ','
+        << (r.fit ? g(r.fit->dimension, 10) : "") << ',' << (r.fit ? g(r.fit->dimension_stderr, 10) : "") << ','
+        << (r.fit ? g(r.fit->r_squared, 10) : "") << ',' << nf << ',' << (nf ? g(amax, 10) : "") << ','
+        << (nf ? g(amin, 10) : "");
+      for (std::size_t k = 0; k < series.size(); ++k) t << ',' << (k < r.counts.size() ? g(r.counts[k].count, 10) : "");
+      t << "\n";
+    }
+    dem::write_file_atomic(opt.out + "/table.csv", t.str());
+  }
+  auto local_slopes = [&](const StateResult& r) {
+    Json s = Json::array();
+    for (std::size_t k = 0; k + 1 < r.counts.size(); ++k) {
+      const double n0 = r.counts[k].count, n1 = r.counts[k + 1].count;
+      if (n0 > 0 && n1 > 0) s.push_back(std::log(n1 / n0) / std::log(series[k] / series[k + 1]));
+      else s.push_back(nullptr);
+    }
+    return s;
+  };
+  {
+    std::ostringstream t;
+    t << "# local slopes ln(N(a_k+1)/N(a_k)) / ln(a_k/a_k+1) between neighbouring box sizes (mm)\nstate,set,strain";
+    for (std::size_t k = 0; k + 1 < series.size(); ++k) t << ",slope_" << mm(series[k]) << "_" << mm(series[k + 1]);
+    t << "\n";
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      t << i << ',' << results[i].state.set << ',' << g(results[i].state.strain, 10);
+      const Json s = local_slopes(results[i]);
+      for (std::size_t k = 0; k + 1 < series.size(); ++k)
+        t << ',' << (k < s.size() && s[k].is_number() ? g(s[k].get<double>(), 8) : "");
+      t << "\n";
+    }
+    dem::write_file_atomic(opt.out + "/local_slopes.csv", t.str());
+  }
+  {
+    std::ostringstream t;
+    t << "equation,x,n,a,a_error,b,b_error,c,c_error,r2,x_min,x_max,paper_a,paper_b,paper_c,max_difference_from_paper,note\n";
+    for (const auto& e : fits) {
+      t << e.name << ',' << e.x_name << ',' << e.x.size();
+      auto err = [&](double v) { return e.fit->n > 3 ? g(v, 10) : std::string(); };
+      if (e.fit)
+        t << ',' << g(e.fit->a, 10) << ',' << err(e.fit->a_stderr) << ',' << g(e.fit->b, 10) << ','
+          << err(e.fit->b_stderr) << ',' << g(e.fit->c, 10) << ',' << err(e.fit->c_stderr) << ','
+          << g(e.fit->r_squared, 10) << ',' << g(e.x_min, 10) << ',' << g(e.x_max, 10);
+      else
+        t << ",,,,,,,,,";
+      t << ',' << e.paper[0] << ',' << e.paper[1] << ',' << e.paper[2] << ',' << (e.fit ? g(e.max_difference, 6) : "")
+        << ',' << e.note << "\n";
+    }
+    dem::write_file_atomic(opt.out + "/fits.csv", t.str());
+  }
+  const auto figures = write_figures(opt.out, {rec, sp, results, fits, curve, bonds});
+
+  Json table = Json::array();
+  for (const auto& r : results) {
+    Json sizes = Json::array(), counts = Json::array(), all_counts = Json::array();
+    for (std::size_t k = 0; k < r.counts.size(); ++k) {
+      all_counts.push_back(r.counts[k].count);
+      if (r.fitted[k]) {
+        sizes.push_back(series[k]);
+        counts.push_back(r.counts[k].count);
+      }
+    }
+    table.push_back({{"strain", r.state.strain},
+                     {"set", r.state.set},
+                     {"paper_index", r.state.paper_index >= 0 ? Json(r.state.paper_index) : Json(nullptr)},
+                     {"stress_pa", opt_json(r.stress_pa)},
+                     {"sigma_bar", opt_json(r.sigma_bar)},
+                     {"broken_bonds", r.broken_bonds},
+                     {"DP", opt_json(r.dp)},
+                     {"D", r.fit ? Json(r.fit->dimension) : Json(nullptr)},
+                     {"D_error", r.fit ? Json(r.fit->dimension_stderr) : Json(nullptr)},
+                     {"r2", r.fit ? Json(r.fit->r_squared) : Json(nullptr)},
+                     {"box_sizes_m", sizes},
+                     {"counts", counts},
+                     {"all_counts", all_counts},
+                     {"local_slopes", local_slopes(r)},
+                     {"note", r.note}});
+  }
+  Json jf = Json::object();
+  for (const auto& e : fits) {
+    Json j{{"x", e.x_name}, {"n", e.x.size()}};
+    if (e.fit) {
+      j["a"] = e.fit->a;
+      j["b"] = e.fit->b;
+      j["c"] = e.fit->c;
+      const bool errors = e.fit->n > 3;  // three points leave no residual freedom: no errors
+      j["a_error"] = errors ? Json(e.fit->a_stderr) : Json(nullptr);
+      j["b_error"] = errors ? Json(e.fit->b_stderr) : Json(nullptr);
+      j["c_error"] = errors ? Json(e.fit->c_stderr) : Json(nullptr);
+      j["r2"] = e.fit->r_squared;
+      j["x_range"] = {e.x_min, e.x_max};
+      j["max_difference_from_paper"] = e.max_difference;
+    } else {
+      j["a"] = j["b"] = j["c"] = nullptr;
+    }
+    j["paper"] = {{"a", e.paper[0]}, {"b", e.paper[1]}, {"c", e.paper[2]}};
+    j["note"] = e.note;
+    jf[e.name] = j;
+  }
+  Json comparison = Json::array();
+  for (int i = 0; i < 10; ++i) {
+    Json row{{"paper_strain", kPaperStrains[std::size_t(i)]}, {"paper_D", kPaperD[std::size_t(i)]},
+             {"D_at_paper_strain", nullptr}, {"D_at_same_fraction_of_peak", nullptr}};
+    for (const auto& r : results)
+      if (r.state.paper_index == i && r.fit)
+        row[r.state.set == "paper" ? "D_at_paper_strain" : "D_at_same_fraction_of_peak"] = r.fit->dimension;
+    comparison.push_back(row);
+  }
+  Json dp714 = nullptr;
+  for (const auto& r : results)
+    if (r.state.set == "paper" && r.state.paper_index == 9 && r.dp) dp714 = {{"DP", *r.dp}, {"paper_DP", 0.075}};
+  const double width = sp.width();
+  const int grids = sp.dimension == 3 ? opt.offsets * opt.offsets * opt.offsets : opt.offsets * opt.offsets;
+  Json summary{
+      {"app", "sedrock-cracks"},
+      {"input_cracks", opt.cracks_path},
+      {"input_stress_strain", opt.ss_path.empty() ? Json(nullptr) : Json(opt.ss_path)},
+      {"dimension", sp.dimension},
+      {"specimen_m", {sp.box.lo[0], sp.box.hi[0], sp.box.lo[1], sp.box.hi[1], sp.box.lo[2], sp.box.hi[2]}},
+      {"specimen_from", sp.from_record ? "# box" : "bounding box of the cracks"},
+      {"n_cracks", rec.cracks.size()},
+      {"n_bonds", bonds > 0 ? Json(bonds) : Json(nullptr)},
+      {"n_bonds_from", bonds_source},
+      {"count", bo.count == CountMode::Segments ? (sp.dimension == 2 ? "segments" : "discs") : "centres"},
+      {"offsets", opt.offsets},
+      {"offset_grids", grids},
+      {"offset_statistic", opt.stat},
+      {"box_sizes_m", series},
+      {"box_factor", opt.box_factor},
+      {"box_range_default", {{"max", !bo.box_max_m}, {"min", !bo.box_min_m}}},
+      {"width_m", width},
+      {"keep_saturated", opt.keep_saturated},
+      {"peak", curve ? Json{{"strain", curve->peak_strain}, {"stress_pa", curve->peak_stress_pa}} : Json(nullptr)},
+      {"end_strain", end_strain},
+      {"table", table},
+      {"fits", jf},
+      {"spearman_D_strain", rho ? Json{{"rho", *rho}, {"states", spearman_states}, {"min_cracks", 20}} : Json(nullptr)},
+      {"D_crosses_1",
+       cross ? Json{{"strain", *cross},
+                    {"relative_to_peak", curve ? (*cross <= curve->peak_strain ? "before" : "after") : "unknown"}}
+             : Json(nullptr)},
+      {"paper_comparison", comparison},
+      {"DP_at_0.714pct", dp714},
+      {"broken_bonds_check", check ? Json{{"rows", check->rows},
+                                          {"mismatches", check->mismatches},
+                                          {"first_mismatch_step", check->first_step},
+                                          {"first_mismatch_column", check->first_column},
+                                          {"first_mismatch_record", check->first_record}}
+                                   : Json(nullptr)},
+      {"figures", figures},
+      {"wall_seconds", clock.seconds()},
+      {"seed", nullptr},  // no random draws
+      {"config", {{"strains", opt.strains}, {"all", opt.all}, {"box_min_m", opt_json(bo.box_min_m)},
+                  {"box_max_m", opt_json(bo.box_max_m)}, {"bonds", opt.bonds_given ? Json(opt.bonds) : Json(nullptr)}}}};
+  app::write_summary(opt.out, summary);
+
+  // Report.
+  std::ostringstream o;
+  o << "sedrock-cracks: " << rec.cracks.size() << " cracks (" << sp.dimension << "D), specimen "
+    << mm(sp.box.extent(0)) << " x " << mm(sp.box.extent(1)) << (sp.dimension == 3 ? " x " + mm(sp.box.extent(2)) : "")
+    << " mm (" << (sp.from_record ? "# box" : "bounding box") << "), bonds " << (bonds > 0 ? std::to_string(bonds) : "unknown")
+    << "\n  counting " << (bo.count == CountMode::Segments ? (sp.dimension == 2 ? "segments" : "discs") : "centres")
+    << ", N(a) = " << opt.stat << " over " << grids << " grid offsets, box sizes " << mm(series.front()) << " .. "
+    << mm(series.back()) << " mm by a factor " << g(opt.box_factor) << " (" << series.size() << " sizes"
+    << (opt.keep_saturated ? "" : "; sizes with more than half of the boxes occupied are not fitted") << ")\n";
+  if (curve) o << "  peak: sigma1 = " << g(1e-6 * curve->peak_stress_pa, 5) << " MPa at strain " << g(100 * curve->peak_strain, 4) << "%\n";
+  o << "  state  set    strain%  cracks   DP%     sigma/peak  D      +-      R2     fitted a (mm)\n";
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const auto& r = results[i];
+    char line[256];
+    double amax = 0, amin = 0;
+    int nf = 0;
+    for (std::size_t k = 0; k < r.fitted.size(); ++k)
+      if (r.fitted[k]) {
+        if (nf++ == 0) amax = series[k];
+        amin = series[k];
+      }
+    std::snprintf(line, sizeof line, "  %5zu  %-5s  %7.4f  %6ld  %6s  %10s  %5s  %6s  %5s  %s", i, r.state.set.c_str(),
+                  100 * r.state.strain, r.broken_bonds, r.dp ? g(100 * *r.dp, 3).c_str() : "-",
+                  r.sigma_bar ? g(*r.sigma_bar, 4).c_str() : "-", r.fit ? g(r.fit->dimension, 3).c_str() : "-",
+                  r.fit ? g(r.fit->dimension_stderr, 2).c_str() : "-", r.fit ? g(r.fit->r_squared, 3).c_str() : "-",
+                  r.fit ? (mm(amax) + " .. " + mm(amin) + " (" + std::to_string(nf) + ")").c_str() : r.note.c_str());
+    o << line << "\n";
+  }
+  for (const auto& e : fits) {
+    o << "  " << e.name << " (D against " << e.x_name << "): ";
+    auto pm = [&](double v) { return e.fit->n > 3 ? " (+-" + g(v, 2) + ")" : std::string(); };
+    if (e.fit)
+      o << "D = " << g(e.fit->a, 4) << pm(e.fit->a_stderr) << " x^2 + " << g(e.fit->b, 4) << pm(e.fit->b_stderr)
+        << " x + " << g(e.fit->c, 4) << pm(e.fit->c_stderr) << ", R2 " << g(e.fit->r_squared, 3) << ", " << e.x.size()
+        << " states, x in [" << g(e.x_min, 4) << ", " << g(e.x_max, 4) << "]; paper " << e.paper[0] << ", "
+        << e.paper[1] << ", " << e.paper[2] << ": max difference " << g(e.max_difference, 3) << "\n";
+    else
+      o << "no fit (" << e.note << ")\n";
+  }
+  o << "  Spearman rho(D, strain) over " << spearman_states << " states with >= 20 cracks: "
+    << (rho ? g(*rho, 3) : std::string("n/a")) << "\n";
+  o << "  D crosses 1 at strain " << (cross ? g(100 * *cross, 4) + "%" : std::string("n/a"))
+    << (cross && curve ? (*cross <= curve->peak_strain ? " (before the peak)" : " (after the peak)") : "") << "\n";
+  if (check)
+    o << "  broken_bonds column against the record (cracks with step <= the row's step): " << check->rows << " rows, "
+      << check->mismatches << " mismatches"
+      << (check->mismatches ? " (first at step " + std::to_string(check->first_step) + ": column " +
+                                  std::to_string(check->first_column) + ", record " + std::to_string(check->first_record) + ")"
+                            : "")
+      << "\n";
+  o << "  wrote table.csv, local_slopes.csv, fits.csv, summary.json and " << figures.size() << " figures to " << opt.out << "\n";
+  std::cout << o.str();
+  if (check && check->mismatches)
+    std::cerr << "warning: the broken_bonds column disagrees with the crack record on " << check->mismatches << " rows\n";
+  return summary;
+}
+
+}  // namespace sedrock::cracks
