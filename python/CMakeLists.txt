@@ -12,7 +12,7 @@ find_package(pybind11 2.6 CONFIG REQUIRED)
 
 pybind11_add_module(sedrock_python MODULE
   src/module.cpp src/bind_pack.cpp src/bind_labels.cpp src/bind_cracks.cpp src/bind_run.cpp)
-# sedrock_appcommon: the stage runners and config readers the apps use (their one copy).
+# sedrock::stages: the stage runners and config readers the apps use (their one copy).
 target_link_libraries(sedrock_python PRIVATE sedrock::stages)
 set(SEDROCK_PYTHON_BUILD_DIR ${PROJECT_BINARY_DIR}/python/sedrock)
 set_target_properties(sedrock_python PROPERTIES OUTPUT_NAME _sedrock

@@ -2,7 +2,7 @@
 //   sedrock-diagenesis --pack FILE [--config FILE] [--region x0,x1,y0,y1,z0,z1] [--voxel M]
 //                      [--xi X] [--zeta Z] [--kappa K | --target-porosity P] [--no-cement]
 //                      [--clay-lining F] [--clay-filling F] [...] [--seed N] [--threads N] [--out DIR]
-// Keys and flags: docs/config-reference.md; the stage itself: apps/common/stage_diagenesis.cpp.
+// Keys and flags: docs/config-reference.md; the stage itself: stages/src/stage_diagenesis.cpp.
 #include "command_lines.hpp"
 #include "run_app.hpp"
 #include "sedrock/stages/diagenesis_options.hpp"

@@ -1,6 +1,6 @@
 // sedrock-reconstruct: the whole depositional chain in one process — sedimentation (Sec. III.A),
 // compaction (Sec. III.B), Eq. 16 cement and clay (Sec. III.C) — each stage through the same
-// code as its single-stage app (apps/common/stage_*.cpp), each in its own folder:
+// code as its single-stage app (stages/src/stage_*.cpp), each in its own folder:
 //   DIR/1-sediment  pack.csv, initial.vtp, final.vtp, section_xz.png, summary.json
 //   DIR/2-compact   pack.csv, final.vtp, section_xz.png, summary.json
 //   DIR/3-cement    labels.tif, labels.vdb, section_*.png, profiles.csv, s2.csv, summary.json
@@ -9,7 +9,7 @@
 //                   sub-volume (genesis.json, bonds_geometry.csv, specimen_labels.tif,
 //                   stress_strain.csv, cracks.csv, pictures, summary.json; stage_triaxial.hpp)
 //   DIR/6-flow      with --flow: the final image's permeability and formation factor along x, y, z
-//                   (velocity_*.vti, speed_*.png, summary.json; apps/common/stage_flow.hpp)
+//                   (velocity_*.vti, speed_*.png, summary.json; stages/include/sedrock/stages/stage_flow.hpp)
 //   DIR/summary.json  every stage's porosity in the diagenesis region, the last as porosity_final,
 //                     κ, connected porosity, specific surface and S2 of the final image, timings,
 //                     seed and version

@@ -49,7 +49,7 @@ __all__ = [
     "run",
 ]
 
-STAGES = ("sediment", "compact", "diagenesis", "flow", "biaxial", "cracks")
+STAGES = ("sediment", "compact", "diagenesis", "flow", "biaxial", "cracks", "calibrate")
 
 _LABELS = {"pore": 0, "grain": 1, "cement": 2, "clay": 3}
 
@@ -234,10 +234,12 @@ def run(stage: str, config: Optional[dict] = None, out=None, threads: Optional[i
         progress: Optional[Callable] = None) -> dict:
     """Run one of the apps' stages with the apps' own code; returns its summary as a dict.
 
-    stage: 'sediment', 'compact', 'diagenesis', 'flow', 'biaxial' or 'cracks' (the stages of
-    sedrock-sediment, -compact, -diagenesis, -flow, -biaxial and -cracks; the biaxial test is the
-    triaxial one with ``{"dimension": 3}``, and it makes its own specimen; the crack analysis reads
-    ``{"cracks": "cracks.csv", "stress_strain": "stress_strain.csv"}``). config: a dict with the keys of the stage's TOML config
+    stage: 'sediment', 'compact', 'diagenesis', 'flow', 'biaxial', 'cracks' or 'calibrate' (the
+    stages of sedrock-sediment, -compact, -diagenesis, -flow, -biaxial, -cracks and -calibrate; the
+    biaxial test is the triaxial one with ``{"dimension": 3}``, and it makes its own specimen; the
+    crack analysis reads ``{"cracks": "cracks.csv", "stress_strain": "stress_strain.csv"}``; the
+    calibration its targets from ``{"calibrate": {"target_e_pa": ..., "target_peak_pa": ...}}`` and
+    the compression test's keys beside them). config: a dict with the keys of the stage's TOML config
     (docs/config-reference.md), sections as nested dicts, e.g. ``{"seed": 3, "pack": {"grains":
     500}}``; the input file is a key (compact: ``{"compact": {"pack": "pack.csv"}}``, diagenesis:
     ``"pack"``, flow: ``{"flow": {"image": ...}}``). out: the output folder, as the app's --out (the

@@ -1,5 +1,5 @@
 // sedrock.run(stage, config, out, threads, progress): a stage of the apps, run from Python with
-// the apps' own code (apps/common's stage runners and config readers), its config a dict with the
+// the apps' own code (sedrock::stages' runners and config readers), its config a dict with the
 // keys of the TOML configs (docs/config-reference.md; nested dicts for sections). The GIL is
 // released while the stage runs; the progress reports of the DEM stages call back into Python,
 // where Ctrl-C (and an exception in the callback) stops the run.
@@ -15,6 +15,7 @@
 #include "sedrock/stages/compression_options.hpp"
 #include "sedrock/stages/compression_run.hpp"
 #include "sedrock/stages/run_cracks.hpp"
+#include "sedrock/stages/calibration.hpp"
 #include "sedrock/stages/diagenesis_options.hpp"
 #include "sedrock/stages/flow_options.hpp"
 #include "sedrock/stages/output_folder.hpp"
@@ -92,9 +93,10 @@ const char* app_of(const std::string& stage) {
   if (stage == "flow") return "sedrock-flow";
   if (stage == "biaxial") return "sedrock-biaxial";
   if (stage == "cracks") return "sedrock-cracks";
+  if (stage == "calibrate") return "sedrock-calibrate";
   throw dem::InputError("'stage': '" + stage +
-                        "' is not a stage this module runs (sediment, compact, diagenesis, flow, biaxial, cracks; "
-                        "calibrate and reconstruct through their apps for now)");
+                        "' is not a stage this module runs (sediment, compact, diagenesis, flow, biaxial, cracks, "
+                        "calibrate; reconstruct through its app for now)");
 }
 
 /// Read the stage's config (every key checked, unknown keys refused) and run it into `out`.
@@ -136,6 +138,24 @@ app::Json run_stage(const std::string& stage, app::Config& cfg, const std::strin
     }
     app::read_run_spec_config(cfg, f, spec);
     return app::run_compression(spec);
+  }
+  if (stage == "calibrate") {  // the [calibrate] targets, then the compression test's keys
+    app::CalibrationTargets t;
+    app::read_calibration_config(cfg, t);
+    app::check_calibration_targets(t);
+    app::BiaxialFlags f;
+    if (threads) {
+      f.threads = *threads;
+      f.given.insert("--threads");
+    }
+    if (!cfg.has("specimen.scale")) {  // the app's default: a fifth of the paper's specimen
+      f.scale = 0.2;
+      f.given.insert("--scale");
+    }
+    app::RunSpec base;
+    base.out = out + "/eval";
+    app::read_run_spec_config(cfg, f, base);
+    return app::run_calibration(base, t, out);
   }
   if (stage == "cracks") {  // no threads: the box counting is serial
     if (cfg.has("out")) throw dem::InputError("config key 'out': give the output folder as run()'s 'out'");

@@ -136,7 +136,12 @@ def test_a_crack_analysis_equals_the_apps(tmp_path):
         # found by test_config_fuzz.py: a huge integer inside a list escaped as a RuntimeError
         ("sediment", {"pack": {"box_m": [0, 2**70]}}, "'pack.box_m': an integer in the list does not fit in 64 bits"),
         ("compact", {}, "'compact.pack' is required"),
-        ("calibrate", {}, "'stage': 'calibrate' is not one of"),
+        ("reconstruct", {}, "'stage': 'reconstruct' is not one of"),
+        ("calibrate", {}, "'--target-e' (calibrate.target_e_pa) is required"),
+        ("calibrate", {"calibrate": {"target_e_pa": 1e10, "target_peak_pa": 1e8, "tolerance": 0.5}},
+         "'--tolerance' (calibrate.tolerance) must lie in"),
+        ("calibrate", {"calibrate": {"target_e_pa": 1e10, "target_peak_pa": 1e8}, "test": {"rat": 1}},
+         "unknown config key 'test.rat'"),
         ("cracks", {}, "'--cracks' (config key 'cracks') is required"),
         ("cracks", {"cracks": "x.csv", "box_factr": 2}, "unknown config key 'box_factr'"),
     ],

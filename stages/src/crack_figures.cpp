@@ -1,4 +1,4 @@
-// Figures of sedrock-cracks through apps/common/plot.hpp.
+// Figures of sedrock-cracks through stages/include/sedrock/stages/plot.hpp.
 #include "sedrock/stages/crack_figures.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Unit tier: what sedrock-biaxial reads from its config (apps/biaxial/options.*), called directly:
+// Unit tier: what sedrock-biaxial reads from its config (stages/*/compression_options.*), called directly:
 // the grain count a specimen gets when 'specimen.n_grains' = 0 (issue 21, class 4: the 2D count
 // divided an area by a sphere volume and reported a solid fraction of 1987.9).
 #include <gtest/gtest.h>

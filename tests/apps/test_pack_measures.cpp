@@ -1,4 +1,4 @@
-// Unit tests of apps/common/pack_measures: the voxel porosity of a periodic pack sees the grains
+// Unit tests of stages/src/pack_measures: the voxel porosity of a periodic pack sees the grains
 // across its faces, and the golden layer spans a periodic axis.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Unit: the PNG plotting module of apps/common, drawn by cairo (canvas pixel sets, text boxes and
+// Unit: the pictures of sedrock::stages (plot.hpp, section_picture.hpp), drawn by cairo (canvas pixel sets, text boxes and
 // the font, ticks, a plot written as a valid PNG of the asked size, titles that fit, the segment
 // map's aspect ratio, the legend, colour bar and scale bar, the labelled section).
 #include <gtest/gtest.h>
