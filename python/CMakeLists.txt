@@ -37,7 +37,7 @@ if(SEDROCK_BUILD_TESTS)
   add_test(NAME python.pytest
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES LABELS "unit;python" TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SEDROCK_SOURCE_DIR=${PROJECT_SOURCE_DIR};SEDROCK_SEDIMENT_EXE=$<TARGET_FILE:sedrock-sediment>;SEDROCK_BIAXIAL_EXE=$<TARGET_FILE:sedrock-biaxial>;SEDROCK_CRACKS_EXE=$<TARGET_FILE:sedrock-cracks>")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SEDROCK_SOURCE_DIR=${PROJECT_SOURCE_DIR};SEDROCK_SEDIMENT_EXE=$<TARGET_FILE:sedrock-sediment>;SEDROCK_BIAXIAL_EXE=$<TARGET_FILE:sedrock-biaxial>;SEDROCK_CRACKS_EXE=$<TARGET_FILE:sedrock-cracks>;SEDROCK_RECONSTRUCT_EXE=$<TARGET_FILE:sedrock-reconstruct>")
   # The examples of examples/python end to end (a 2,000-grain sedimentation and compaction, its
   # cement, a synthetic crack record): their own tier, about half a minute.
   add_test(NAME python.examples

@@ -49,7 +49,7 @@ __all__ = [
     "run",
 ]
 
-STAGES = ("sediment", "compact", "diagenesis", "flow", "biaxial", "cracks", "calibrate")
+STAGES = ("sediment", "compact", "diagenesis", "flow", "biaxial", "cracks", "calibrate", "reconstruct")
 
 _LABELS = {"pore": 0, "grain": 1, "cement": 2, "clay": 3}
 
@@ -234,8 +234,9 @@ def run(stage: str, config: Optional[dict] = None, out=None, threads: Optional[i
         progress: Optional[Callable] = None) -> dict:
     """Run one of the apps' stages with the apps' own code; returns its summary as a dict.
 
-    stage: 'sediment', 'compact', 'diagenesis', 'flow', 'biaxial', 'cracks' or 'calibrate' (the
-    stages of sedrock-sediment, -compact, -diagenesis, -flow, -biaxial, -cracks and -calibrate; the
+    stage: 'sediment', 'compact', 'diagenesis', 'flow', 'biaxial', 'cracks', 'calibrate' or
+    'reconstruct' (the apps sedrock-sediment, -compact, -diagenesis, -flow, -biaxial, -cracks,
+    -calibrate and -reconstruct, the whole chain with its config's sections; the
     biaxial test is the triaxial one with ``{"dimension": 3}``, and it makes its own specimen; the
     crack analysis reads ``{"cracks": "cracks.csv", "stress_strain": "stress_strain.csv"}``; the
     calibration its targets from ``{"calibrate": {"target_e_pa": ..., "target_peak_pa": ...}}`` and

@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,7 @@
 #include "sedrock/stages/compression_run.hpp"
 #include "sedrock/stages/run_cracks.hpp"
 #include "sedrock/stages/calibration.hpp"
+#include "sedrock/stages/chain.hpp"
 #include "sedrock/stages/diagenesis_options.hpp"
 #include "sedrock/stages/flow_options.hpp"
 #include "sedrock/stages/output_folder.hpp"
@@ -94,14 +96,30 @@ const char* app_of(const std::string& stage) {
   if (stage == "biaxial") return "sedrock-biaxial";
   if (stage == "cracks") return "sedrock-cracks";
   if (stage == "calibrate") return "sedrock-calibrate";
+  if (stage == "reconstruct") return "sedrock-reconstruct";
   throw dem::InputError("'stage': '" + stage +
                         "' is not a stage this module runs (sediment, compact, diagenesis, flow, biaxial, cracks, "
-                        "calibrate; reconstruct through its app for now)");
+                        "calibrate, reconstruct)");
 }
 
 /// Read the stage's config (every key checked, unknown keys refused) and run it into `out`.
-app::Json run_stage(const std::string& stage, app::Config& cfg, const std::string& out, std::optional<int> threads) {
+app::Json run_stage(const std::string& stage, app::Config& cfg, const std::string& out, std::optional<int> threads,
+                    const toml::table& table) {
   if (threads) app::check_threads(*threads, "threads");
+  if (stage == "reconstruct") {  // the chain reads its config as TOML text (run.json keeps it)
+    app::ChainRequest r;
+    r.out = out;
+    r.config_path = "(config dict)";
+    std::ostringstream text;
+    text << table << "\n";
+    r.config_text = text.str();
+    if (r.config_text.find_first_not_of(" \n") == std::string::npos) r.config_text = "# (an empty config dict)\n";
+    if (threads) {
+      r.threads = *threads;
+      r.given.insert("--threads");
+    }
+    return app::run_chain(r);
+  }
   if (stage == "sediment") {
     app::SedimentOverrides o;
     if (threads) o.threads = *threads;
@@ -178,7 +196,8 @@ py::object run(const std::string& stage, const py::dict& config, const std::stri
                const py::object& progress) {
   const char* app_name = app_of(stage);
   if (out.empty()) throw dem::InputError("'out' must not be empty");
-  app::Config cfg = app::Config::from_table(table_of(config, ""), "(config dict)");
+  const toml::table table = table_of(config, "");
+  app::Config cfg = app::Config::from_table(table, "(config dict)");
   // Every report checks for Ctrl-C and calls `progress` (step, figure of merit, seconds left or None).
   app::set_progress_sink([&progress](const app::ProgressReport& r) {
     py::gil_scoped_acquire gil;
@@ -198,7 +217,7 @@ py::object run(const std::string& stage, const py::dict& config, const std::stri
   {
     py::gil_scoped_release release;
     try {
-      summary = run_stage(stage, cfg, out, threads);
+      summary = run_stage(stage, cfg, out, threads, table);
     } catch (const Stopped&) {
       stopped = true;
     } catch (...) {

@@ -101,6 +101,47 @@ def test_a_compression_test_equals_the_apps(tmp_path):
     assert manifest["writer"] == "sedrock-biaxial" and manifest["complete"]
 
 
+CHAIN = {"seed": 11, "pack": {"grains": 150, "box_m": [0, 1.4e-3, 0, 1.4e-3, 0, 6e-3]}, "settle": {"max_steps": 3000},
+         "compact": {"reduction": 0.05},
+         "diagenesis": {"region_m": [0.5e-3, 0.9e-3, 0.5e-3, 0.9e-3, 0.2e-3, 0.6e-3], "voxel_m": 1.0e-5, "kappa": 0.1},
+         "output": {"progress_every": 0}}
+CHAIN_TOML = """seed = 11
+[pack]
+grains = 150
+box_m = [0, 1.4e-3, 0, 1.4e-3, 0, 6e-3]
+[settle]
+max_steps = 3000
+[compact]
+reduction = 0.05
+[diagenesis]
+region_m = [0.5e-3, 0.9e-3, 0.5e-3, 0.9e-3, 0.2e-3, 0.6e-3]
+voxel_m = 1.0e-5
+kappa = 0.1
+[output]
+progress_every = 0
+"""
+
+
+def test_the_chain_equals_the_apps(tmp_path):
+    # sedrock-reconstruct's three stages on 150 grains (a second): the same packs and image to the
+    # byte and the same chain summary as the app on the same config, but for the clocks and the name.
+    s = sedrock.run("reconstruct", CHAIN, tmp_path / "py", threads=1)
+    (tmp_path / "c.toml").write_text(CHAIN_TOML)
+    subprocess.run([os.environ["SEDROCK_RECONSTRUCT_EXE"], "--config", str(tmp_path / "c.toml"), "--out",
+                    str(tmp_path / "app"), "--threads", "1"], check=True, capture_output=True)
+    for f in ("1-sediment/pack.csv", "2-compact/pack.csv", "3-cement/labels.tif"):
+        assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "app" / f).read_bytes(), f
+    app = json.loads((tmp_path / "app" / "summary.json").read_text())
+    for key in set(app) | set(s):
+        if not key.startswith("wall_seconds") and key not in ("stages", "config_file"):
+            assert s.get(key) == app.get(key), key
+    assert [t["porosity"] for t in s["stages"]] == [t["porosity"] for t in app["stages"]]
+    assert s["config_file"] == "(config dict)" and s["app"] == "sedrock-reconstruct"
+    # The run's record keeps the dict as TOML text, which a resume reads back.
+    record = json.loads((tmp_path / "py" / "run.json").read_text())
+    assert "grains = 150" in record["config_text"]
+
+
 def test_a_crack_analysis_equals_the_apps(tmp_path):
     # The crack record of the small compression test above, loaded on to 0.8% so that bonds break,
     # analysed from Python and by sedrock-cracks with the same keys: the same tables and summary.
@@ -136,7 +177,9 @@ def test_a_crack_analysis_equals_the_apps(tmp_path):
         # found by test_config_fuzz.py: a huge integer inside a list escaped as a RuntimeError
         ("sediment", {"pack": {"box_m": [0, 2**70]}}, "'pack.box_m': an integer in the list does not fit in 64 bits"),
         ("compact", {}, "'compact.pack' is required"),
-        ("reconstruct", {}, "'stage': 'reconstruct' is not one of"),
+        ("chain", {}, "'stage': 'chain' is not one of"),
+        ("reconstruct", {"diagenesis": {"zeta": "one"}}, "'diagenesis.zeta'"),
+        ("reconstruct", {"compact": {"reducton": 0.1}}, "unknown config key 'compact.reducton'"),
         ("calibrate", {}, "'--target-e' (calibrate.target_e_pa) is required"),
         ("calibrate", {"calibrate": {"target_e_pa": 1e10, "target_peak_pa": 1e8, "tolerance": 0.5}},
          "'--tolerance' (calibrate.tolerance) must lie in"),
