@@ -29,6 +29,13 @@ checkpoint_every = 1000
 """
 
 
+def assert_same_summary(s, app, but):
+    """Every key of the two summaries holds the same value, but for the keys in `but`."""
+    for key in set(app) | set(s):
+        if key not in but:
+            assert s.get(key) == app.get(key), key
+
+
 def test_sedimentation_equals_the_apps(tmp_path):
     reports = []
     s = sedrock.run("sediment", SMALL, tmp_path / "py", threads=1, progress=lambda *r: reports.append(r))
@@ -39,9 +46,7 @@ def test_sedimentation_equals_the_apps(tmp_path):
     assert (tmp_path / "py" / "pack.csv").read_bytes() == (tmp_path / "app" / "pack.csv").read_bytes()
     app = json.loads((tmp_path / "app" / "summary.json").read_text())
     assert s == json.loads((tmp_path / "py" / "summary.json").read_text())
-    for key in set(app) | set(s):
-        if key not in ("wall_seconds", "config"):
-            assert s.get(key) == app.get(key), key
+    assert_same_summary(s, app, but=("wall_seconds", "config"))
     assert s["config"]["file"] == "(config dict)"
     assert {k: v for k, v in s["config"].items() if k != "file"} == {k: v for k, v in app["config"].items() if k != "file"}
     assert s["seed"] == 11 and s["version"] == sedrock.__version__
@@ -92,9 +97,7 @@ def test_a_compression_test_equals_the_apps(tmp_path):
     for f in ("stress_strain.csv", "specimen.csv", "bonds.csv"):
         assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "app" / f).read_bytes(), f
     app = json.loads((tmp_path / "app" / "summary.json").read_text())
-    for key in set(app) | set(s):
-        if key not in ("wall_seconds", "config"):
-            assert s.get(key) == app.get(key), key
+    assert_same_summary(s, app, but=("wall_seconds", "config"))
     assert {k: v for k, v in s["config"].items() if k != "file"} == {k: v for k, v in app["config"].items() if k != "file"}
     assert s["app"] == "sedrock-biaxial" and s["youngs_modulus_pa"] > 0
     manifest = json.loads((tmp_path / "py" / ".sedrock-run.json").read_text())
@@ -132,9 +135,7 @@ def test_the_chain_equals_the_apps(tmp_path):
     for f in ("1-sediment/pack.csv", "2-compact/pack.csv", "3-cement/labels.tif"):
         assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "app" / f).read_bytes(), f
     app = json.loads((tmp_path / "app" / "summary.json").read_text())
-    for key in set(app) | set(s):
-        if not key.startswith("wall_seconds") and key not in ("stages", "config_file"):
-            assert s.get(key) == app.get(key), key
+    assert_same_summary(s, app, but=("wall_seconds_stages", "wall_seconds_this_process", "stages", "config_file"))
     assert [t["porosity"] for t in s["stages"]] == [t["porosity"] for t in app["stages"]]
     assert s["config_file"] == "(config dict)" and s["app"] == "sedrock-reconstruct"
     # The run's record keeps the dict as TOML text, which a resume reads back.
@@ -157,9 +158,7 @@ def test_a_crack_analysis_equals_the_apps(tmp_path):
     for f in ("table.csv", "local_slopes.csv", "fits.csv"):
         assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "app" / f).read_bytes(), f
     app = json.loads((tmp_path / "app" / "summary.json").read_text())
-    for key in set(app) | set(s):
-        if key != "wall_seconds":
-            assert s.get(key) == app.get(key), key
+    assert_same_summary(s, app, but=("wall_seconds",))
     assert s["app"] == "sedrock-cracks" and s["box_factor"] == 1.5
     assert s["table"] and s["n_cracks"] > 0, "the record has cracks and states to count"
 
