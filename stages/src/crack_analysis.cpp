@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -203,6 +204,25 @@ LoadCurve load_curve_of(const dem::StressStrainTable& t, const std::string& sour
   if (!(c.peak_stress_pa > 0))
     throw dem::InputError(source + ": column 'sigma1_pa' is nowhere positive (compression is positive)");
   return c;
+}
+
+dem::CrackRecord null_record(const dem::CrackRecord& rec, const Specimen& sp, std::uint64_t seed) {
+  dem::CrackRecord out = rec;
+  std::mt19937_64 rng(seed);
+  // Uniform in [0, 1) from the top 53 bits: the same numbers with every standard library.
+  auto u = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  for (auto& c : out.cracks) {
+    for (int a = 0; a < sp.dimension; ++a)
+      c.x_m[a] = sp.box.lo[std::size_t(a)] + u() * (sp.box.hi[std::size_t(a)] - sp.box.lo[std::size_t(a)]);
+    if (sp.dimension == 2) {
+      const double t = M_PI * u();
+      c.normal = dem::Vec3(std::cos(t), std::sin(t), 0.0);
+    } else {
+      const double z = 2 * u() - 1, phi = 2 * M_PI * u(), s = std::sqrt(std::max(0.0, 1 - z * z));
+      c.normal = dem::Vec3(s * std::cos(phi), s * std::sin(phi), z);
+    }
+  }
+  return out;
 }
 
 StateResult analyse_state(const dem::CrackRecord& rec, const Specimen& sp, const std::vector<double>& series,

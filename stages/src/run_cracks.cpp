@@ -78,6 +78,9 @@ void read_cracks_config(app::Config& c, const std::set<std::string>& given, Crac
   o.stat = given_or(given, "--offset-stat", o.stat, c.string("offset_stat", o.stat));
   o.count = given_or(given, "--count", o.count, c.string("count", o.count));
   o.keep_saturated = given_or(given, "--keep-saturated", o.keep_saturated, c.boolean("keep_saturated", o.keep_saturated));
+  const long null_seed = c.integer("null_seed", static_cast<long>(o.null_seed));
+  if (null_seed < 0) throw dem::InputError(c.source() + ": config key 'null_seed' must be >= 0, got " + std::to_string(null_seed));
+  o.null_seed = static_cast<std::uint64_t>(null_seed);
   c.reject_unknown();
 }
 
@@ -165,6 +168,13 @@ Json run_cracks(const CracksOptions& opt) {
 
   std::vector<StateResult> results;
   for (const auto& st : states) results.push_back(analyse_state(rec, sp, series, bo, st, bonds, curve));
+  // The null model: the same cracks at random places and orientations, the same boxes.
+  const dem::CrackRecord null_rec = null_record(rec, sp, opt.null_seed);
+  std::vector<StateResult> null_results;
+  for (const auto& st : states) null_results.push_back(analyse_state(null_rec, sp, series, bo, st, bonds, curve));
+  auto d_null = [&](std::size_t i) -> std::optional<double> {
+    return null_results[i].fit ? std::optional<double>(null_results[i].fit->dimension) : std::nullopt;
+  };
   const auto fits = fit_equations(results, curve);
   int spearman_states = 0;
   const auto rho = spearman_d_strain(results, 20, &spearman_states);
@@ -178,7 +188,7 @@ Json run_cracks(const CracksOptions& opt) {
     std::ostringstream t;
     t << "# sedrock-cracks table: one state a row; N_at_<a>mm = boxes met at box size a (all sizes of the series;"
          " D fitted over the unsaturated ones, see summary.json)\n";
-    t << "state,set,strain,stress_pa,sigma_bar,broken_bonds,DP,D,D_error,r2,n_fitted,fit_a_max_m,fit_a_min_m";
+    t << "state,set,strain,stress_pa,sigma_bar,broken_bonds,DP,D,D_error,r2,n_fitted,fit_a_max_m,fit_a_min_m,D_null";
     for (double a : series) t << ",N_at_" << mm(a) << "mm";
     t << "\n";
     for (std::size_t i = 0; i < results.size(); ++i) {
@@ -194,7 +204,7 @@ Json run_cracks(const CracksOptions& opt) {
         << opt_csv(r.sigma_bar) << ',' << r.broken_bonds << ',' << opt_csv(r.dp) << ','
         << (r.fit ? g(r.fit->dimension, 10) : "") << ',' << (r.fit ? g(r.fit->dimension_stderr, 10) : "") << ','
         << (r.fit ? g(r.fit->r_squared, 10) : "") << ',' << nf << ',' << (nf ? g(amax, 10) : "") << ','
-        << (nf ? g(amin, 10) : "");
+        << (nf ? g(amin, 10) : "") << ',' << opt_csv(d_null(i));
       for (std::size_t k = 0; k < series.size(); ++k) t << ',' << (k < r.counts.size() ? g(r.counts[k].count, 10) : "");
       t << "\n";
     }
@@ -243,7 +253,8 @@ Json run_cracks(const CracksOptions& opt) {
   const auto figures = write_figures(opt.out, {rec, sp, results, fits, curve, bonds});
 
   Json table = Json::array();
-  for (const auto& r : results) {
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const StateResult& r = results[i];
     Json sizes = Json::array(), counts = Json::array(), all_counts = Json::array();
     for (std::size_t k = 0; k < r.counts.size(); ++k) {
       all_counts.push_back(r.counts[k].count);
@@ -261,6 +272,8 @@ Json run_cracks(const CracksOptions& opt) {
                      {"DP", opt_json(r.dp)},
                      {"D", r.fit ? Json(r.fit->dimension) : Json(nullptr)},
                      {"D_error", r.fit ? Json(r.fit->dimension_stderr) : Json(nullptr)},
+                     {"D_null", opt_json(d_null(i))},
+                     {"D_minus_null", r.fit && d_null(i) ? Json(r.fit->dimension - *d_null(i)) : Json(nullptr)},
                      {"r2", r.fit ? Json(r.fit->r_squared) : Json(nullptr)},
                      {"box_sizes_m", sizes},
                      {"counts", counts},
@@ -322,6 +335,9 @@ Json run_cracks(const CracksOptions& opt) {
       {"box_range_default", {{"max", !bo.box_max_m}, {"min", !bo.box_min_m}}},
       {"width_m", width},
       {"keep_saturated", opt.keep_saturated},
+      {"null_model", {{"seed", opt.null_seed},
+                      {"what", "the same cracks (strain, length, mode) at centres uniform in the specimen box and "
+                               "uniformly random orientations, counted with the same boxes"}}},
       {"peak", curve ? Json{{"strain", curve->peak_strain}, {"stress_pa", curve->peak_stress_pa}} : Json(nullptr)},
       {"end_strain", end_strain},
       {"table", table},

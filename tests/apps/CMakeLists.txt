@@ -45,3 +45,4 @@ target_compile_definitions(test_flow_app PRIVATE
 add_dependencies(test_flow_app sedrock-flow)
 gtest_discover_tests(test_flow_app TEST_FILTER "FlowApp.*" PROPERTIES LABELS verification TIMEOUT ${SEDROCK_T300})
 gtest_discover_tests(test_flow_app TEST_FILTER "FlowAppErrors.*" TEST_SUFFIX "" PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})
+sedrock_add_test(NAME test_apps_crack_null_model LABEL unit SOURCES test_crack_null_model.cpp LIBS sedrock::stages)

@@ -87,6 +87,13 @@ struct StateResult {
   std::string note;                      ///< why there is no D
 };
 
+/// @brief The null model of a record's geometry (issue 19): the same cracks (strain, length, mode,
+/// id) at centres drawn uniformly in the specimen's box and with normals drawn uniformly (2D: an
+/// angle in [0, π) in the plane; 3D: a direction on the sphere), from a 64-bit Mersenne twister
+/// seeded with `seed`. Counted with the same boxes as the record, its D says how much of the
+/// record's D the crack count and sizes alone give.
+dem::CrackRecord null_record(const dem::CrackRecord& record, const Specimen& specimen, std::uint64_t seed);
+
 /// @brief Count, fit and measure one state. `bonds` <= 0: no DP.
 StateResult analyse_state(const dem::CrackRecord& record, const Specimen& specimen, const std::vector<double>& series,
                           const BoxOptions& options, const StrainState& state, long bonds,

@@ -3,6 +3,7 @@
 // loading curve), counts boxes at each state and writes the tables, pictures and summary.json.
 // Used by sedrock-cracks and by the Python module's sedrock.run("cracks", ...).
 #pragma once
+#include <cstdint>
 #include <set>
 #include <string>
 
@@ -27,6 +28,7 @@ struct CracksOptions {
   int offsets = 4;                           ///< grid offsets per axis
   std::string count = "segments", stat = "min";
   bool keep_saturated = false;
+  std::uint64_t null_seed = 1;               ///< the null model's random seed (key 'null_seed')
 };
 
 /// @brief Read the config's keys into `o`; a flag in `given` ("--out", "--box-min", …) keeps the
