@@ -102,6 +102,16 @@ const char* app_of(const std::string& stage) {
                         "calibrate, reconstruct)");
 }
 
+/// The compression test's flags from run()'s arguments: only `threads` stands for a flag.
+app::BiaxialFlags biaxial_flags(std::optional<int> threads) {
+  app::BiaxialFlags f;
+  if (threads) {
+    f.threads = *threads;
+    f.given.insert("--threads");
+  }
+  return f;
+}
+
 /// Read the stage's config (every key checked, unknown keys refused) and run it into `out`.
 app::Json run_stage(const std::string& stage, app::Config& cfg, const std::string& out, std::optional<int> threads,
                     const toml::table& table) {
@@ -149,11 +159,7 @@ app::Json run_stage(const std::string& stage, app::Config& cfg, const std::strin
   if (stage == "biaxial") {  // the config's 'dimension' picks the biaxial (2) or triaxial (3) test
     app::RunSpec spec;
     spec.out = out;
-    app::BiaxialFlags f;
-    if (threads) {
-      f.threads = *threads;
-      f.given.insert("--threads");
-    }
+    app::BiaxialFlags f = biaxial_flags(threads);
     app::read_run_spec_config(cfg, f, spec);
     return app::run_compression(spec);
   }
@@ -161,11 +167,7 @@ app::Json run_stage(const std::string& stage, app::Config& cfg, const std::strin
     app::CalibrationTargets t;
     app::read_calibration_config(cfg, t);
     app::check_calibration_targets(t);
-    app::BiaxialFlags f;
-    if (threads) {
-      f.threads = *threads;
-      f.given.insert("--threads");
-    }
+    app::BiaxialFlags f = biaxial_flags(threads);
     if (!cfg.has("specimen.scale")) {  // the app's default: a fifth of the paper's specimen
       f.scale = 0.2;
       f.given.insert("--scale");

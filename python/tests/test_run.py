@@ -29,6 +29,21 @@ checkpoint_every = 1000
 """
 
 
+def run_app_on(exe_variable, toml_text, tmp_path):
+    """The app (its path in the environment variable) on `toml_text` into tmp_path/app, one thread;
+    returns its summary."""
+    (tmp_path / "app.toml").write_text(toml_text)
+    subprocess.run([os.environ[exe_variable], "--config", str(tmp_path / "app.toml"), "--out", str(tmp_path / "app"),
+                    "--threads", "1"], check=True, capture_output=True)
+    return json.loads((tmp_path / "app" / "summary.json").read_text())
+
+
+def assert_same_files(tmp_path, files):
+    """Each file is the same, byte for byte, in tmp_path/py (Python's run) and tmp_path/app."""
+    for f in files:
+        assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "app" / f).read_bytes(), f
+
+
 def assert_same_summary(s, app, but):
     """Every key of the two summaries holds the same value, but for the keys in `but`."""
     for key in set(app) | set(s):
@@ -39,12 +54,9 @@ def assert_same_summary(s, app, but):
 def test_sedimentation_equals_the_apps(tmp_path):
     reports = []
     s = sedrock.run("sediment", SMALL, tmp_path / "py", threads=1, progress=lambda *r: reports.append(r))
-    (tmp_path / "small.toml").write_text(TOML)
-    subprocess.run([os.environ["SEDROCK_SEDIMENT_EXE"], "--config", str(tmp_path / "small.toml"), "--out",
-                    str(tmp_path / "app"), "--threads", "1"], check=True, capture_output=True)
+    app = run_app_on("SEDROCK_SEDIMENT_EXE", TOML, tmp_path)
     # The same grains to the last bit, the same summary but for the clock and the config's name.
-    assert (tmp_path / "py" / "pack.csv").read_bytes() == (tmp_path / "app" / "pack.csv").read_bytes()
-    app = json.loads((tmp_path / "app" / "summary.json").read_text())
+    assert_same_files(tmp_path, ["pack.csv"])
     assert s == json.loads((tmp_path / "py" / "summary.json").read_text())
     assert_same_summary(s, app, but=("wall_seconds", "config"))
     assert s["config"]["file"] == "(config dict)"
@@ -91,12 +103,8 @@ def test_a_compression_test_equals_the_apps(tmp_path):
     # A 6 x 9 mm specimen of about 270 disks loaded to 0.4% (7 s): the same curve to the last bit
     # and the same summary as sedrock-biaxial on the same config, but for the clock and the name.
     s = sedrock.run("biaxial", BIAXIAL, tmp_path / "py", threads=1)
-    (tmp_path / "b.toml").write_text(BIAXIAL_TOML)
-    subprocess.run([os.environ["SEDROCK_BIAXIAL_EXE"], "--config", str(tmp_path / "b.toml"), "--out",
-                    str(tmp_path / "app"), "--threads", "1"], check=True, capture_output=True)
-    for f in ("stress_strain.csv", "specimen.csv", "bonds.csv"):
-        assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "app" / f).read_bytes(), f
-    app = json.loads((tmp_path / "app" / "summary.json").read_text())
+    app = run_app_on("SEDROCK_BIAXIAL_EXE", BIAXIAL_TOML, tmp_path)
+    assert_same_files(tmp_path, ("stress_strain.csv", "specimen.csv", "bonds.csv"))
     assert_same_summary(s, app, but=("wall_seconds", "config"))
     assert {k: v for k, v in s["config"].items() if k != "file"} == {k: v for k, v in app["config"].items() if k != "file"}
     assert s["app"] == "sedrock-biaxial" and s["youngs_modulus_pa"] > 0
@@ -129,12 +137,8 @@ def test_the_chain_equals_the_apps(tmp_path):
     # sedrock-reconstruct's three stages on 150 grains (a second): the same packs and image to the
     # byte and the same chain summary as the app on the same config, but for the clocks and the name.
     s = sedrock.run("reconstruct", CHAIN, tmp_path / "py", threads=1)
-    (tmp_path / "c.toml").write_text(CHAIN_TOML)
-    subprocess.run([os.environ["SEDROCK_RECONSTRUCT_EXE"], "--config", str(tmp_path / "c.toml"), "--out",
-                    str(tmp_path / "app"), "--threads", "1"], check=True, capture_output=True)
-    for f in ("1-sediment/pack.csv", "2-compact/pack.csv", "3-cement/labels.tif"):
-        assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "app" / f).read_bytes(), f
-    app = json.loads((tmp_path / "app" / "summary.json").read_text())
+    app = run_app_on("SEDROCK_RECONSTRUCT_EXE", CHAIN_TOML, tmp_path)
+    assert_same_files(tmp_path, ("1-sediment/pack.csv", "2-compact/pack.csv", "3-cement/labels.tif"))
     assert_same_summary(s, app, but=("wall_seconds_stages", "wall_seconds_this_process", "stages", "config_file"))
     assert [t["porosity"] for t in s["stages"]] == [t["porosity"] for t in app["stages"]]
     assert s["config_file"] == "(config dict)" and s["app"] == "sedrock-reconstruct"
@@ -155,8 +159,7 @@ def test_a_crack_analysis_equals_the_apps(tmp_path):
     subprocess.run([os.environ["SEDROCK_CRACKS_EXE"], "--cracks", keys["cracks"], "--stress-strain",
                     keys["stress_strain"], "--box-factor", "1.5", "--box-max", "3e-3", "--out", str(tmp_path / "app")],
                    check=True, capture_output=True)
-    for f in ("table.csv", "local_slopes.csv", "fits.csv"):
-        assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "app" / f).read_bytes(), f
+    assert_same_files(tmp_path, ("table.csv", "local_slopes.csv", "fits.csv"))
     app = json.loads((tmp_path / "app" / "summary.json").read_text())
     assert_same_summary(s, app, but=("wall_seconds",))
     assert s["app"] == "sedrock-cracks" and s["box_factor"] == 1.5

@@ -11,26 +11,15 @@
 
 namespace sedrock::app {
 
-
-namespace {
-/// The command line's value where its flag was given, else the config's.
-template <class T>
-T given_or(const std::set<std::string>& given, const char* flag, const T& value, const T& otherwise) {
-  return given.count(flag) > 0 ? value : otherwise;
-}
-}  // namespace
-
 void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
-  const auto& cli = f.given;
-  const auto& [damping_cli, scale, rate, p3, max_strain, checkpoint_wall, seed, checkpoint_every, threads, dim, given_] = f;
-  (void)given_;
-  { const int cfg_dim = int(c.integer("dimension", 2)); spec.dimension = given_or(cli, "--dim", dim, cfg_dim); }
+  const auto& given = f.given;
+  { const int cfg_dim = int(c.integer("dimension", 2)); spec.dimension = given_or(given, "--dim", f.dim, cfg_dim); }
   if (spec.dimension != 2 && spec.dimension != 3) throw dem::InputError("'dimension' must be 2 or 3");
   const int nd = spec.dimension;
   const long cfg_seed = c.integer("seed", 1);
-  if (!cli.count("--seed") && cfg_seed < 0) throw dem::InputError("'seed' must be >= 0, got " + std::to_string(cfg_seed));
-  spec.seed = std::uint64_t(given_or<long long>(cli, "--seed", seed, cfg_seed));
-  { const double cfg = c.number("specimen.scale", 1.0); spec.scale = given_or(cli, "--scale", scale, cfg); }
+  if (!given.count("--seed") && cfg_seed < 0) throw dem::InputError("'seed' must be >= 0, got " + std::to_string(cfg_seed));
+  spec.seed = std::uint64_t(given_or<long long>(given, "--seed", f.seed, cfg_seed));
+  { const double cfg = c.number("specimen.scale", 1.0); spec.scale = given_or(given, "--scale", f.scale, cfg); }
   require_positive(spec.scale, "specimen.scale");
 
   // [specimen] — the paper's 40 mm × 60 mm box of 12,130 disks (3D: a 4 × 4 × 6 mm box by default).
@@ -108,7 +97,7 @@ void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
     m.kt_N_m = m.kn_N_m * spec.grain_kt_N_m / spec.grain_kn_N_m;
   }
   const std::string cfg_damping = c.string("material.damping", "local");
-  const std::string damping = !damping_cli.empty() ? damping_cli : cfg_damping;
+  const std::string damping = !f.damping.empty() ? f.damping : cfg_damping;
   if (damping != "local" && damping != "viscous") throw dem::InputError("'material.damping' must be local or viscous");
   spec.damping = damping == "local" ? DampingMode::Local : DampingMode::Viscous;
   spec.local_damping = c.number("material.local_damping", 0.5);
@@ -129,12 +118,12 @@ void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
 
   // [test]
   auto& t = spec.test;
-  { const double cfg = c.number("test.confining_stress_pa", 28e6); t.confining_stress_pa = given_or(cli, "--confining-stress", p3, cfg); }
+  { const double cfg = c.number("test.confining_stress_pa", 28e6); t.confining_stress_pa = given_or(given, "--confining-stress", f.p3, cfg); }
   require_positive(t.confining_stress_pa, "test.confining_stress_pa");
-  { const double cfg = c.number("test.strain_rate_per_s", 1.0); t.strain_rate_per_s = given_or(cli, "--rate", rate, cfg); }
+  { const double cfg = c.number("test.strain_rate_per_s", 1.0); t.strain_rate_per_s = given_or(given, "--rate", f.rate, cfg); }
   require_positive(t.strain_rate_per_s, "test.strain_rate_per_s");
   const double ms = c.number("test.max_strain", 0.0);
-  t.max_strain = given_or(cli, "--max-strain", max_strain, ms);
+  t.max_strain = given_or(given, "--max-strain", f.max_strain, ms);
   spec.max_strain_given = t.max_strain > 0;
   if (!std::isfinite(t.max_strain) || t.max_strain < 0 || t.max_strain >= 0.5)
     throw dem::InputError("'test.max_strain' must lie in [0, 0.5) (0: automatic)");
@@ -157,7 +146,7 @@ void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
   require_positive(sc.dt_s, "solver.dt_s");
   sc.skin_m = c.number("solver.skin_m", 0.2 * sp.r_max_m);
   require_nonneg(sc.skin_m, "solver.skin_m");
-  { const int cfg = int(c.integer("solver.threads", 1)); sc.threads = given_or(cli, "--threads", threads, cfg); }
+  { const int cfg = int(c.integer("solver.threads", 1)); sc.threads = given_or(given, "--threads", f.threads, cfg); }
   if (sc.threads < 1 || sc.threads > 256) throw dem::InputError("'solver.threads' must lie in 1..256");
   sc.allow_large_dt = spec.force;
   // Inputs that imply unbounded work, refused before the genesis (issue 21, class 2).
@@ -176,8 +165,8 @@ void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
   if (spec.bonding_gap_m >= sc.skin_m && sc.skin_m > 0)
     throw dem::InputError("'specimen.bonding_gap_m' must be smaller than 'solver.skin_m'");
 
-  spec.checkpoint_every = given_or(cli, "--checkpoint-every", checkpoint_every, c.integer("output.checkpoint_every", 200000));
-  spec.checkpoint_every_wall_s = given_or(cli, "--checkpoint-every-wall-s", checkpoint_wall, c.number("output.checkpoint_every_wall_s", 0.0));
+  spec.checkpoint_every = given_or(given, "--checkpoint-every", f.checkpoint_every, c.integer("output.checkpoint_every", 200000));
+  spec.checkpoint_every_wall_s = given_or(given, "--checkpoint-every-wall-s", f.checkpoint_wall, c.number("output.checkpoint_every_wall_s", 0.0));
   check_checkpoint_wall_s(spec.checkpoint_every_wall_s);
   spec.progress_every = c.integer("output.progress_every", 20000);
   if (spec.checkpoint_every < 0 || spec.progress_every < 0)

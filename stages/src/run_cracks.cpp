@@ -13,6 +13,7 @@
 
 namespace sedrock::cracks {
 
+using app::given_or;
 using app::Json;
 
 namespace {
@@ -42,11 +43,6 @@ std::vector<double> parse_strains(const std::string& text) {
   }
   if (out.empty()) throw dem::InputError("'--strains' needs a comma-separated list of axial strains (fractions)");
   return out;
-}
-
-template <class T>
-T given_or(const std::set<std::string>& given, const char* flag, const T& value, const T& otherwise) {
-  return given.count(flag) > 0 ? value : otherwise;
 }
 
 }  // namespace

@@ -52,6 +52,13 @@ void check_threads(long long n, const std::string& field);
 /// Throws InputError unless 0 <= s <= 1e9 and finite ('output.checkpoint_every_wall_s').
 void check_checkpoint_wall_s(double s);
 
+/// @brief A command-line value over its config key: `value` if `flag` ("--seed") is among the
+/// flags `given`, else `otherwise` (the config's). Both are evaluated: every key is read and checked.
+template <class T>
+T given_or(const std::set<std::string>& given, const char* flag, const T& value, const T& otherwise) {
+  return given.count(flag) > 0 ? value : otherwise;
+}
+
 /// Parse a whole number; throws InputError naming `field` ("1.5abc" is rejected).
 double parse_number(const std::string& text, const std::string& field);
 
