@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "sedrock/analysis/least_squares.hpp"
@@ -55,6 +56,27 @@ double broken_fraction_at(const std::vector<double>& e1, const std::vector<doubl
   for (std::size_t k = 0; k < e1.size() && k < broken.size(); ++k)
     if (e1[k] <= strain) f = broken[k] / total;
   return f;
+}
+
+double value_at_strain(const std::vector<double>& e1, const std::vector<double>& v, double e) {
+  if (e1.size() != v.size()) throw std::invalid_argument("value_at_strain: strain and value differ in length");
+  if (e1.empty() || e > e1.back() * (1 + 1e-9)) return std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i = 0; i < e1.size(); ++i) {
+    if (e1[i] < e) continue;
+    if (i == 0 || e1[i] == e1[i - 1]) return v[i];
+    const double t = (e - e1[i - 1]) / (e1[i] - e1[i - 1]);
+    return v[i - 1] + t * (v[i] - v[i - 1]);
+  }
+  return v.back();
+}
+
+std::vector<double> sigma_bar_at_paper_strains(const std::vector<double>& e1, const std::vector<double>& s1) {
+  if (e1.size() != s1.size()) throw std::invalid_argument("sigma_bar_at_paper_strains: strain and stress differ in length");
+  const double peak = s1.empty() ? 0 : *std::max_element(s1.begin(), s1.end());
+  if (!(peak > 0)) throw std::invalid_argument("sigma_bar_at_paper_strains: sigma1 is nowhere positive");
+  std::vector<double> out;
+  for (double e : kPaperStrains) out.push_back(value_at_strain(e1, s1, e) / peak);
+  return out;
 }
 
 double principal_axis_angle_deg(const std::vector<double>& x, const std::vector<double>& y) {

@@ -349,4 +349,11 @@ BondReport install_bonds(System& sys, double gap_m, const BondStrengths& strengt
   return rep;
 }
 
+long redraw_bond_strengths(System& sys, const BondStrengths& strengths, std::uint64_t seed) {
+  long redraws = 0;
+  const auto draws = draw_bond_strengths(strengths, seed, sys.bond_count(), &redraws);
+  for (std::size_t b = 0; b < draws.size(); ++b) sys.set_bond_strengths(int(b), draws[b].first, draws[b].second);
+  return redraws;
+}
+
 }  // namespace sedrock::dem

@@ -466,6 +466,18 @@ int System::add_bond(int i, int j, const BondSpec& spec) {
   return int(bonds_.size()) - 1;
 }
 
+void System::set_bond_strengths(int b, double normal_strength_pa, double shear_strength_pa) {
+  if (b < 0 || std::size_t(b) >= bonds_.size())
+    throw InputError("set_bond_strengths: bond " + std::to_string(b) + " out of range (" +
+                     std::to_string(bonds_.size()) + " bonds)");
+  require_finite_positive(normal_strength_pa, "normal_strength_pa");
+  require_finite_positive(shear_strength_pa, "shear_strength_pa");
+  const double stress_unit = F_ / (L_ * L_);
+  BondConstants& k = bonds_.constants[std::size_t(b)];
+  k.normal_strength_force = normal_strength_pa / stress_unit * k.area;
+  k.shear_strength_force = shear_strength_pa / stress_unit * k.area;
+}
+
 long System::cement_pending_bonds() {
   std::vector<int> index_of_tag(p_.size(), -1);
   for (std::size_t i = 0; i < p_.size(); ++i) index_of_tag[std::size_t(p_.tag[i])] = int(i);

@@ -115,6 +115,7 @@ void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
   require_nonneg(st.normal_sd_pa, "bonds.normal_strength_sd_pa");
   require_positive(st.shear_mean_pa, "bonds.shear_strength_mean_pa");
   require_nonneg(st.shear_sd_pa, "bonds.shear_strength_sd_pa");
+  spec.redraw_strengths = c.boolean("bonds.redraw", false);
 
   // [test]
   auto& t = spec.test;
@@ -132,6 +133,9 @@ void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
   t.sample_every = c.integer("test.sample_every", 50);
   t.servo_integral_gain = c.number("test.servo_integral_gain", 0.1);
   t.confine_tolerance = c.number("test.confine_tolerance", 0.002);
+  spec.platen_friction = c.number("test.platen_friction", 0.0);
+  if (!std::isfinite(spec.platen_friction) || spec.platen_friction < 0 || spec.platen_friction > 10)
+    throw dem::InputError("'test.platen_friction' must lie in [0, 10]");
   // Not given: 1% of P3. Given: used as given (a value <= 0 is refused, not replaced).
   sp.seating_stress_pa = c.number("specimen.seating_stress_pa", 0.01 * t.confining_stress_pa);
   require_positive(sp.seating_stress_pa, "specimen.seating_stress_pa");
@@ -191,11 +195,13 @@ Json run_spec_json(const RunSpec& s) {
               {"bonds", {{"normal_strength_mean_pa", s.strengths.normal_mean_pa},
                          {"normal_strength_sd_pa", s.strengths.normal_sd_pa},
                          {"shear_strength_mean_pa", s.strengths.shear_mean_pa},
-                         {"shear_strength_sd_pa", s.strengths.shear_sd_pa}, {"unbreakable", s.no_break}}},
+                         {"shear_strength_sd_pa", s.strengths.shear_sd_pa}, {"unbreakable", s.no_break},
+                         {"redrawn", s.redraw_strengths}}},
               {"test", {{"confining_stress_pa", s.test.confining_stress_pa}, {"strain_rate_per_s", s.test.strain_rate_per_s},
                         {"max_strain", s.test.max_strain}, {"servo_alpha", s.test.servo_alpha},
                         {"servo_max_speed_m_s", s.test.servo_max_speed_m_s},
-                        {"servo_integral_gain", s.test.servo_integral_gain}, {"sample_every", s.test.sample_every}}},
+                        {"servo_integral_gain", s.test.servo_integral_gain}, {"sample_every", s.test.sample_every},
+                        {"platen_friction", s.platen_friction}}},
               {"solver", {{"dt_s", s.system.dt_s}, {"skin_m", s.system.skin_m}, {"threads", s.system.threads}}}};
 }
 

@@ -60,6 +60,18 @@ void check_sampling(const app::RunSpec& spec) {
                           std::to_string(std::max(1L, std::lround(steps_to_end / 20))) + " steps apart)");
 }
 
+// σ̄ = σ1/max σ1 at the paper's ten strains (issue 19's Fig. 15 points): {"strain": [...],
+// "sigma_bar": [...]}, null past the record's end.
+Json sigma_bar_json(const std::vector<double>& e1, const std::vector<double>& s1) {
+  Json strain = Json::array(), bar = Json::array();
+  const std::vector<double> v = analysis::sigma_bar_at_paper_strains(e1, s1);
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    strain.push_back(analysis::kPaperStrains[k]);
+    bar.push_back(std::isnan(v[k]) ? Json(nullptr) : Json(v[k]));
+  }
+  return Json{{"strain", strain}, {"sigma_bar", bar}};
+}
+
 }  // namespace
 
 namespace sedrock::app {
@@ -75,6 +87,8 @@ Json run_compression(const RunSpec& spec) {
   // Every stage's own checks before the output folder is taken (issue 21, class 3): the test's
   // plan, and the genesis's and the bonds' where this run makes them.
   dem::check_compression_plan(spec.test);
+  if (spec.redraw_strengths && spec.genesis_path.empty() && !spec.resume)
+    throw dem::InputError("'bonds.redraw' draws a saved specimen's strengths again: it needs '--genesis'");
   if (!spec.resume && spec.genesis_path.empty()) {
     if (spec.specimen_path.empty()) dem::check_specimen_plan(spec.specimen, spec.system);
     else dem::System::validate_config(spec.system);
@@ -126,7 +140,10 @@ Json run_compression(const RunSpec& spec) {
     auto prepare_for_test = [&](dem::System& s) {
       s.set_bonds_unbreakable(spec.no_break);
       s.set_grain_friction(spec.system.material.friction);
-      for (int w = 0; w < s.wall_count(); ++w) s.set_wall_friction(w, 0.0);  // frictionless platens and sides (PFC)
+      // Frictionless lateral walls (PFC); the platens (the walls of the loading axis) at
+      // 'test.platen_friction', 0 by default.
+      for (int w = 0; w < s.wall_count(); ++w)
+        s.set_wall_friction(w, w / 2 == nd - 1 ? spec.platen_friction : 0.0);
       if (spec.damping == app::DampingMode::Local) s.set_damping(spec.local_damping, 0.0);
       else s.set_damping(0.0, spec.alpha_bar / s.scales().time_s());
       s.set_threads(spec.system.threads);
@@ -135,6 +152,13 @@ Json run_compression(const RunSpec& spec) {
     if (!spec.genesis_path.empty()) {
       dem::System s = std::move(*given);
       prepare_for_test(s);
+      if (spec.redraw_strengths) {
+        // The genesis's own draw (install_bonds below) with this run's [bonds]: the same seed and
+        // distribution give the same strengths again.
+        const long redraws = dem::redraw_bond_strengths(s, spec.strengths, spec.seed + 7919);
+        genesis["strengths_redrawn"] = {{"seed", spec.seed + 7919}, {"strength_redraws", redraws}};
+        std::cerr << "bond strengths drawn again from [bonds] (seed " << spec.seed << ")\n";
+      }
       std::ostringstream o;
       o << genesis.dump(2) << "\n";
       dem::write_file_atomic(spec.out + "/genesis.json", o.str());
@@ -319,6 +343,7 @@ Json run_compression(const RunSpec& spec) {
       {"strain_at_2.5pct_broken", analysis::strain_at_broken_fraction(e1, br, nb, 0.025)},
       {"broken_fraction_at_0.714pct", analysis::broken_fraction_at(e1, br, nb, 0.00714)},
       {"broken_fraction_at_1.16_peak", analysis::broken_fraction_at(e1, br, nb, 1.16 * eps_peak)},
+      {"sigma_bar_at_paper_strains", sigma_bar_json(e1, s1)},
       {"breaks_at_or_after_0.95_peak_fraction", test.cracks().empty() ? 0.0 : double(after_95) / double(test.cracks().size())},
       {"postpeak_crack_axis_from_load_deg", axis},
       {"postpeak_band_cracks", cx.size() >= 3 ? Json(band.points_in_band) : Json(nullptr)},

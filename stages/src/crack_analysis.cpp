@@ -10,6 +10,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "sedrock/analysis/stress_strain.hpp"
 #include "sedrock/dem/errors.hpp"
 
 namespace sedrock::cracks {
@@ -169,14 +170,9 @@ std::vector<double> box_series(const Specimen& sp, const dem::CrackRecord& rec, 
 }
 
 std::optional<double> LoadCurve::stress_at(double e) const {
-  if (strain.empty() || e > strain.back() * (1 + 1e-9)) return std::nullopt;  // past its end: unknown, not flat
-  for (std::size_t i = 0; i < strain.size(); ++i) {
-    if (strain[i] < e) continue;
-    if (i == 0 || strain[i] == strain[i - 1]) return sigma1_pa[i];
-    const double t = (e - strain[i - 1]) / (strain[i] - strain[i - 1]);
-    return sigma1_pa[i - 1] + t * (sigma1_pa[i] - sigma1_pa[i - 1]);
-  }
-  return sigma1_pa.back();
+  const double v = analysis::value_at_strain(strain, sigma1_pa, e);
+  if (std::isnan(v)) return std::nullopt;  // past its end: unknown, not flat
+  return v;
 }
 
 LoadCurve load_curve_of(const dem::StressStrainTable& t, const std::string& source) {
@@ -278,7 +274,7 @@ std::vector<EquationFit> fit_equations(const std::vector<StateResult>& states, c
   // States with a D, by strain, one per strain.
   std::map<double, const StateResult*> by_strain;
   for (const auto& s : states)
-    if (s.fit) by_strain.emplace(s.state.strain, &s);
+    if (s.fit && s.state.set != "broken") by_strain.emplace(s.state.strain, &s);  // states of equal strain, as the paper's
   std::vector<EquationFit> out(3);
   const char* names[3] = {"eq17", "eq18", "eq19"};
   for (int k = 0; k < 3; ++k) {

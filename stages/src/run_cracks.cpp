@@ -1,6 +1,7 @@
 // sedrock-cracks' config reader and run (run_cracks.hpp).
 #include "sedrock/stages/run_cracks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -77,6 +78,19 @@ void read_cracks_config(app::Config& c, const std::set<std::string>& given, Crac
   const long null_seed = c.integer("null_seed", static_cast<long>(o.null_seed));
   if (null_seed < 0) throw dem::InputError(c.source() + ": config key 'null_seed' must be >= 0, got " + std::to_string(null_seed));
   o.null_seed = static_cast<std::uint64_t>(null_seed);
+  auto& sc = o.scaling;
+  sc.enabled = c.boolean("scaling", sc.enabled);
+  if (c.has("scaling_box_min_m")) sc.box_min_m = c.number("scaling_box_min_m", 0);
+  if (c.has("scaling_box_max_m")) sc.box_max_m = c.number("scaling_box_max_m", 0);
+  sc.factor = c.number("scaling_box_factor", sc.factor);
+  sc.tolerance = c.number("scaling_tolerance", sc.tolerance);
+  sc.min_decades = c.number("scaling_min_decades", sc.min_decades);
+  if (c.has("broken_fractions")) {
+    o.broken_fractions = c.numbers("broken_fractions", {});
+    for (double f : o.broken_fractions)
+      if (!(f > 0 && f <= 1))
+        throw dem::InputError(c.source() + ": config key 'broken_fractions' holds " + g(f) + ", not a fraction in (0, 1]");
+  }
   c.reject_unknown();
 }
 
@@ -157,6 +171,24 @@ Json run_cracks(const CracksOptions& opt) {
                     << " of the peak strain (" << g(e) << ") lies beyond the record; skipped\n";
       }
     }
+    if (bonds > 0) {
+      // Equal damage: the strain of the crack that brings the broken fraction to f (cracks in
+      // strain order), as the paper's states are equal strains.
+      std::vector<double> strains;
+      for (const auto& c : rec.cracks) strains.push_back(c.axial_strain);
+      std::sort(strains.begin(), strains.end());
+      for (std::size_t i = 0; i < opt.broken_fractions.size(); ++i) {
+        const double f = opt.broken_fractions[i];
+        const auto need = static_cast<std::size_t>(std::ceil(f * double(bonds) - 1e-9));
+        if (need >= 1 && need <= strains.size()) {
+          StrainState st{strains[need - 1], "broken", -1};
+          st.broken_target = f;
+          states.push_back(st);
+        } else {
+          std::cerr << "warning: the record never breaks " << g(100 * f, 4) << "% of its bonds; that state is skipped\n";
+        }
+      }
+    }
     if (states.empty())
       throw dem::InputError("no default state lies within the record (it ends at axial strain " + g(end_strain) +
                             "); use '--strains' or '--all'");
@@ -168,6 +200,20 @@ Json run_cracks(const CracksOptions& opt) {
   const dem::CrackRecord null_rec = null_record(rec, sp, opt.null_seed);
   std::vector<StateResult> null_results;
   for (const auto& st : states) null_results.push_back(analyse_state(null_rec, sp, series, bo, st, bonds, curve));
+  // The wide count (issue 19): every state over 1.5 decades or more, D over the range its local
+  // slopes show; the null model by the same rule.
+  std::vector<double> wide;
+  std::vector<ScalingResult> wide_results, wide_null;
+  if (opt.scaling.enabled) {
+    wide = scaling_series(sp, rec, opt.scaling);
+    for (const auto& st : states) {
+      wide_results.push_back(analyse_scaling(rec, sp, wide, bo, st, curve, opt.scaling));
+      wide_null.push_back(analyse_scaling(null_rec, sp, wide, bo, st, curve, opt.scaling));
+    }
+  }
+  auto d_wide = [&](const std::vector<ScalingResult>& v, std::size_t i) -> std::optional<double> {
+    return i < v.size() && v[i].range ? std::optional<double>(v[i].range->fit.dimension) : std::nullopt;
+  };
   auto d_null = [&](std::size_t i) -> std::optional<double> {
     return null_results[i].fit ? std::optional<double>(null_results[i].fit->dimension) : std::nullopt;
   };
@@ -184,7 +230,8 @@ Json run_cracks(const CracksOptions& opt) {
     std::ostringstream t;
     t << "# sedrock-cracks table: one state a row; N_at_<a>mm = boxes met at box size a (all sizes of the series;"
          " D fitted over the unsaturated ones, see summary.json)\n";
-    t << "state,set,strain,stress_pa,sigma_bar,broken_bonds,DP,D,D_error,r2,n_fitted,fit_a_max_m,fit_a_min_m,D_null";
+    t << "state,set,strain,stress_pa,sigma_bar,broken_bonds,DP,D,D_error,r2,n_fitted,fit_a_max_m,fit_a_min_m,D_null,"
+         "D_scaling,scaling_a_max_m,scaling_a_min_m,scaling_decades,D_scaling_null";
     for (double a : series) t << ",N_at_" << mm(a) << "mm";
     t << "\n";
     for (std::size_t i = 0; i < results.size(); ++i) {
@@ -201,6 +248,9 @@ Json run_cracks(const CracksOptions& opt) {
         << (r.fit ? g(r.fit->dimension, 10) : "") << ',' << (r.fit ? g(r.fit->dimension_stderr, 10) : "") << ','
         << (r.fit ? g(r.fit->r_squared, 10) : "") << ',' << nf << ',' << (nf ? g(amax, 10) : "") << ','
         << (nf ? g(amin, 10) : "") << ',' << opt_csv(d_null(i));
+      const auto* wr = i < wide_results.size() && wide_results[i].range ? &*wide_results[i].range : nullptr;
+      t << ',' << opt_csv(d_wide(wide_results, i)) << ',' << (wr ? g(wr->a_large, 10) : "") << ','
+        << (wr ? g(wr->a_small, 10) : "") << ',' << (wr ? g(wr->decades, 6) : "") << ',' << opt_csv(d_wide(wide_null, i));
       for (std::size_t k = 0; k < series.size(); ++k) t << ',' << (k < r.counts.size() ? g(r.counts[k].count, 10) : "");
       t << "\n";
     }
@@ -246,7 +296,11 @@ Json run_cracks(const CracksOptions& opt) {
     }
     dem::write_file_atomic(opt.out + "/fits.csv", t.str());
   }
-  const auto figures = write_figures(opt.out, {rec, sp, results, fits, curve, bonds});
+  auto figures = write_figures(opt.out, {rec, sp, results, fits, curve, bonds});
+  if (opt.scaling.enabled) {
+    write_scaling_csv(opt.out, results, wide_results, wide_null);
+    for (auto& f : write_scaling_figures(opt.out, results, wide_results, curve)) figures.push_back(f);
+  }
 
   Json table = Json::array();
   for (std::size_t i = 0; i < results.size(); ++i) {
@@ -275,6 +329,8 @@ Json run_cracks(const CracksOptions& opt) {
                      {"counts", counts},
                      {"all_counts", all_counts},
                      {"local_slopes", local_slopes(r)},
+                     {"broken_fraction_target", r.state.broken_target > 0 ? Json(r.state.broken_target) : Json(nullptr)},
+                     {"scaling", i < wide_results.size() ? scaling_json(wide_results[i], wide_null[i]) : Json(nullptr)},
                      {"note", r.note}});
   }
   Json jf = Json::object();
@@ -306,6 +362,19 @@ Json run_cracks(const CracksOptions& opt) {
       if (r.state.paper_index == i && r.fit)
         row[r.state.set == "paper" ? "D_at_paper_strain" : "D_at_same_fraction_of_peak"] = r.fit->dimension;
     comparison.push_back(row);
+  }
+  // At equal damage: the paper's last state (0.714%, D = 1.38) is where about 7.5% of its bonds
+  // had broken (its Fig. 22), the one broken fraction the paper gives with a D.
+  Json at_paper_damage = nullptr;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const auto& r = results[i];
+    if (r.state.set == "broken" && std::abs(r.state.broken_target - 0.075) < 1e-12)
+      at_paper_damage = {{"broken_fraction", 0.075},
+                         {"strain", r.state.strain},
+                         {"D", r.fit ? Json(r.fit->dimension) : Json(nullptr)},
+                         {"D_scaling", opt_json(d_wide(wide_results, i))},
+                         {"paper_D", kPaperD[9]},
+                         {"paper_state", "0.714%, where about 7.5% of the paper's bonds had broken (Fig. 22)"}};
   }
   Json dp714 = nullptr;
   for (const auto& r : results)
@@ -345,6 +414,17 @@ Json run_cracks(const CracksOptions& opt) {
              : Json(nullptr)},
       {"paper_comparison", comparison},
       {"DP_at_0.714pct", dp714},
+      {"D_at_paper_final_damage", at_paper_damage},
+      {"broken_fractions", opt.broken_fractions},
+      {"scaling", opt.scaling.enabled
+                      ? Json{{"box_sizes_m", wide},
+                             {"decades_counted", std::log10(wide.front() / wide.back())},
+                             {"box_factor", opt.scaling.factor},
+                             {"tolerance", opt.scaling.tolerance},
+                             {"min_decades", opt.scaling.min_decades},
+                             {"rule", "the widest run of consecutive sizes, each with N > 0 and at most half of the boxes "
+                                      "occupied, whose local slopes all lie within the tolerance of the D fitted over it"}}
+                      : Json(nullptr)},
       {"broken_bonds_check", check ? Json{{"rows", check->rows},
                                           {"mismatches", check->mismatches},
                                           {"first_mismatch_step", check->first_step},
@@ -408,7 +488,19 @@ Json run_cracks(const CracksOptions& opt) {
                                   std::to_string(check->first_column) + ", record " + std::to_string(check->first_record) + ")"
                             : "")
       << "\n";
-  o << "  wrote table.csv, local_slopes.csv, fits.csv, summary.json and " << figures.size() << " figures to " << opt.out << "\n";
+  if (opt.scaling.enabled) {
+    o << "  wide count " << mm(wide.front()) << " .. " << mm(wide.back()) << " mm (" << g(std::log10(wide.front() / wide.back()), 3)
+      << " decades), D over the range the local slopes show (within " << g(opt.scaling.tolerance, 3) << "):";
+    int shown = 0;
+    for (std::size_t i = 0; i < results.size(); ++i)
+      if (results[i].state.set == "paper" || results[i].state.set == "broken") {
+        const auto& w = wide_results[i];
+        o << (shown++ % 4 == 0 ? "\n   " : "") << " " << results[i].state.set << " " << g(100 * results[i].state.strain, 3) << "%: "
+          << (w.range ? g(w.range->fit.dimension, 3) + " (" + mm(w.range->a_large) + ".." + mm(w.range->a_small) + " mm)" : "none");
+      }
+    o << "\n";
+  }
+  o << "  wrote table.csv, local_slopes.csv, fits.csv, " << (opt.scaling.enabled ? "scaling.csv, " : "") << "summary.json and " << figures.size() << " figures to " << opt.out << "\n";
   std::cout << o.str();
   if (check && check->mismatches)
     std::cerr << "warning: the broken_bonds column disagrees with the crack record on " << check->mismatches << " rows\n";

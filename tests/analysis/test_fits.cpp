@@ -111,6 +111,51 @@ TEST(BoxCountingFit, PowerLawGivesItsExponentAndLocalSlopes) {
   EXPECT_THROW(fit_box_counting({1, 1}, {2, 3}), std::invalid_argument);
 }
 
+// The scaling range the local slopes show (issue 19): a series by √2 from 8 mm to 0.125 mm.
+TEST(ScalingRange, FindsThePowerLawAndNothingWhereThereIsNone) {
+  std::vector<double> a;
+  for (int k = 0; k <= 12; ++k) a.push_back(8e-3 / std::pow(std::sqrt(2.0), k));
+  const std::vector<bool> all(a.size(), true);
+  // One power law over all 1.8 decades: the whole series, D exact.
+  std::vector<double> n;
+  for (double v : a) n.push_back(5 * std::pow(v / 8e-3, -1.3));
+  auto r = find_scaling_range(a, n, all, 0.1, 0.6);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->first, 0u);
+  EXPECT_EQ(r->last, a.size() - 1);
+  EXPECT_NEAR(r->fit.dimension, 1.3, 1e-12);  // an exact power law: round-off only
+  EXPECT_NEAR(r->decades, std::log10(64.0), 1e-12);
+  // Two regimes: slope 2 over the 5 largest sizes (4 local slopes), then slope 1 from the kink
+  // (index 4) to the smallest (9 sizes, 8 local slopes): the wider one, slope 1, is found.
+  std::vector<double> kink(a.size());
+  kink[0] = 1;
+  for (std::size_t k = 1; k < a.size(); ++k) kink[k] = kink[k - 1] * std::pow(std::sqrt(2.0), k <= 4 ? 2.0 : 1.0);
+  r = find_scaling_range(a, kink, all, 0.1, 0.6);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->first, 4u);
+  EXPECT_EQ(r->last, a.size() - 1);
+  EXPECT_NEAR(r->fit.dimension, 1.0, 1e-12);
+  // The same with the small sizes unusable (saturated, say): only the slope-2 run is left.
+  std::vector<bool> coarse(a.size(), false);
+  for (std::size_t k = 0; k <= 4; ++k) coarse[k] = true;
+  r = find_scaling_range(a, kink, coarse, 0.1, 0.6);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_NEAR(r->fit.dimension, 2.0, 1e-12);
+  EXPECT_EQ(r->last, 4u);
+  // Local slopes that drift steadily, 0.05 a step (0.6 over the series): no run of a factor 4
+  // (4 local slopes, whose drift spans 0.15, ±0.075 about the fit) stays within 0.05 of its fit,
+  // but every run stays within 0.1.
+  std::vector<double> drift(a.size());
+  drift[0] = 1;
+  for (std::size_t k = 1; k < a.size(); ++k) drift[k] = drift[k - 1] * std::pow(std::sqrt(2.0), 1.0 + 0.05 * double(k));
+  EXPECT_FALSE(find_scaling_range(a, drift, all, 0.05, 0.6).has_value());
+  r = find_scaling_range(a, drift, all, 0.1, 0.6);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_LE(r->max_deviation, 0.1);
+  EXPECT_THROW(find_scaling_range({1, 2, 3}, {1, 1, 1}, {true, true, true}, 0.1, 0.6), std::invalid_argument);
+  EXPECT_THROW(find_scaling_range(a, n, all, -0.1, 0.6), std::invalid_argument);
+}
+
 TEST(Damage, Eq20) {
   EXPECT_DOUBLE_EQ(damage_parameter(1806, 24084), 1806.0 / 24084.0);
   EXPECT_DOUBLE_EQ(damage_parameter(0, 10), 0);

@@ -170,7 +170,33 @@ TEST(CracksApp, SyntheticCompressionTestEndToEnd) {
   EXPECT_TRUE(s.contains("version"));
   ASSERT_EQ(s["box_sizes_m"].size(), 4u);  // 5, 2.5, 1.25, 0.625 mm: the mean length is ~0.46 mm
   EXPECT_NEAR(s["box_sizes_m"][0].get<double>(), 5e-3, 1e-12);  // width/8 = 40 mm/8: round-off only
-  ASSERT_EQ(s["table"].size(), 20u);
+  // 20 states of equal strain, then 9 of equal damage: 0.5 ... 6% of the bonds broken (7.5% of
+  // 24,084 needs 1,807 cracks, one more than the record holds: skipped with a warning).
+  ASSERT_EQ(s["table"].size(), 29u);
+  EXPECT_NE(o.err.find("never breaks 7.5% of its bonds"), std::string::npos) << o.err;
+  for (std::size_t i = 20; i < 29; ++i) {
+    const auto& r = s["table"][i];
+    EXPECT_EQ(r["set"], "broken");
+    const double f = r["broken_fraction_target"].get<double>();
+    // The state is the strain of the crack that brings DP to f: DP >= f, and by less than one
+    // bond's worth more (no two synthetic cracks share a strain).
+    EXPECT_GE(r["DP"].get<double>(), f - 1e-12) << r.dump();
+    EXPECT_LT(r["DP"].get<double>(), f + 1.0 / 24084 + 1e-12) << r.dump();
+  }
+  // The wide count: a quarter of the mean crack length (~0.115 mm) to a fifth of the width (8 mm)
+  // by √2, 1.8 decades; each state's range, if any, lies inside it and spans >= 0.6 decades.
+  EXPECT_GE(s["scaling"]["decades_counted"].get<double>(), 1.5);
+  EXPECT_NEAR(s["scaling"]["box_sizes_m"][0].get<double>(), 8e-3, 1e-12);
+  int ranges = 0;
+  for (const auto& r : s["table"]) {
+    const auto& sc = r["scaling"];
+    ASSERT_EQ(sc["counts"].size(), s["scaling"]["box_sizes_m"].size());
+    if (sc["D"].is_null()) continue;
+    ++ranges;
+    EXPECT_GE(sc["decades"].get<double>(), 0.6 - 1e-12);
+    EXPECT_LE(sc["max_local_slope_deviation"].get<double>(), 0.1);
+  }
+  EXPECT_GE(ranges, 10);
   EXPECT_NEAR(s["peak"]["strain"].get<double>(), 0.00614, 1e-9);  // a sampled row (step 61,400): round-off only
   EXPECT_EQ(s["broken_bonds_check"]["mismatches"], 0);
   EXPECT_GT(s["broken_bonds_check"]["rows"].get<int>(), 300);
@@ -182,7 +208,8 @@ TEST(CracksApp, SyntheticCompressionTestEndToEnd) {
   EXPECT_DOUBLE_EQ(s["DP_at_0.714pct"]["DP"].get<double>(), 1806.0 / 24084);
   for (const auto& f : {"table.csv", "local_slopes.csv", "fits.csv", "D_vs_strain.png", "D_vs_stress.png",
                         "DP_vs_strain.png", "crack_maps.png", "stress_strain.png", "boxcount_paper_pre_peak.png",
-                        "boxcount_paper_post_peak.png"})
+                        "boxcount_paper_post_peak.png", "scaling.csv", "scaling_slopes_paper_pre_peak.png",
+                        "scaling_counts_broken.png"})
     EXPECT_TRUE(fs::exists(d + "/out/" + f)) << f;
   for (const auto& f : s["figures"]) {
     int w = 0, h = 0;
@@ -195,7 +222,7 @@ TEST(CracksApp, SyntheticCompressionTestEndToEnd) {
   std::string line;
   int rows = 0;
   while (std::getline(t, line)) rows += !line.empty() && line[0] != '#';
-  EXPECT_EQ(rows, 21);
+  EXPECT_EQ(rows, 30);
 
   // Keeping the saturated sizes, every state has a D; D rises with strain (the check on a
   // record from sedrock-biaxial, here on the synthetic one) and the three fits exist.

@@ -170,6 +170,73 @@ TEST(BondStrengths, DrawsHaveTheStatedMeanAndDeviationAndRepeat) {
   EXPECT_THROW(draw_bond_strengths(bad, 1, 10), InputError);
 }
 
+// A saved specimen tested with other strengths (issue 19's sensitivity study): the same pair pulled
+// apart breaks at the stretch of its new strength; the genesis's own draw again (same seed, same
+// distribution) gives every bond the same limits to the bit; another spread moves them.
+TEST(BondedPair, NewStrengthsMoveTheBreakAndTheGenesisDrawRepeats) {
+  SystemConfig c;
+  c.dimension = 2;
+  c.gravity_m_s2 = Vec3::Zero();
+  c.material.density_kg_m3 = 2646;
+  c.material.kn_N_m = 4.0e10;
+  c.material.kt_N_m = 2.65e10;
+  c.dt_s = 1e-9;
+  const double r = 0.2e-3;
+  auto break_stretch = [&](double sc_new) {
+    System s(c);
+    s.add_grain(Vec3(0, 0, 0), r, 10);
+    s.add_grain(Vec3(2 * r, 0, 0), r, 11);
+    s.add_bond(0, 1, 1e6, 2e6);
+    if (sc_new > 0) s.set_bond_strengths(0, sc_new, 2e6);
+    s.set_velocity(0, Vec3(-0.2, 0, 0));
+    s.set_velocity(1, Vec3(0.2, 0, 0));
+    double stretch = 0;
+    for (int k = 0; k < 200000 && s.intact_bond_count() == 1; ++k) {
+      stretch = (s.position_m(1) - s.position_m(0)).norm() - 2 * r;
+      s.step();
+    }
+    EXPECT_EQ(s.broken_bond_count(BondState::BrokenTension), 1);
+    return stretch;
+  };
+  // Sc·A/kn: 1e-8 m at 1 MPa, 2e-8 m at 2 MPa; the break is found within one step's relative
+  // displacement (0.4 m/s × 1 ns = 4e-10 m) below it.
+  EXPECT_NEAR(break_stretch(-1), 1e-8, 4.1e-10);
+  EXPECT_NEAR(break_stretch(2e6), 2e-8, 4.1e-10);
+  {
+    System s(c);
+    s.add_grain(Vec3(0, 0, 0), r, 10);
+    s.add_grain(Vec3(2 * r, 0, 0), r, 11);
+    s.add_bond(0, 1, 1e6, 2e6);
+    EXPECT_THROW(s.set_bond_strengths(1, 1e6, 2e6), InputError);   // no bond 1
+    EXPECT_THROW(s.set_bond_strengths(0, -1e6, 2e6), InputError);  // negative
+    EXPECT_THROW(s.set_bond_strengths(0, 1e6, std::nan("")), InputError);
+  }
+  // A small bonded box of disks: 60 grains on a lattice, every neighbour pair bonded.
+  System s(c);
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 6; ++j) s.add_grain(Vec3(2 * r * i, 2 * r * j, 0), r, 6 * i + j);
+  const BondStrengths paper;
+  const std::uint64_t seed = 1 + 7919;
+  install_bonds(s, 1e-9, paper, seed);
+  ASSERT_GT(s.bond_count(), 90u);
+  std::vector<BondConstants> before(s.bonds().constants);
+  redraw_bond_strengths(s, paper, seed);
+  for (std::size_t b = 0; b < before.size(); ++b) {
+    EXPECT_EQ(s.bonds().constants[b].normal_strength_force, before[b].normal_strength_force);
+    EXPECT_EQ(s.bonds().constants[b].shear_strength_force, before[b].shear_strength_force);
+  }
+  BondStrengths uniform = paper;  // no spread: every bond at the means, Sc·A and Ss·A alike
+  uniform.normal_sd_pa = 0;
+  uniform.shear_sd_pa = 0;
+  EXPECT_EQ(redraw_bond_strengths(s, uniform, seed), 0);
+  for (std::size_t b = 0; b < before.size(); ++b) {
+    const double ratio = s.bonds().constants[b].shear_strength_force / s.bonds().constants[b].normal_strength_force;
+    EXPECT_NEAR(ratio, 130.0 / 110.0, 1e-12);  // the same area for both: round-off only
+    EXPECT_NEAR(s.bonds().constants[b].normal_strength_force, s.bonds().constants[0].normal_strength_force,
+                1e-12 * s.bonds().constants[0].normal_strength_force);  // equal radii: equal areas
+  }
+}
+
 namespace {
 System small_bonded_specimen(int threads) {
   SpecimenPlan sp;

@@ -46,6 +46,9 @@ TEST(BiaxialErrors, BadInputNamesTheFieldAndKeepsTheOutputFolder) {
       {"--dim 3 --config " + write(d, "c7.toml", "[specimen]\nwidth_m = 1000.0\n"), "GiB of memory"},
       {"--config " + write(d, "c8.toml", "[specimen]\nwidth_m = 1000.0\n"), "fill only"},
       {"--checkpoint-every-wall-s -1", "--checkpoint-every-wall-s"},
+      // The sensitivity study's keys: friction on the platens, strengths drawn again on a saved specimen.
+      {"--config " + write(d, "c10.toml", "[test]\nplaten_friction = -0.1\n"), "'test.platen_friction'"},
+      {"--config " + write(d, "c11.toml", "[bonds]\nredraw = true\n"), "'bonds.redraw'"},
       {"--config " + write(d, "c9.toml", "[output]\ncheckpoint_every_wall_s = -3.0\n"), "'output.checkpoint_every_wall_s'"},
   };
   for (const auto& [args, expect] : cases) {

@@ -143,6 +143,31 @@ TEST(CrackFractals, KochCurve) {
   EXPECT_NEAR(tail, 1.0, 0.1);
 }
 
+// The scaling range the local slopes show (sedrock-cracks' wide count, issue 19) on a set whose
+// answer is known: the Koch curve of level 8 counted by √2 from 1/4 down to 1/59049, nine times
+// below its smallest segment (1/6561), where it is straight pieces (slope 1). The range found must
+// hold the Koch slope (D within the 0.05 of the test above) over at least the 1.5 decades the issue
+// asks a count to span, and stop before the straight pieces. Measured: 1/91 .. 1/5793 (1.81
+// decades), D 1.267; the local slopes' log-periodic swing (the curve's lacunarity, larger at
+// coarse sizes) exceeds ±0.1 beyond that.
+TEST(CrackFractals, KochCurveScalingRangeFromTheLocalSlopes) {
+  const auto k = koch(8);
+  const AlignedBox box{{0, 0, 0}, {1, std::sqrt(3.0) / 6, 0}};
+  const auto n = voxel::box_count_segments_2(k, box, sizes(voxel::geometric_box_sizes(1.0 / 4, 1.0 / 59049, std::sqrt(2.0))));
+  std::vector<double> a, c;
+  for (const auto& b : n) {
+    a.push_back(b.box_size_m);
+    c.push_back(b.count);
+  }
+  const auto r = sedrock::analysis::find_scaling_range(a, c, std::vector<bool>(a.size(), true), 0.1, 0.6);
+  ASSERT_TRUE(r.has_value());
+  std::cout << "Koch scaling range " << r->a_large << " .. " << r->a_small << " (" << r->decades << " decades): D "
+            << r->fit.dimension << ", largest deviation " << r->max_deviation << std::endl;
+  EXPECT_NEAR(r->fit.dimension, std::log(4.0) / std::log(3.0), 0.05);
+  EXPECT_GE(r->decades, 1.5);
+  EXPECT_GE(r->a_small, 1.0 / 6561 / 3);  // not deep into the straight pieces
+}
+
 TEST(CrackFractals, DenseHatchFillsASquare) {
   // Lines 1/1024 apart at 30° fill the square [0.25, 0.75]² inside the unit specimen; every box of
   // 1/8 .. 1/128 over the square holds a line. Boxes straddling the square's edge make N a little

@@ -33,6 +33,20 @@ double strain_at_broken_fraction(const std::vector<double>& axial_strain, const 
 double broken_fraction_at(const std::vector<double>& axial_strain, const std::vector<double>& broken, double total,
                           double strain);
 
+/// @brief `value` (σ1, say) at axial strain `strain`: linear between the two samples around the
+/// first crossing of `strain` (the strain never decreases); the first sample's value before the
+/// record, NaN past its end (unknown, not flat). Throws std::invalid_argument on mismatched lengths.
+double value_at_strain(const std::vector<double>& axial_strain, const std::vector<double>& value, double strain);
+
+/// The paper's ten strains of Figs. 18-21 (fractions): 0.407 ... 0.714%, the peak at 0.614%.
+inline constexpr double kPaperStrains[10] = {0.00407, 0.00495, 0.00523, 0.00557, 0.00585,
+                                             0.00614, 0.00633, 0.00660, 0.00689, 0.00714};
+
+/// @brief The normalized stress σ̄ = σ1/max σ1 at the paper's ten strains (Fig. 15, Eqs. 18-19),
+/// NaN past the record's end. Throws std::invalid_argument on mismatched lengths or no positive σ1.
+std::vector<double> sigma_bar_at_paper_strains(const std::vector<double>& axial_strain,
+                                               const std::vector<double>& sigma1_pa);
+
 /// @brief Angle (degrees, 0..90) between the principal (major) axis of a 2D point cloud and the y
 /// axis (the load axis). Needs at least 3 points. Blind to a conjugate (X-shaped) pair of bands,
 /// whose cloud is symmetric about the load axis: use find_shear_band (shear_band.hpp) for those.

@@ -80,4 +80,10 @@ void check_bond_plan(double gap_m, const BondStrengths& strengths);
 /// @brief Bond every pair closer than `gap_m` surface to surface, strengths drawn with `seed`.
 BondReport install_bonds(System& sys, double gap_m, const BondStrengths& strengths, std::uint64_t seed);
 
+/// @brief Every bond's strengths drawn again from `strengths` with `seed`, in bond order, as
+/// install_bonds draws them: the same distribution and seed give the same strengths again, so a
+/// saved specimen can be tested with another spread or shear-to-normal ratio on the same grains and
+/// bonds. Returns the draws <= 0 that were redrawn. Throws InputError on bad strengths.
+long redraw_bond_strengths(System& sys, const BondStrengths& strengths, std::uint64_t seed);
+
 }  // namespace sedrock::dem

@@ -147,6 +147,10 @@ class System {
     bool pending = false;
   };
   int add_bond(int i, int j, const BondSpec& spec);
+  /// @brief New strengths (Pa) for bond `b`, the force limits Sc·A and Ss·A from its stored area:
+  /// a saved specimen tested with other strengths (redraw_bond_strengths). Throws InputError for a
+  /// bond index out of range or a strength that is not finite and positive.
+  void set_bond_strengths(int b, double normal_strength_pa, double shear_strength_pa);
   /// Forces evaluated again at the present state without advancing any history (a zero-length
   /// step): after force-free bonds were added to a system whose forces were already evaluated, so
   /// that the first step does not kick with the old contact forces. step() calls it when needed.

@@ -32,6 +32,12 @@ struct RunSpec {
   double local_damping = 0.5;         ///< ᾱ read as PFC local damping
   double alpha_bar = 0.5;             ///< viscous mode: α = ᾱ / T*
   double bonding_gap_m = 1e-6;
+  /// Friction coefficient of the two platens (the walls of the loading axis) during the test; the
+  /// lateral walls stay frictionless. 0 (the default): frictionless platens, as PFC's biaxial test.
+  double platen_friction = 0;
+  /// With --genesis: every bond's strengths drawn again from `strengths` and the run's seed, as the
+  /// genesis draws them (`bonds.redraw`): the same grains and bonds with another spread or ratio.
+  bool redraw_strengths = false;
   double max_specimen_overlap = 0.05; ///< --specimen: largest overlap / smaller radius accepted
   long checkpoint_every = 200000;
   double checkpoint_every_wall_s = 0;  ///< also a checkpoint every this many wall seconds (0: off)

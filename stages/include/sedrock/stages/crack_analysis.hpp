@@ -2,12 +2,14 @@
 // the series of box sizes, the loading curve, and for each state (the cracks up to an axial strain)
 // the counts N(a), the fractal dimension D and the damage DP (Sec. IV, Eq. 17-20).
 #pragma once
+#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "sedrock/analysis/fractal.hpp"
 #include "sedrock/analysis/regression.hpp"
+#include "sedrock/analysis/stress_strain.hpp"
 #include "sedrock/dem/crack_io.hpp"
 #include "sedrock/voxel/crack_box_count.hpp"
 
@@ -18,8 +20,7 @@ namespace sedrock::cracks {
 enum class CountMode { Segments, Centres };
 
 /// The paper's ten states (Figs. 18-19): axial strain (fraction) and D; the peak is the sixth.
-inline const std::vector<double> kPaperStrains{0.00407, 0.00495, 0.00523, 0.00557, 0.00585,
-                                               0.00614, 0.00633, 0.00660, 0.00689, 0.00714};
+inline const std::vector<double> kPaperStrains(std::begin(analysis::kPaperStrains), std::end(analysis::kPaperStrains));
 inline const std::vector<double> kPaperD{0.44, 0.66, 0.78, 0.97, 1.07, 1.17, 1.23, 1.28, 1.33, 1.38};
 inline constexpr double kPaperPeakStrain = 0.00614;
 /// Eq. 17 (x = 100 ε), Eq. 18 (pre-peak, x = σ̄), Eq. 19 (post-peak): {a, b, c} of a x² + b x + c.
@@ -70,8 +71,11 @@ LoadCurve load_curve_of(const dem::StressStrainTable& table, const std::string& 
 /// A state to analyse: every crack with axial_strain <= strain.
 struct StrainState {
   double strain = 0;
-  std::string set;       ///< "paper" (the paper's strains), "peak" (the same fractions of this record's peak), "user", "all"
+  /// "paper" (the paper's strains), "peak" (the same fractions of this record's peak), "broken"
+  /// (the strains of equal broken fractions), "user", "all"
+  std::string set;
   int paper_index = -1;  ///< 0..9: the paper's state it stands for
+  double broken_target = -1;  ///< set "broken": the broken fraction the state was chosen for
 };
 
 /// The analysis of one state.

@@ -6,8 +6,10 @@
 #include <cstdint>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "sedrock/stages/config.hpp"
+#include "sedrock/stages/crack_scaling.hpp"
 #include "sedrock/stages/summary.hpp"
 
 namespace sedrock::cracks {
@@ -29,6 +31,10 @@ struct CracksOptions {
   std::string count = "segments", stat = "min";
   bool keep_saturated = false;
   std::uint64_t null_seed = 1;               ///< the null model's random seed (key 'null_seed')
+  ScalingOptions scaling;                    ///< the wide count and its scaling range (keys 'scaling*')
+  /// The "broken" states (key 'broken_fractions'): the strain at which each fraction of the bonds
+  /// has broken, so that D is compared at equal damage as well as at equal strain.
+  std::vector<double> broken_fractions{0.005, 0.01, 0.015, 0.02, 0.025, 0.03, 0.04, 0.05, 0.06, 0.075};
 };
 
 /// @brief Read the config's keys into `o`; a flag in `given` ("--out", "--box-min", …) keeps the
