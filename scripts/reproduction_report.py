@@ -5,7 +5,9 @@
 
 Every number in sedrock's column is read from a summary.json (or cracks.csv) under OUT_DIR; the
 paper's numbers are the ones printed in the paper (../shared/paper, Jin, Patzek & Silin) and in
-DESIGN.md's table, with DESIGN.md's tolerances. A row whose run is missing says so. The pictures
+docs/tolerances.md, with the tolerances and reasons given there. A row whose run is missing says so;
+rows that check an input, repeat another row, check a controller or follow from construction are
+listed apart as checks and not counted. The pictures
 are copied to docs/figures/reproduction/ beside the report.
 """
 import csv
@@ -28,7 +30,7 @@ def load(run):
 
 
 S = {r: load(r) for r in ["fig4", "mono", "fig5", "fig5-shift", "fig10a", "fig10b", "fig9", "fig10d", "fig10e",
-                          "fig12", "biaxial", "cracks"]}
+                          "fig10d-kappa", "fig10e-kappa", "fig12", "biaxial", "cracks"]}
 rows = []
 
 
@@ -37,7 +39,17 @@ def pct(v):
 
 
 def row(fig, quantity, paper, ours, tolerance, holds, note=""):
+    """A reproduction: a figure of the paper that sedrock computes from its own physics."""
     rows.append((fig, quantity, paper, ours, tolerance, holds, note))
+
+
+checks = []
+
+
+def check(fig, quantity, paper, ours, tolerance, holds, why):
+    """A check, listed apart and not counted among the reproductions: it tests an input, repeats
+    another row, tests a controller, or follows from construction (`why` says which)."""
+    checks.append((fig, quantity, paper, ours, tolerance, holds, why))
 
 
 def yesno(ok):
@@ -48,13 +60,16 @@ def missing(fig, quantity, paper, run):
     row(fig, quantity, paper, f"(no run: {run}/summary.json missing)", "", "**not run**")
 
 
-def points(fig, quantity, paper_frac, run, key, tol_pts, note=""):
+def points(fig, quantity, paper_frac, run, key, tol_pts, note="", why=None):
     s = S.get(run)
     if not s or s.get(key) is None:
         return missing(fig, quantity, pct(paper_frac), run)
     v = s[key]
     ok = abs(v - paper_frac) <= tol_pts / 100 + 1e-12
-    row(fig, quantity, pct(paper_frac), pct(v), f"±{tol_pts:g} points", yesno(ok), note)
+    if why:
+        check(fig, quantity, pct(paper_frac), pct(v), f"±{tol_pts:g} points", yesno(ok), why)
+    else:
+        row(fig, quantity, pct(paper_frac), pct(v), f"±{tol_pts:g} points", yesno(ok), note)
 
 
 # ---- Sec. III.A: sedimentation (Fig. 4) ----
@@ -81,22 +96,24 @@ points("Fig. 5, 10b", "porosity after 18.8% bulk volume reduction, top wall", 0.
        (f"the paper's 0.6 mm region: {pct(S['fig5']['porosity_region'])}; the walled box's frictional side "
         "walls carry load (Janssen), a periodic box gives 28.7% (docs/depositional-results.md)") if S["fig5"] else "")
 points("Sec. III.B", "porosity after the proportional vertical shift", 0.306, "fig5-shift", "porosity_layer", 2.5)
-for fig, run, paper in [("Fig. 10a", "fig10a", 0.400), ("Fig. 10b", "fig10b", 0.287)]:
-    points(fig, "voxel porosity of the image (the layer, no cement)", paper, run, "porosity_after", 2.5)
+for fig, run, paper, same in [("Fig. 10a", "fig10a", 0.400, "Fig. 4"), ("Fig. 10b", "fig10b", 0.287, "Fig. 5")]:
+    points(fig, "voxel porosity of the image (the layer, no cement)", paper, run, "porosity_after", 2.5,
+           why=f"repeats the {same} row: the same pack imaged by sedrock-diagenesis instead of the DEM app")
 
 # ---- Sec. III.C: cement and clay (Figs. 9, 10, 12) ----
 points("Fig. 9, 10c", "porosity after cementation 1 (ξ = 1, ζ = 1, κ = 0.435)", 0.180, "fig9", "porosity_after", 2.0,
        (f"from {pct(S['fig9']['porosity_before'])} before cement") if S["fig9"] else "")
 for fig, run, zeta, kappa, unit in [("Fig. 10d", "fig10d", 0, 7.9e-3, "mm"), ("Fig. 10e", "fig10e", -1, 1.46e-4, "mm²")]:
-    s = S[run]
-    if not s:
-        missing(fig, f"κ for 18% at ζ = {zeta}", f"{kappa:g} {unit}", run)
+    # The porosity at the paper's own κ, in porosity points (a factor of two in κ spans many
+    # points); the κ that gives 18% beside it.
+    s, sk = S[run], S[run + "-kappa"]
+    if not sk:
+        missing(fig, f"porosity at the paper's κ (ζ = {zeta})", "18.0%", run + "-kappa")
         continue
-    k = s["kappa"]
-    ratio = k / kappa
-    row(fig, f"κ that brings the layer to 18.0% (ξ = 1, ζ = {zeta})", f"{kappa:g} {unit}", f"{k:.3g} {unit} "
-        f"(porosity {pct(s['porosity_after'])})", "factor of 2", yesno(0.5 <= ratio <= 2),
-        f"ratio {ratio:.2f}; the paper tuned κ by hand on its own pack")
+    v = sk["porosity_after"]
+    solved = f"; κ for 18.0%: {s['kappa']:.3g} {unit} ({s['kappa'] / kappa:.2f} × the paper's)" if s else ""
+    row(fig, f"porosity at the paper's κ = {kappa:g} {unit} (ξ = 1, ζ = {zeta})", "18.0%", pct(v), "±2 points",
+        yesno(abs(v - 0.18) <= 0.02 + 1e-12), f"the paper tuned κ by hand on its own pack{solved}")
 # Sec. III.C text on ζ: pore surface-to-volume ratio and connectivity fall as ζ goes from 1 to -1.
 zs = [(1, S["fig9"]), (0, S["fig10d"]), (-1, S["fig10e"])]
 if all(z[1] for z in zs):
@@ -117,9 +134,12 @@ else:
 # ---- Sec. IV: the compression test (Figs. 13-17, 22) ----
 b = S["biaxial"]
 if b:
-    for q, paper, key in [("disks", 12130, "n_grains"), ("contact bonds", 24084, "n_bonds")]:
-        v = b[key]
-        row("Fig. 13", q, f"{paper:,}", f"{v:,}", "±3%", yesno(abs(v / paper - 1) <= 0.03), f"{100 * (v / paper - 1):+.1f}%")
+    v = b["n_grains"]
+    check("Fig. 13", "disks", "12,130", f"{v:,}", "±3%", yesno(abs(v / 12130 - 1) <= 0.03),
+          "an input: the config asks for 12,130 disks")
+    v = b["n_bonds"]
+    row("Fig. 13", "contact bonds", "24,084", f"{v:,}", "±3%", yesno(abs(v / 24084 - 1) <= 0.03),
+        f"{100 * (v / 24084 - 1):+.1f}%")
     row("Fig. 13", "2D porosity (Σ πR² over the box)", "≈ 0.155 (implied by the counts, not printed)",
         f"{b['porosity_2d']:.3f}", "—", "—",
         "sedrock's frictionless growth jams at the radii it reports (docs/compression-test.md)")
@@ -129,10 +149,33 @@ if b:
     row("Fig. 15", "Young's modulus, peak σ1 (P3 = 28 MPa)", "not printed (fitted to a lab curve)",
         f"{b['youngs_modulus_pa'] / 1e9:.1f} GPa, {b['peak_stress_pa'] / 1e6:.1f} MPa (ν = {b['poisson_ratio']:.3f})",
         "—", "—")
-    e25 = b.get("strain_at_2.5pct_broken")
-    row("Fig. 17 text", "micro-cracks coalesce at ≈ 2.5% broken, before the peak", "before 0.614%",
-        f"{100 * e25:.3f}%" if e25 is not None else "never reached", "before the peak",
-        yesno(e25 is not None and e25 <= e))
+    # Fig. 15 after the paper's fits: σ̄ = σ1/max σ1 at its ten states (issue 19).
+    sb = b.get("sigma_bar_at_paper_strains")
+    paper_sb = [0.877, 0.933, 0.955, 0.985, 0.999, 1.0, 0.983, 0.974, 0.966, 0.959]
+    if sb:
+        for x, v, p in zip(sb["strain"], sb["sigma_bar"], paper_sb):
+            if v is None:
+                row("Fig. 15", f"σ1/max σ1 at ε = {100 * x:.3f}%", f"{p:.3f}", "(past the record)", "±0.05", "**no**")
+                continue
+            row("Fig. 15", f"σ1/max σ1 at ε = {100 * x:.3f}%", f"{p:.3f}", f"{v:.3f}", "±0.05",
+                yesno(abs(v - p) <= 0.05 + 1e-12),
+                "the paper's value from its Eqs. 18-19 at its own (ε, D) pairs, not printed by it")
+    else:
+        missing("Fig. 15", "σ1/max σ1 at the paper's ten strains", "Eqs. 18-19", "biaxial")
+    # Coalescence on the cracks themselves: the largest cluster of cracks touching through a
+    # shared grain, against as many bonds drawn at random.
+    cl = b.get("crack_clusters")
+    if cl:
+        f0 = cl.get("onset_broken_fraction")
+        e0 = cl.get("onset_strain")
+        row("Fig. 17 text", "micro-cracks start to coalesce (largest cluster of touching cracks beyond chance)",
+            "≈ 2.5% broken, before the peak",
+            f"{pct(f0)} broken at ε = {100 * e0:.3f}%" if f0 is not None else "never beyond chance",
+            "±1 point, before the peak", yesno(f0 is not None and abs(f0 - 0.025) <= 0.01 + 1e-12 and e0 <= e),
+            "from this broken fraction on, the largest cluster of cracks sharing a grain exceeds the largest of "
+            "each of 20 random draws of as many bonds (docs/compression-test.md)")
+    else:
+        missing("Fig. 17 text", "coalescence of the cracks", "≈ 2.5% broken", "biaxial")
     f714 = b.get("broken_fraction_at_0.714pct")
     if f714 is not None:
         row("Fig. 22", "broken bonds at ε = 0.714%", "≈ 7.5%", pct(f714), "±2.5 points", yesno(abs(f714 - 0.075) <= 0.025),
@@ -151,8 +194,8 @@ if b:
         "inclined band (photograph)", f"{band:.0f}°" if band is not None else "no post-peak cracks", "25–65°",
         yesno(band is not None and 25 <= band <= 65),
         "Mohr–Coulomb 45° − φ/2 = 29.5° for μ = 0.6; see the picture below")
-    row("Sec. IV", "σ3 held at P3 while loading", "28 MPa", f"max deviation {pct(b['confining_stress_max_deviation'])}",
-        "1%", yesno(b["confining_stress_max_deviation"] <= 0.01))
+    check("Sec. IV", "σ3 held at P3 while loading", "28 MPa", f"max deviation {pct(b['confining_stress_max_deviation'])}",
+          "1%", yesno(b["confining_stress_max_deviation"] <= 0.01), "a controller: the lateral walls' servo")
 else:
     missing("Figs. 13-17", "the compression test", "", "biaxial")
 
@@ -181,8 +224,25 @@ if c:
         "0.8-1.2 ε_peak (ours)", yesno(near))
     rho = c.get("spearman_D_strain")
     if rho:
-        row("Fig. 20", "D increases with strain (Spearman ρ over the states)", "always increases", f"ρ = {rho['rho']:.2f}",
-            "ρ > 0.9", yesno(rho["rho"] > 0.9))
+        check("Fig. 20", "D increases with strain (Spearman ρ over the states)", "always increases",
+              f"ρ = {rho['rho']:.2f}", "ρ > 0.9", yesno(rho["rho"] > 0.9),
+              "follows from construction: each state holds every crack of the one before, so N(a) never falls")
+    # D at equal damage: the paper's last state (0.714%, D = 1.38) had about 7.5% of its bonds broken.
+    pd = c.get("D_at_paper_final_damage")
+    if pd and pd.get("D") is not None:
+        row("Figs. 18-19, 22", "D at 7.5% of the bonds broken (the paper's 0.714%)", "1.38", f"{pd['D']:.2f}", "±0.2",
+            yesno(abs(pd["D"] - 1.38) <= 0.2), f"reached at ε = {100 * pd['strain']:.3f}%; independent of this run's "
+            "brittleness, which sets the strain at which a damage is reached")
+    # D over the scaling range the local slopes show (not a reproduction: the paper gives no range).
+    wide = [r for r in c["table"] if r["set"] == "paper" and r.get("scaling")]
+    if wide:
+        def dsc(r):
+            sc = r["scaling"]
+            return "none" if sc["D"] is None else f"{sc['D']:.2f}"
+        row("Figs. 18-19", "D over the scaling range the local slopes show (1.8 decades counted), ε = 0.407 … 0.714%",
+            "0.44 … 1.38", ", ".join(dsc(r) for r in wide), "—", "—",
+            "each state's widest run of box sizes whose local slopes stay within 0.1 of its D; 'none': no power law "
+            "over 0.6 decades (docs/cracks.md)")
     for name, eq, label, paper in [("eq17", "Eq. 17", "D = a(100ε)² + b(100ε) + c", "a = −1.40, b = 4.90, c = −1.35"),
                                    ("eq18", "Eq. 18", "pre-peak D = a σ̄² + b σ̄ + c", "a = 18.88, b = −30.23, c = 12.43"),
                                    ("eq19", "Eq. 19", "post-peak D = a σ̄² + b σ̄ + c", "a = 63.99, b = −130.53, c = 67.71")]:
@@ -224,11 +284,32 @@ pictures = [
     ("fig10e", "section_xz.png", "Fig. 10e / 11e — cementation 3 (ζ = −1)",
      "The paper: cement fills the throats first; the pore space is less connected."),
     ("fig12", "section_xz.png", "Fig. 12 — pore-lining and pore-filling clay", "The paper shows the 2D analogue only."),
+    ("fig8", "fig8.png", "Fig. 8 — the cement of Eq. 16 in 2D (sedrock-fig8-demo)",
+     "The paper: (a–c) ξ = 2, 0, −2 at ζ = 0 put the cement on the small grains, evenly, on the large ones; "
+     "(d–f) ζ = 1, 0, −1 at ξ = 0 fill pore bodies, grow evenly, fill throats."),
+    ("biaxial", "specimen.png", "Fig. 13 — the bonded specimen at the start of loading",
+     "The paper: 12,130 disks, R ~ U[0.20, 0.26] mm in 40 × 60 mm, 24,084 contact bonds."),
     ("biaxial", "stress_strain.png", "Fig. 15 — stress against axial strain",
      "The paper: linear to about 0.4%, a rounded peak at 0.614%, then a drop."),
+    ("biaxial", "stress_strain_normalized.png", "Fig. 15 normalized — σ1/max σ1 with the paper's points",
+     "The paper's points: σ̄ from its Eqs. 18-19 at its ten (ε, D) pairs; they say its rock is still at 96% "
+     "of its peak at 0.714%."),
     ("biaxial", "shear_band.png", "Fig. 16 — the shear band", "The paper: an inclined band (its lab photograph)."),
+    ("biaxial", "cracks_0.407pct.png", "Fig. 17a — micro-cracks at ε = 0.407%",
+     "The paper: few micro-cracks, randomly distributed."),
+    ("biaxial", "cracks_0.557pct.png", "Fig. 17b — micro-cracks at ε = 0.557%", "The paper: more, still scattered."),
+    ("biaxial", "cracks_0.614pct.png", "Fig. 17c — micro-cracks at ε = 0.614% (the paper's peak)",
+     "The paper: cracks start to link."),
     ("biaxial", "cracks_0.714pct.png", "Fig. 17d — micro-cracks at ε = 0.714%",
      "The paper: cracks along linear bands after the peak."),
+    ("cracks", "boxcount_paper_pre_peak.png", "Fig. 18 — box counts before the peak",
+     "The paper: N(a) against 1/a, D = 0.44 … 1.17 at 0.407 … 0.614%."),
+    ("cracks", "boxcount_paper_post_peak.png", "Fig. 19 — box counts after the peak",
+     "The paper: D = 1.17 … 1.38 at 0.614 … 0.714%."),
+    ("cracks", "scaling_slopes_paper_pre_peak.png", "Figs. 18-19 read closely — local slopes of the wide count, before the peak",
+     "The paper gives D as one slope per state; a fractal has local slopes that stay level over the sizes it is fitted on."),
+    ("cracks", "scaling_slopes_paper_post_peak.png", "Figs. 18-19 read closely — local slopes of the wide count, after the peak",
+     "The same after the peak."),
     ("cracks", "D_vs_strain.png", "Fig. 20 — D against axial strain", "The paper: D rises through 1 near the peak."),
     ("cracks", "D_vs_stress.png", "Fig. 21 — D against axial stress", "The paper: D rises to the peak and beyond it."),
     ("cracks", "DP_vs_strain.png", "Fig. 22 — damage DP against axial strain", "The paper: about 7.5% at 0.714%."),
@@ -249,6 +330,16 @@ DIFFERS = {
     ("cracks", "D_vs_strain.png"):
         "What differs: sedrock's box sizes run from the mean crack length up (docs/cracks.md); the paper "
         "does not give its range, which sets the level of D.",
+    ("cracks", "scaling_slopes_paper_pre_peak.png"):
+        "What sedrock shows: the local slopes climb steadily from about 0.7 at 0.12 mm to 2 at 7 mm; the only "
+        "stretch where they stay within 0.1 of one value is below about 1 mm, near the crack length, where D < 1. "
+        "The paper's D > 1 comes from sizes where the slopes are still climbing (docs/cracks.md).",
+    ("cracks", "scaling_slopes_paper_post_peak.png"):
+        "What sedrock shows: after the peak too there is no level stretch above 1 mm.",
+    ("biaxial", "stress_strain_normalized.png"):
+        (f"What differs: sedrock's curve falls to {b['sigma_bar_at_paper_strains']['sigma_bar'][-1]:.2f} at 0.714%; "
+         "the sensitivity study in docs/compression-test.md looks for why." if b.get("sigma_bar_at_paper_strains") and
+         b["sigma_bar_at_paper_strains"]["sigma_bar"][-1] is not None else ""),
 }
 _dd = [r["D_at_paper_strain"] - r["paper_D"] for r in c.get("paper_comparison", []) if r.get("D_at_paper_strain") is not None]
 if _dd:
@@ -272,17 +363,30 @@ for run, name, title, paper_says in pictures:
 
 held = sum(1 for r in rows if r[5] == "yes")
 failed = [r for r in rows if r[5] in ("**no**", "**not run**")]
-checked = held + len(failed)
+counted = held + len(failed)
+checks_held = sum(1 for r in checks if r[5] == "yes")
+REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+out_rel = os.path.relpath(os.path.abspath(OUT), REPO)
+if out_rel.startswith(".."):  # outside the repository: name only its last part, never the machine's path
+    out_rel = "…/" + os.path.basename(os.path.normpath(OUT))
 with open(DOC + ".tmp", "w") as f:
     f.write("# Reproduction of the paper, figure by figure\n\n")
     f.write("Generated by `scripts/reproduce-paper` (which runs every config in `configs/paper/` at the paper's full "
-            "scale) with `scripts/reproduction_report.py`, from the runs in its output folder (`" + os.path.basename(os.path.normpath(OUT)) + "`). Every number in the "
-            "sedrock column is read from a run's `summary.json`; nothing is copied by hand. Tolerances are those "
-            "of `DESIGN.md` (\"shape\" rows: ours, stated). Regenerate with `bash scripts/reproduce-paper`.\n\n")
-    f.write(f"**{held} of the {checked} rows with a tolerance hold**; {len(failed)} do not or were not run (marked, "
-            f"with the reason); {len(rows) - checked} more report a figure the paper shows without a number.\n\n")
+            "scale) with `scripts/reproduction_report.py`, from the runs in `" + out_rel + "`. Every number in the "
+            "sedrock column is read from a run's `summary.json`; nothing is copied by hand. Each tolerance and its "
+            "reason: [tolerances.md](tolerances.md). Regenerate with `bash scripts/reproduce-paper`.\n\n")
+    f.write(f"**{held} of the {counted} reproductions with a tolerance hold**; {len(failed)} do not or were not run "
+            f"(marked, with the reason); {len(rows) - counted} more {'reports' if len(rows) - counted == 1 else 'report'} a "
+            f"figure the paper shows without a number. "
+            f"{len(checks)} checks (an input, a repeated row, a controller, or what follows from construction) "
+            f"are listed apart below and not counted; {checks_held} of them hold.\n\n")
+    f.write("## Reproductions\n\n")
     f.write("| figure | quantity | paper | sedrock | tolerance | holds | note |\n|---|---|---|---|---|---|---|\n")
     for r in rows:
+        f.write("| " + " | ".join(str(x).replace("|", "/") for x in r) + " |\n")
+    f.write("\n## Checks (not counted)\n\n")
+    f.write("| figure | quantity | paper | sedrock | tolerance | holds | why it is a check |\n|---|---|---|---|---|---|---|\n")
+    for r in checks:
         f.write("| " + " | ".join(str(x).replace("|", "/") for x in r) + " |\n")
     f.write("\n## Pictures\n\n")
     f.write("\n".join(pic_lines))
@@ -291,6 +395,7 @@ with open(DOC + ".tmp", "w") as f:
     configs = {"fig4": "fig4-sedimentation", "mono": "monodisperse-sedimentation", "fig5": "fig5-compaction",
                "fig5-shift": "fig5-shift", "fig10a": "fig10a-sediment-image", "fig10b": "fig10b-compaction-image",
                "fig9": "fig9-10c-cementation1", "fig10d": "fig10d-cementation2", "fig10e": "fig10e-cementation3",
+               "fig10d-kappa": "fig10d-paper-kappa", "fig10e-kappa": "fig10e-paper-kappa",
                "fig12": "fig12-clay", "biaxial": "fig13-17-biaxial", "cracks": "fig18-22-cracks"}
     for k, s in S.items():
         if s:
@@ -300,4 +405,5 @@ with open(DOC + ".tmp", "w") as f:
             f.write(f"| {k} | `configs/paper/{configs[k]}.toml` | {s.get('wall_seconds', 0):.0f} | "
                     f"{'' if threads is None else threads} | {s.get('version', '')} |\n")
 os.replace(DOC + ".tmp", DOC)
-print(f"{DOC}: {held} of {checked} rows with a tolerance hold ({len(rows)} rows)")
+print(f"{DOC}: {held} of {counted} reproductions with a tolerance hold ({len(rows)} rows); "
+      f"{checks_held} of {len(checks)} checks hold")

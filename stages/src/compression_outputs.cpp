@@ -5,8 +5,10 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <unordered_map>
 
 #include "sedrock/stages/plot.hpp"
+#include "sedrock/analysis/stress_strain.hpp"
 #include "sedrock/dem/atomic_file.hpp"
 #include "sedrock/dem/crack_io.hpp"
 #include "sedrock/dem/vtk_io.hpp"
@@ -116,7 +118,38 @@ void plot_stress_strain(const std::string& path, const dem::CompressionTest& tes
   p.add_series("q = sigma1 - sigma3", e, q).colour = colours::red;
   if (strain_at_peak > 0) p.vline(100 * strain_at_peak, "peak", colours::grey);
   p.vline(0.614, "paper's peak 0.614%", colours::orange);
+  // The paper's σ̄ at its ten states (from its Eqs. 18-19, issue 19) times this run's largest σ1.
+  const double s1max = s1.empty() ? 0 : *std::max_element(s1.begin(), s1.end());
+  std::vector<double> pe, ps, pb;
+  for (std::size_t k = 0; k < 10; ++k) {
+    pe.push_back(100 * analysis::kPaperStrains[k]);
+    ps.push_back(analysis::kPaperSigmaBar[k] * s1max);
+    pb.push_back(analysis::kPaperSigmaBar[k]);
+  }
+  auto& pts = p.add_series("paper's sigma1/peak (Eqs. 18-19) x this peak", pe, ps);
+  pts.colour = colours::orange;
+  pts.draw_line = false;
+  pts.marker = Marker::Square;
   p.write(path);
+  // Fig. 15 normalized: σ̄ = σ1 / max σ1 around the peak, with the paper's ten points.
+  {
+    Plot n(900, 600);
+    n.title("Fig. 15 normalized: sigma1 / max sigma1 against axial strain").x_label("axial strain (%)")
+        .y_label("sigma1 / max sigma1");
+    n.x_range(0.35, 0.8).y_range(0.6, 1.02);
+    std::vector<double> ex, bx;
+    for (std::size_t k = 0; k < e.size(); ++k)
+      if (e[k] >= 0.35 && e[k] <= 0.8 && s1max > 0) {
+        ex.push_back(e[k]);
+        bx.push_back(s1[k] / s1max);
+      }
+    n.add_series("sedrock", ex, bx).colour = colours::blue;
+    auto& pp = n.add_series("paper (Eqs. 18-19 at its Figs. 18-19 states)", pe, pb);
+    pp.colour = colours::orange;
+    pp.draw_line = false;
+    pp.marker = Marker::Square;
+    n.write(path.substr(0, path.size() - 4) + "_normalized.png");
+  }
   Plot d(900, 600);
   d.title("Damage DP = broken bonds / bonds (Fig. 22)").x_label("axial strain (%)").y_label("broken bonds (%)");
   d.add_series("sedrock", e, br).colour = colours::red;
@@ -149,6 +182,37 @@ void plot_crack_map(const std::string& path, const dem::CompressionTest& test, c
   const std::vector<LegendEntry> legend{{"tension", colours::red}, {"shear", colours::blue}};
   draw_legend(c, 20, 40 + ph + 12, legend, 1.2);
   draw_scale_bar(c, 40 + legend_size(legend, 1.2)[0], 40 + ph + 24, px_per_m, pw / 3.0, 1.2);
+  c.write(path);
+}
+
+void plot_specimen(const std::string& path, const dem::System& sys, const dem::Box& box) {
+  const dem::Pack pk = sys.to_pack(box);
+  std::unordered_map<std::int64_t, std::size_t> at;
+  for (std::size_t i = 0; i < pk.grains.size(); ++i) at[pk.grains[i].id] = i;
+  const double w = box.extent(0), h = box.extent(1);
+  const int ph = 900, pw = std::max(200, int(std::lround(ph * w / h)));
+  Canvas c(pw + 40, ph + 100);
+  const double sx = pw / w, sy = ph / h;
+  auto px = [&](double x) { return 20 + (x - box.lo[0]) * sx; };
+  auto py = [&](double y) { return 40 + ph - (y - box.lo[1]) * sy; };
+  for (const auto& g : pk.grains) c.disc(px(g.x), py(g.y), std::max(1.0, g.r * sx), colours::light_grey);
+  long bonds = 0;
+  for (std::size_t b = 0; b < sys.bond_count(); ++b) {
+    if (!sys.bonds().intact(b)) continue;
+    const auto ia = at.find(sys.bond_grain_id(int(b), 0)), ib = at.find(sys.bond_grain_id(int(b), 1));
+    if (ia == at.end() || ib == at.end()) continue;
+    const auto& ga = pk.grains[ia->second];
+    const auto& gb = pk.grains[ib->second];
+    c.line(px(ga.x), py(ga.y), px(gb.x), py(gb.y), colours::black, 1.0);
+    ++bonds;
+  }
+  c.rect(19, 39, 20 + pw, 40 + ph, colours::black);
+  std::ostringstream t;
+  t << "Specimen (Fig. 13): " << pk.grains.size() << " disks, " << bonds << " intact bonds";
+  c.text(20, 10, t.str(), colours::black, Canvas::fit_scale(t.str(), 1.5, pw));
+  const std::vector<LegendEntry> legend{{"grain", colours::light_grey}, {"bond", colours::black}};
+  draw_legend(c, 20, 40 + ph + 12, legend, 1.2);
+  draw_scale_bar(c, 60 + legend_size(legend, 1.2)[0], 40 + ph + 24, sx, pw / 3.0, 1.2);
   c.write(path);
 }
 

@@ -18,6 +18,7 @@
 #include "sedrock/stages/compression_options.hpp"
 #include "sedrock/stages/compression_outputs.hpp"
 #include "sedrock/stages/compression_run.hpp"
+#include "sedrock/analysis/crack_clusters.hpp"
 #include "sedrock/analysis/shear_band.hpp"
 #include "sedrock/analysis/stress_strain.hpp"
 #include "sedrock/dem/atomic_file.hpp"
@@ -58,6 +59,47 @@ void check_sampling(const app::RunSpec& spec) {
                           std::to_string(end_strain) + " in about " + std::to_string(std::lround(steps_to_end)) +
                           " steps, and its curve needs at least 20 samples (at most " +
                           std::to_string(std::max(1L, std::lround(steps_to_end / 20))) + " steps apart)");
+}
+
+// The coalescence of the cracks (Fig. 17 text) measured on the cracks themselves: the largest
+// cluster of cracks touching through a shared grain, every 0.25% of the bonds broken, beside the
+// largest cluster of as many bonds drawn at random from those intact at the start of loading (20
+// draws a state); the onset is the first state from which on the record's exceeds every draw.
+Json crack_cluster_json(const dem::System& sys, const dem::CompressionTest& test, std::uint64_t seed) {
+  std::vector<analysis::GrainPair> cracks, bonds;
+  std::vector<double> strains;
+  std::vector<char> cracked(sys.bond_count(), 0);
+  for (const auto& c : test.cracks()) {
+    cracks.emplace_back(c.grain_a, c.grain_b);
+    strains.push_back(c.axial_strain);
+    if (c.event.bond >= 0 && std::size_t(c.event.bond) < cracked.size()) cracked[std::size_t(c.event.bond)] = 1;
+  }
+  for (std::size_t b = 0; b < sys.bond_count(); ++b)
+    if (sys.bonds().intact(b) || cracked[b]) bonds.emplace_back(sys.bond_grain_id(int(b), 0), sys.bond_grain_id(int(b), 1));
+  const double step = 0.0025;
+  const int draws = 20;
+  const auto curve = analysis::crack_cluster_curve(cracks, strains, bonds, step, draws, seed);
+  Json f = Json::array(), e = Json::array(), big = Json::array(), med = Json::array(), mx = Json::array();
+  for (const auto& p : curve) {
+    f.push_back(p.broken_fraction);
+    e.push_back(p.strain);
+    big.push_back(p.largest);
+    med.push_back(p.null_median);
+    mx.push_back(p.null_max);
+  }
+  const auto onset = analysis::coalescence_onset(curve);
+  return Json{{"touching", "two broken bonds of one grain"},
+              {"step", step},
+              {"null_draws", draws},
+              {"null_seed", seed},
+              {"broken_fraction", f},
+              {"strain", e},
+              {"largest", big},
+              {"null_median", med},
+              {"null_max", mx},
+              {"onset_broken_fraction", onset ? Json(curve[*onset].broken_fraction) : Json(nullptr)},
+              {"onset_strain", onset ? Json(curve[*onset].strain) : Json(nullptr)},
+              {"onset_rule", "the first state from which on the largest cluster exceeds the largest of every random draw"}};
 }
 
 // σ̄ = σ1/max σ1 at the paper's ten strains (issue 19's Fig. 15 points): {"strain": [...],
@@ -238,6 +280,7 @@ Json run_compression(const RunSpec& spec) {
     start.seed = std::int64_t(spec.seed);
     dem::write_pack_csv(spec.out + "/specimen.csv", start, "sedrock-biaxial specimen at the start of loading");
     app::write_snapshot(spec.out + "/initial.vtp", sys, b0);
+    if (nd == 2) app::plot_specimen(spec.out + "/specimen.png", sys, b0);
     test.store_state();
     sys.save_checkpoint(ckpt);
   }
@@ -344,6 +387,7 @@ Json run_compression(const RunSpec& spec) {
       {"broken_fraction_at_0.714pct", analysis::broken_fraction_at(e1, br, nb, 0.00714)},
       {"broken_fraction_at_1.16_peak", analysis::broken_fraction_at(e1, br, nb, 1.16 * eps_peak)},
       {"sigma_bar_at_paper_strains", sigma_bar_json(e1, s1)},
+      {"crack_clusters", crack_cluster_json(sys, test, spec.seed + 104729)},
       {"breaks_at_or_after_0.95_peak_fraction", test.cracks().empty() ? 0.0 : double(after_95) / double(test.cracks().size())},
       {"postpeak_crack_axis_from_load_deg", axis},
       {"postpeak_band_cracks", cx.size() >= 3 ? Json(band.points_in_band) : Json(nullptr)},

@@ -3,3 +3,4 @@ sedrock_add_test(NAME test_analysis_fits LABEL unit SOURCES test_fits.cpp LIBS s
 sedrock_add_test(NAME test_analysis_root_solve LABEL unit SOURCES test_root_solve.cpp LIBS sedrock::analysis)
 sedrock_add_test(NAME test_analysis_shear_band LABEL unit SOURCES test_shear_band.cpp LIBS sedrock::analysis)
 sedrock_add_test(NAME test_analysis_stress_strain LABEL unit SOURCES test_stress_strain.cpp LIBS sedrock::analysis)
+sedrock_add_test(NAME test_analysis_crack_clusters LABEL unit SOURCES test_crack_clusters.cpp LIBS sedrock::analysis)

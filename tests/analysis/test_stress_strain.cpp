@@ -52,3 +52,22 @@ TEST(BrokenFraction, TheLastSampleAtOrBeforeTheStrain) {
   EXPECT_EQ(broken_fraction_at(e, b, 100, 0.0021), -1);
   EXPECT_DOUBLE_EQ(strain_at_broken_fraction(e, b, 100, 0.05), 0.001);
 }
+
+// The paper's σ̄ points are its Eq. 18 (18.88σ̄² − 30.23σ̄ + 12.43, larger root) and Eq. 19
+// (63.99σ̄² − 130.53σ̄ + 67.71, smaller root) solved at its Figs. 18-19 D values: the table in
+// stress_strain.hpp to its three printed decimals (±0.0005), 1 at the peak state.
+TEST(SigmaBar, ThePapersPointsSolveItsFits) {
+  const double d[10] = {0.44, 0.66, 0.78, 0.97, 1.07, 1.17, 1.23, 1.28, 1.33, 1.38};
+  for (int k = 0; k < 10; ++k) {
+    if (k == 5) {
+      EXPECT_EQ(kPaperSigmaBar[k], 1.0);
+      continue;
+    }
+    const bool pre = k < 5;
+    const double a = pre ? 18.88 : 63.99, b = pre ? -30.23 : -130.53, c = (pre ? 12.43 : 67.71) - d[k];
+    const double disc = b * b - 4 * a * c;
+    ASSERT_GE(disc, 0) << k;
+    const double root = pre ? (-b + std::sqrt(disc)) / (2 * a) : (-b - std::sqrt(disc)) / (2 * a);
+    EXPECT_NEAR(kPaperSigmaBar[k], root, 0.0005) << "state " << k;
+  }
+}

@@ -55,7 +55,7 @@ TEST(Protocols, DroppedGrainsSettleInTheBox) {
     EXPECT_GT(g.x, 0.0);
     EXPECT_LT(g.x, 1e-3);
   }
-  EXPECT_LT(overlap_stats(p).max_overlap_m, 0.01 * 0.07e-3);  // DESIGN.md: softened Kn keeps overlaps < 1% of Rmin
+  EXPECT_LT(overlap_stats(p).max_overlap_m, 0.01 * 0.07e-3);  // softened Kn must keep overlaps < 1% of Rmin (docs/physics-choices.md)
 }
 
 TEST(Protocols, CompactionAlongTwoAxesReachesReduction) {

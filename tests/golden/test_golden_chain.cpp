@@ -1,7 +1,7 @@
 // Golden: the whole chain in one run of sedrock-reconstruct at the CI scale (5,000 grains, the
 // paper's 6 mm height, the footprint scaled to 2.99 mm), with the paper's cementation 1 (ξ = ζ = 1,
 // κ = 0.435): each stage's porosity in the golden layer against the paper, with the tolerances of
-// DESIGN.md. Its sedimentation is the same code as sedrock-sediment's: the pack equals, byte for
+// docs/tolerances.md. Its sedimentation is the same code as sedrock-sediment's: the pack equals, byte for
 // byte, the one the sedimentation suite made with the same seed and thread count. With --flow the
 // chain's sixth stage computes the permeability and formation factor of a central 0.3 × 0.3 × 0.6 mm
 // column of the final image along z, checked against the Fontainebleau k–φ trend.

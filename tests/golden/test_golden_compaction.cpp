@@ -56,7 +56,7 @@ TEST(GoldenCompaction, WallCompactionAndVerticalShift) {
   EXPECT_LT(k0, 7.9e-3 * 2);
   // Paper (Fig. 10e): kappa = 1.46e-4 mm^2 for 18% at zeta = -1 (cement favouring small pores), on
   // this DEM-compacted pack as on the synthetic one (voxel tests). Tolerance: a factor of 2
-  // (DESIGN.md's tolerance on kappa).
+  // (the factor of two on kappa of the golden tests).
   const std::string cem_m1 = golden::run_dir("cement_zeta_m1");
   ASSERT_EQ(golden::run(kDiagenesis + " --pack " + wall + "/pack.csv --region " + layer +
                         " --voxel 5e-6 --xi 1 --zeta -1 --target-porosity 0.18 --threads 1 --out " + cem_m1), 0);

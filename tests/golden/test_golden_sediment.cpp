@@ -1,5 +1,5 @@
 // Golden: sedimentation porosity at a CI scale (5,000 polydisperse / 3,000 monodisperse grains, the paper's 6 mm box height, the
-// footprint scaled (2.99 / 2.31 mm) so the layer z in [2.2, 2.8] mm exists). Tolerances from DESIGN.md:
+// footprint scaled (2.99 / 2.31 mm) so the layer z in [2.2, 2.8] mm exists). Tolerances from docs/tolerances.md:
 // packs are stochastic; the paper's own region scatters by +-1.5 points between packs.
 #include <gtest/gtest.h>
 

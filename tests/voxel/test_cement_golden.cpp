@@ -3,7 +3,7 @@
 // packing (synthetic_pack.hpp) with nominal solid fraction 0.714 chosen so that the voxel porosity
 // before cement is near the paper's 28.7% (measured 28.9%); periodic cube of side 1.17 mm (about
 // 8× the paper's 0.6 mm region, to cut the ±1.5-point scatter of a 30-grain region), imaged at the
-// paper's 5 µm. Tolerances are those of DESIGN.md: ±2 points on porosity, ×2 on κ.
+// paper's 5 µm. Tolerances (docs/tolerances.md): ±2 points on porosity, ×2 on κ.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,20 +53,20 @@ TEST(CementGolden, PapersParametersGive18Percent) {
   const Fixture& f = fixture();
   LabelGrid g = f.grid;
   const auto st = apply_cement(g, *f.geometry, {1.0, 1.0, 0.435});
-  EXPECT_NEAR(st.porosity_after, 0.180, 0.02);  // ±2 points: DESIGN.md's cement tolerance
+  EXPECT_NEAR(st.porosity_after, 0.180, 0.02);  // ±2 points: the cement tolerance (docs/tolerances.md)
 }
 
 TEST(CementGolden, SolvedKappaForUniformGrowthNearPaper) {
   const Fixture& f = fixture();
   const double k = solve_kappa_for_porosity(f.grid, *f.geometry, {1.0, 0.0, 0}, 0.18);
-  EXPECT_GT(k, 7.9e-3 / 2);  // ×2: DESIGN.md's tolerance on κ
+  EXPECT_GT(k, 7.9e-3 / 2);  // ×2 on κ: the solver's agreement with the paper's hand-tuned κ
   EXPECT_LT(k, 7.9e-3 * 2);
 }
 
 TEST(CementGolden, SolvedKappaForThroatGrowthNearPaper) {
   const Fixture& f = fixture();
   const double k = solve_kappa_for_porosity(f.grid, *f.geometry, {1.0, -1.0, 0}, 0.18);
-  EXPECT_GT(k, 1.46e-4 / 2);  // ×2: DESIGN.md's tolerance on κ
+  EXPECT_GT(k, 1.46e-4 / 2);  // ×2 on κ: the solver's agreement with the paper's hand-tuned κ
   EXPECT_LT(k, 1.46e-4 * 2);
 }
 

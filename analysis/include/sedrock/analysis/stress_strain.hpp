@@ -42,6 +42,11 @@ double value_at_strain(const std::vector<double>& axial_strain, const std::vecto
 inline constexpr double kPaperStrains[10] = {0.00407, 0.00495, 0.00523, 0.00557, 0.00585,
                                              0.00614, 0.00633, 0.00660, 0.00689, 0.00714};
 
+/// σ̄ at those strains that the paper's own fits imply (issue 19): its Eq. 18 (pre-peak, the larger
+/// root) and Eq. 19 (post-peak, the smaller root) solved at its Figs. 18-19 D values, 1 at the peak.
+/// The paper prints no stress; these follow from its fits (test: SigmaBar.ThePapersPointsSolveItsFits).
+inline constexpr double kPaperSigmaBar[10] = {0.877, 0.933, 0.955, 0.985, 0.999, 1.0, 0.983, 0.974, 0.966, 0.959};
+
 /// @brief The normalized stress σ̄ = σ1/max σ1 at the paper's ten strains (Fig. 15, Eqs. 18-19),
 /// NaN past the record's end. Throws std::invalid_argument on mismatched lengths or no positive σ1.
 std::vector<double> sigma_bar_at_paper_strains(const std::vector<double>& axial_strain,

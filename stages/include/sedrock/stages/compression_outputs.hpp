@@ -27,6 +27,9 @@ void plot_stress_strain(const std::string& path, const dem::CompressionTest& tes
 /// A crack map (Fig. 17): the cracks with ε1 <= `strain` as segments, tension red, shear blue.
 void plot_crack_map(const std::string& path, const dem::CompressionTest& test, const dem::Box& box, double strain,
                     const std::string& title);
+/// The specimen (Fig. 13) at the start of loading: disks grey, each intact bond a black line
+/// between the two centres; title with the counts, legend and scale bar (2D).
+void plot_specimen(const std::string& path, const dem::System& sys, const dem::Box& box);
 /// The shear band (Fig. 16): each grain coloured by its non-affine displacement over the loading
 /// (`start` at the start of loading, `end` now), post-peak cracks on top.
 void plot_shear_band(const std::string& path, const dem::Pack& start, const dem::Pack& end, const dem::Box& box0,
