@@ -72,6 +72,15 @@ def points(fig, quantity, paper_frac, run, key, tol_pts, note="", why=None):
         row(fig, quantity, pct(paper_frac), pct(v), f"±{tol_pts:g} points", yesno(ok), note)
 
 
+def first_double(cl):
+    """The first state at which the largest cluster is at least twice the random draws' median."""
+    for f, big, med, mx in zip(cl["broken_fraction"], cl["largest"], cl["null_median"], cl["null_max"]):
+        if big >= 2 * med and big > 2:
+            return (f"; it first reaches twice the random median at {pct(f)} broken ({big} cracks against {med:g}, "
+                    f"the largest draw {mx})")
+    return ""
+
+
 # ---- Sec. III.A: sedimentation (Fig. 4) ----
 s = S["fig4"]
 if s:
@@ -157,9 +166,10 @@ if b:
             if v is None:
                 row("Fig. 15", f"σ1/max σ1 at ε = {100 * x:.3f}%", f"{p:.3f}", "(past the record)", "±0.05", "**no**")
                 continue
-            row("Fig. 15", f"σ1/max σ1 at ε = {100 * x:.3f}%", f"{p:.3f}", f"{v:.3f}", "±0.05",
-                yesno(abs(v - p) <= 0.05 + 1e-12),
-                "the paper's value from its Eqs. 18-19 at its own (ε, D) pairs, not printed by it")
+            ok = abs(v - p) <= 0.05 + 1e-12
+            row("Fig. 15", f"σ1/max σ1 at ε = {100 * x:.3f}%", f"{p:.3f}", f"{v:.3f}", "±0.05", yesno(ok),
+                "the paper's value from its Eqs. 18-19 at its own (ε, D) pairs, not printed by it" +
+                ("" if ok else "; why: docs/compression-test.md, \"The curve after the peak\""))
     else:
         missing("Fig. 15", "σ1/max σ1 at the paper's ten strains", "Eqs. 18-19", "biaxial")
     # Coalescence on the cracks themselves: the largest cluster of cracks touching through a
@@ -173,7 +183,7 @@ if b:
             f"{pct(f0)} broken at ε = {100 * e0:.3f}%" if f0 is not None else "never beyond chance",
             "±1 point, before the peak", yesno(f0 is not None and abs(f0 - 0.025) <= 0.01 + 1e-12 and e0 <= e),
             "from this broken fraction on, the largest cluster of cracks sharing a grain exceeds the largest of "
-            "each of 20 random draws of as many bonds (docs/compression-test.md)")
+            "each of 20 random draws of as many bonds (docs/compression-test.md)" + first_double(cl))
     else:
         missing("Fig. 17 text", "coalescence of the cracks", "≈ 2.5% broken", "biaxial")
     f714 = b.get("broken_fraction_at_0.714pct")
@@ -213,7 +223,7 @@ if c:
         note = f"at the same fraction of this run's peak strain: {dp:.2f}" if dp is not None else ""
         if not ok:
             note += ("; why: the level of D depends on the range of box sizes, which the paper does not give "
-                     "(docs/cracks.md: other ranges move D by ±0.3 at a state); the trend holds (Fig. 20 row)")
+                     "(docs/cracks.md: other ranges move D by ±0.3 at a state); D rises with strain (the Fig. 20 check)")
         row("Figs. 18-19", f"D at ε = {100 * r['paper_strain']:.3f}%", f"{r['paper_D']:.2f}", f"{d:.2f}", "±0.2",
             yesno(ok), note)
     cr = c.get("D_crosses_1")
@@ -295,6 +305,8 @@ pictures = [
      "The paper's points: σ̄ from its Eqs. 18-19 at its ten (ε, D) pairs; they say its rock is still at 96% "
      "of its peak at 0.714%."),
     ("biaxial", "shear_band.png", "Fig. 16 — the shear band", "The paper: an inclined band (its lab photograph)."),
+    ("biaxial", "crack_clusters.png", "Fig. 17 text — coalescence of the cracks",
+     "The paper: \"when approximately 2.5% of the bonds are broken, micro-cracks start to interact and coalesce\"."),
     ("biaxial", "cracks_0.407pct.png", "Fig. 17a — micro-cracks at ε = 0.407%",
      "The paper: few micro-cracks, randomly distributed."),
     ("biaxial", "cracks_0.557pct.png", "Fig. 17b — micro-cracks at ε = 0.557%", "The paper: more, still scattered."),
@@ -321,6 +333,12 @@ DIFFERS = {
         (f"What differs: the peak comes at {100 * b['strain_at_peak']:.3f}% (paper 0.614%) at σ1 = "
          f"{b['peak_stress_pa'] / 1e6:.0f} MPa; the paper prints no stress, only the curve's shape, fitted "
          "to a lab test." if b else ""),
+    ("biaxial", "crack_clusters.png"):
+        ("What sedrock shows: the largest cluster of cracks sharing a grain against the broken fraction, beside "
+         "as many bonds drawn at random" + first_double(b["crack_clusters"]) + "; it stays above every random draw "
+         + (f"from {pct(b['crack_clusters']['onset_broken_fraction'])} on"
+            if b["crack_clusters"].get("onset_broken_fraction") is not None else "at no broken fraction for good")
+         + "." if b.get("crack_clusters") else ""),
     ("biaxial", "shear_band.png"):
         "What differs: the paper shows a photograph of a lab specimen beside its simulation; sedrock shows "
         "the non-affine displacement after the peak, where the band is the zone of large relative motion.",

@@ -4,7 +4,8 @@
     python3 scripts/sensitivity_table.py OUT VARIANT...
 
 For each variant OUT/VARIANT/summary.json (sedrock-biaxial's): σ̄ = σ1/max σ1 at the paper's ten
-strains (`sigma_bar_at_paper_strains`), the strain at the peak, the peak σ1, the broken fraction at
+strains (`sigma_bar_at_paper_strains`), the strain at the peak ("none by" the run's end strain when
+q never fell 5% below its maximum), the peak σ1 (the largest), the broken fraction at
 0.714%, and the rms difference from the paper's σ̄ (from its Eqs. 18-19 at its own (ε, D) pairs,
 docs/compression-test.md). Prints Markdown; standard library only.
 """
@@ -26,7 +27,8 @@ def row(name, s):
     rms_post = math.sqrt(sum(d * d for d in post) / len(post)) if post else float("nan")
     f714 = s.get("broken_fraction_at_0.714pct", -1)
     cells = [name] + ["–" if b is None else f"{b:.3f}" for b in bar]
-    cells += [f"{100 * s['strain_at_peak']:.3f}", f"{s['peak_stress_pa'] / 1e6:.1f}",
+    peak = f"{100 * s['strain_at_peak']:.3f}" if s.get("peak_found") else f"none by {100 * s['final_axial_strain']:.2f}"
+    cells += [peak, f"{s['peak_stress_pa'] / 1e6:.1f}",
               "–" if f714 is None or f714 < 0 else f"{100 * f714:.2f}", f"{rms:.3f}", f"{rms_post:.3f}"]
     return cells
 

@@ -185,6 +185,40 @@ void plot_crack_map(const std::string& path, const dem::CompressionTest& test, c
   c.write(path);
 }
 
+void plot_crack_clusters(const std::string& path, const std::vector<analysis::ClusterPoint>& curve,
+                         std::optional<std::size_t> onset) {
+  std::vector<double> f, big, med, mx;
+  for (const auto& p : curve) {
+    f.push_back(100 * p.broken_fraction);
+    big.push_back(double(p.largest));
+    med.push_back(p.null_median);
+    mx.push_back(double(p.null_max));
+  }
+  Plot p(900, 600);
+  p.title("Coalescence (Fig. 17 text): largest cluster of cracks sharing a grain").x_label("broken bonds (%)")
+      .y_label("cracks in the largest cluster");
+  auto& r = p.add_series("the record", f, big);
+  r.colour = colours::red;
+  r.marker = Marker::Disc;
+  r.marker_size = 3;
+  p.add_series("random bonds, median of 20 draws", f, med).colour = colours::grey;
+  auto& m = p.add_series("random bonds, largest of 20 draws", f, mx);
+  m.colour = colours::black;
+  m.line_width = 1.0;
+  // Vertical marks as legend entries (a mark's own label can hide under the legend).
+  const double top = std::max(*std::max_element(big.begin(), big.end()), *std::max_element(mx.begin(), mx.end()));
+  auto& pm = p.add_series("paper: coalescence at about 2.5% broken", {2.5, 2.5}, {0.0, top});
+  pm.colour = colours::orange;
+  pm.line_width = 1.5;
+  if (onset) {
+    const double x = 100 * curve[*onset].broken_fraction;
+    auto& om = p.add_series("onset: above every draw from here on", {x, x}, {0.0, top});
+    om.colour = colours::blue;
+    om.line_width = 1.5;
+  }
+  p.write(path);
+}
+
 void plot_specimen(const std::string& path, const dem::System& sys, const dem::Box& box) {
   const dem::Pack pk = sys.to_pack(box);
   std::unordered_map<std::int64_t, std::size_t> at;

@@ -65,7 +65,8 @@ void check_sampling(const app::RunSpec& spec) {
 // cluster of cracks touching through a shared grain, every 0.25% of the bonds broken, beside the
 // largest cluster of as many bonds drawn at random from those intact at the start of loading (20
 // draws a state); the onset is the first state from which on the record's exceeds every draw.
-Json crack_cluster_json(const dem::System& sys, const dem::CompressionTest& test, std::uint64_t seed) {
+Json crack_cluster_json(const dem::System& sys, const dem::CompressionTest& test, std::uint64_t seed,
+                        const std::string& png) {
   std::vector<analysis::GrainPair> cracks, bonds;
   std::vector<double> strains;
   std::vector<char> cracked(sys.bond_count(), 0);
@@ -88,6 +89,7 @@ Json crack_cluster_json(const dem::System& sys, const dem::CompressionTest& test
     mx.push_back(p.null_max);
   }
   const auto onset = analysis::coalescence_onset(curve);
+  if (!png.empty() && !curve.empty()) app::plot_crack_clusters(png, curve, onset);
   return Json{{"touching", "two broken bonds of one grain"},
               {"step", step},
               {"null_draws", draws},
@@ -387,7 +389,7 @@ Json run_compression(const RunSpec& spec) {
       {"broken_fraction_at_0.714pct", analysis::broken_fraction_at(e1, br, nb, 0.00714)},
       {"broken_fraction_at_1.16_peak", analysis::broken_fraction_at(e1, br, nb, 1.16 * eps_peak)},
       {"sigma_bar_at_paper_strains", sigma_bar_json(e1, s1)},
-      {"crack_clusters", crack_cluster_json(sys, test, spec.seed + 104729)},
+      {"crack_clusters", crack_cluster_json(sys, test, spec.seed + 104729, spec.out + "/crack_clusters.png")},
       {"breaks_at_or_after_0.95_peak_fraction", test.cracks().empty() ? 0.0 : double(after_95) / double(test.cracks().size())},
       {"postpeak_crack_axis_from_load_deg", axis},
       {"postpeak_band_cracks", cx.size() >= 3 ? Json(band.points_in_band) : Json(nullptr)},

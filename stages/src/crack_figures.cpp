@@ -83,14 +83,8 @@ bool boxcount_figure(const std::string& path, const std::string& title, const st
       o.draw_line = false;
       o.marker = Marker::Circle;
     }
-    if (s->fit && !xf.empty()) {
-      const double lo = *std::min_element(xf.begin(), xf.end()), hi = *std::max_element(xf.begin(), xf.end());
-      std::vector<double> lx{lo, hi}, ly;
-      for (double x : lx) ly.push_back(std::exp(s->fit->intercept) * std::pow(1e3 * x, s->fit->dimension));
-      auto& f = p.add_series("", lx, ly);
-      f.colour = col;
-      f.line_width = 1.5;
-    }
+    if (s->fit && !xf.empty())
+      add_box_count_fit(p, *s->fit, *std::min_element(xf.begin(), xf.end()), *std::max_element(xf.begin(), xf.end()), col);
   }
   if (k == 0) return false;
   p.write(path);
@@ -98,6 +92,14 @@ bool boxcount_figure(const std::string& path, const std::string& title, const st
 }
 
 }  // namespace
+
+void add_box_count_fit(Plot& p, const analysis::BoxCountingFit& fit, double lo, double hi, Colour col) {
+  std::vector<double> lx{lo, hi}, ly;
+  for (double x : lx) ly.push_back(std::exp(fit.intercept) * std::pow(1e3 * x, fit.dimension));
+  auto& f = p.add_series("", lx, ly);
+  f.colour = col;
+  f.line_width = 1.5;
+}
 
 std::vector<std::string> write_figures(const std::string& out, const FigureInputs& in) {
   std::vector<std::string> written;

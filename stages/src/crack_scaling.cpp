@@ -9,6 +9,7 @@
 
 #include "sedrock/dem/atomic_file.hpp"
 #include "sedrock/dem/errors.hpp"
+#include "sedrock/stages/crack_figures.hpp"
 #include "sedrock/stages/plot.hpp"
 
 namespace sedrock::cracks {
@@ -209,14 +210,7 @@ bool counts_figure(const std::string& path, const std::string& title, const std:
     o.colour = col;
     o.draw_line = false;
     o.marker = Marker::Circle;
-    if (r.range) {
-      const std::vector<double> lx{1e-3 / r.range->a_large, 1e-3 / r.range->a_small};
-      std::vector<double> ly;
-      for (double x : lx) ly.push_back(std::exp(r.range->fit.intercept) * std::pow(1e3 * x, r.range->fit.dimension));
-      auto& f = p.add_series("", lx, ly);
-      f.colour = col;
-      f.line_width = 1.5;
-    }
+    if (r.range) add_box_count_fit(p, r.range->fit, 1e-3 / r.range->a_large, 1e-3 / r.range->a_small, col);
   }
   if (k == 0) return false;
   p.write(path);

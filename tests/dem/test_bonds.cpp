@@ -26,6 +26,17 @@ ContactParams paper_contact() {
   p.friction = 0.6;
   return p;
 }
+// Two disks of the paper's density and contact stiffnesses, no gravity, a 1 ns step.
+SystemConfig bonded_pair_config() {
+  SystemConfig c;
+  c.dimension = 2;
+  c.gravity_m_s2 = Vec3::Zero();
+  c.material.density_kg_m3 = 2646;
+  c.material.kn_N_m = 4.0e10;
+  c.material.kt_N_m = 2.65e10;
+  c.dt_s = 1e-9;
+  return c;
+}
 }  // namespace
 
 TEST(BondLaw, TensionBreaksAtNormalStrengthTimesArea) {
@@ -96,13 +107,7 @@ TEST(BondLaw, UnbreakableBondCarriesAnyTension) {
 }
 
 TEST(BondedPair, PulledApartBreaksAtTheStretchOfItsStrengthAndIsRecorded) {
-  SystemConfig c;
-  c.dimension = 2;
-  c.gravity_m_s2 = Vec3::Zero();
-  c.material.density_kg_m3 = 2646;
-  c.material.kn_N_m = 4.0e10;
-  c.material.kt_N_m = 2.65e10;
-  c.dt_s = 1e-9;
+  const SystemConfig c = bonded_pair_config();
   System s(c);
   const double r = 0.2e-3;
   s.add_grain(Vec3(0, 0, 0), r, 10);
@@ -174,13 +179,7 @@ TEST(BondStrengths, DrawsHaveTheStatedMeanAndDeviationAndRepeat) {
 // apart breaks at the stretch of its new strength; the genesis's own draw again (same seed, same
 // distribution) gives every bond the same limits to the bit; another spread moves them.
 TEST(BondedPair, NewStrengthsMoveTheBreakAndTheGenesisDrawRepeats) {
-  SystemConfig c;
-  c.dimension = 2;
-  c.gravity_m_s2 = Vec3::Zero();
-  c.material.density_kg_m3 = 2646;
-  c.material.kn_N_m = 4.0e10;
-  c.material.kt_N_m = 2.65e10;
-  c.dt_s = 1e-9;
+  const SystemConfig c = bonded_pair_config();
   const double r = 0.2e-3;
   auto break_stretch = [&](double sc_new) {
     System s(c);

@@ -65,6 +65,25 @@ TEST_F(BiaxialRun, CiScaleTestReproducesThePapersPattern) {
   ASSERT_FALSE(cracks.at("broken_bonds_check").is_null());
   EXPECT_GT(cracks.at("broken_bonds_check").at("rows").get<long>(), 0);
   EXPECT_EQ(cracks.at("broken_bonds_check").at("mismatches").get<long>(), 0);
+  // Issue 19's readings of the same run: σ̄ at the paper's ten strains (σ1 over its largest value,
+  // so none above 1), the specimen and normalized Fig. 15 pictures, and the clusters of touching
+  // cracks. By the end the cracks gather in bands: their largest cluster beats the median of as
+  // many random bonds (at the CI scale by 10 to about 6, docs/compression-test.md).
+  const auto& sb = summary.at("sigma_bar_at_paper_strains").at("sigma_bar");
+  ASSERT_EQ(sb.size(), 10u);
+  for (const auto& v : sb) {
+    ASSERT_FALSE(v.is_null());  // the run reaches 0.8%, past 0.714%
+    EXPECT_GT(v.get<double>(), 0.5);
+    EXPECT_LE(v.get<double>(), 1.0);
+  }
+  for (const char* f : {"specimen.png", "stress_strain_normalized.png"})
+    EXPECT_TRUE(std::ifstream(dir + "/" + f).good()) << f;
+  const auto& cl = summary.at("crack_clusters");
+  ASSERT_GT(cl.at("largest").size(), 10u);
+  EXPECT_GT(cl.at("largest").back().get<double>(), cl.at("null_median").back().get<double>());
+  // sedrock-cracks' wide count spans the issue's 1.5 decades at this scale (20 mm / 5 down to a
+  // quarter of the 0.43 mm mean crack length).
+  EXPECT_GE(cracks.at("scaling").at("decades_counted").get<double>(), 1.5);
   // The bonded specimen is saved before the test (genesis.bin); tested again with --genesis under
   // the same settings (seed, threads) it gives the same record, byte for byte.
   const std::string again = dir + "_genesis";

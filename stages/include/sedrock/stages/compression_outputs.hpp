@@ -1,9 +1,11 @@
 // sedrock-biaxial's files: stress_strain.csv, cracks.csv, specimen.csv, bonds.csv, VTK snapshots
 // with bonds, and the pictures of Figs. 15-17 (stress-strain, crack maps, the shear band).
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "sedrock/analysis/crack_clusters.hpp"
 #include "sedrock/dem/compression_test.hpp"
 #include "sedrock/dem/pack.hpp"
 #include "sedrock/dem/system.hpp"
@@ -27,6 +29,10 @@ void plot_stress_strain(const std::string& path, const dem::CompressionTest& tes
 /// A crack map (Fig. 17): the cracks with ε1 <= `strain` as segments, tension red, shear blue.
 void plot_crack_map(const std::string& path, const dem::CompressionTest& test, const dem::Box& box, double strain,
                     const std::string& title);
+/// The coalescence of the cracks (Fig. 17 text): the largest cluster of cracks sharing a grain
+/// against the broken fraction, beside the median and largest of the random-bond draws, the onset marked.
+void plot_crack_clusters(const std::string& path, const std::vector<analysis::ClusterPoint>& curve,
+                         std::optional<std::size_t> onset);
 /// The specimen (Fig. 13) at the start of loading: disks grey, each intact bond a black line
 /// between the two centres; title with the counts, legend and scale bar (2D).
 void plot_specimen(const std::string& path, const dem::System& sys, const dem::Box& box);
