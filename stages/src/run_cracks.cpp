@@ -46,6 +46,27 @@ std::vector<double> parse_strains(const std::string& text) {
   return out;
 }
 
+// Equal damage (issue 19): for each fraction f, the strain of the crack that brings the broken
+// fraction to f (cracks in strain order), as the paper's states are equal strains; a fraction the
+// record never reaches is skipped with a warning.
+std::vector<StrainState> broken_fraction_states(const dem::CrackRecord& rec, long bonds, const std::vector<double>& fractions) {
+  std::vector<double> strains;
+  for (const auto& c : rec.cracks) strains.push_back(c.axial_strain);
+  std::sort(strains.begin(), strains.end());
+  std::vector<StrainState> out;
+  for (double f : fractions) {
+    const auto need = static_cast<std::size_t>(std::ceil(f * double(bonds) - 1e-9));
+    if (need >= 1 && need <= strains.size()) {
+      StrainState st{strains[need - 1], "broken", -1};
+      st.broken_target = f;
+      out.push_back(st);
+    } else {
+      std::cerr << "warning: the record never breaks " << g(100 * f, 4) << "% of its bonds; that state is skipped\n";
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 void read_cracks_config(app::Config& c, const std::set<std::string>& given, CracksOptions& o) {
@@ -171,24 +192,8 @@ Json run_cracks(const CracksOptions& opt) {
                     << " of the peak strain (" << g(e) << ") lies beyond the record; skipped\n";
       }
     }
-    if (bonds > 0) {
-      // Equal damage: the strain of the crack that brings the broken fraction to f (cracks in
-      // strain order), as the paper's states are equal strains.
-      std::vector<double> strains;
-      for (const auto& c : rec.cracks) strains.push_back(c.axial_strain);
-      std::sort(strains.begin(), strains.end());
-      for (std::size_t i = 0; i < opt.broken_fractions.size(); ++i) {
-        const double f = opt.broken_fractions[i];
-        const auto need = static_cast<std::size_t>(std::ceil(f * double(bonds) - 1e-9));
-        if (need >= 1 && need <= strains.size()) {
-          StrainState st{strains[need - 1], "broken", -1};
-          st.broken_target = f;
-          states.push_back(st);
-        } else {
-          std::cerr << "warning: the record never breaks " << g(100 * f, 4) << "% of its bonds; that state is skipped\n";
-        }
-      }
-    }
+    if (bonds > 0)
+      for (const auto& st : broken_fraction_states(rec, bonds, opt.broken_fractions)) states.push_back(st);
     if (states.empty())
       throw dem::InputError("no default state lies within the record (it ends at axial strain " + g(end_strain) +
                             "); use '--strains' or '--all'");

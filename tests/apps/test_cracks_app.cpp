@@ -331,6 +331,12 @@ TEST(CracksAppErrors, BadInputNamesTheFieldAndTheLine) {
       {good + " --stress-strain " + file("ss.csv", "step,axial_strain\n0,0\n"),
        "lacks the column 'sigma1_pa'"},
       {"--cracks " + d + "/nonexistent.csv", "cannot open crack file"},
+      // The keys of issue 19's wide count and equal-damage states.
+      {good + " --config " + file("c1.toml", "broken_fractions = [0.01, 1.5]\n"), "'broken_fractions' holds 1.5, not a fraction"},
+      {good + " --config " + file("c2.toml", "scaling_box_factor = 1.0\n"), "'scaling_box_factor' must lie in (1, 4]"},
+      {good + " --config " + file("c3.toml", "scaling_tolerance = -0.1\n"), "'scaling_tolerance' must lie in (0, 1]"},
+      {good + " --config " + file("c4.toml", "scaling_box_min_m = 5e-3\nscaling_box_max_m = 1e-3\n"),
+       "is not below its largest ('scaling_box_max_m'"},
   };
   for (const auto& [args, want] : cases) {
     const Outcome o = run(args + " --out " + out, d);
