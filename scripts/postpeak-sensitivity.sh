@@ -8,7 +8,7 @@
 # table of σ̄ = σ1/max σ1 at the paper's ten strains, the peak and the broken fraction at 0.714%
 # (scripts/sensitivity_table.py). A complete variant (its summary.json) is not run again.
 #   bash scripts/postpeak-sensitivity.sh [OUT=out/sensitivity] [SCALE=0.5] [RATE=2] [VARIANTS="all"] [THREADS=2] [GENESIS=]
-# CI scale (the golden test's specimen): about 25 minutes on 2 cores. Full scale:
+# CI scale (the golden test's specimen): about 15 minutes on 2 cores. Full scale:
 #   bash scripts/postpeak-sensitivity.sh out/sensitivity-full 1 1 "baseline platen_friction ..." 2 out/paper/biaxial/genesis.bin
 # (about 11 minutes a variant at 1/s; GENESIS reuses a saved specimen instead of making one).
 set -euo pipefail

@@ -318,6 +318,10 @@ pictures = [
      "The paper: N(a) against 1/a, D = 0.44 … 1.17 at 0.407 … 0.614%."),
     ("cracks", "boxcount_paper_post_peak.png", "Fig. 19 — box counts after the peak",
      "The paper: D = 1.17 … 1.38 at 0.614 … 0.714%."),
+    ("cracks", "scaling_counts_paper_pre_peak.png", "Figs. 18-19 read closely — the wide count (1.8 decades), before the peak",
+     "The paper counts over a range it does not give."),
+    ("cracks", "scaling_counts_paper_post_peak.png", "Figs. 18-19 read closely — the wide count, after the peak",
+     "The same after the peak."),
     ("cracks", "scaling_slopes_paper_pre_peak.png", "Figs. 18-19 read closely — local slopes of the wide count, before the peak",
      "The paper gives D as one slope per state; a fractal has local slopes that stay level over the sizes it is fitted on."),
     ("cracks", "scaling_slopes_paper_post_peak.png", "Figs. 18-19 read closely — local slopes of the wide count, after the peak",
@@ -352,6 +356,11 @@ DIFFERS = {
         "What sedrock shows: the local slopes climb steadily from about 0.7 at 0.12 mm to 2 at 7 mm; the only "
         "stretch where they stay within 0.1 of one value is below about 1 mm, near the crack length, where D < 1. "
         "The paper's D > 1 comes from sizes where the slopes are still climbing (docs/cracks.md).",
+    ("cracks", "scaling_counts_paper_pre_peak.png"):
+        "What sedrock shows: filled dots are the sizes of each state's scaling range (its D in the legend), "
+        "open circles the rest; at the largest sizes every box holds a crack and all states share one count.",
+    ("cracks", "scaling_counts_paper_post_peak.png"):
+        "What sedrock shows: the late states have no scaling range at all.",
     ("cracks", "scaling_slopes_paper_post_peak.png"):
         "What sedrock shows: after the peak too there is no level stretch above 1 mm.",
     ("biaxial", "stress_strain_normalized.png"):

@@ -68,7 +68,7 @@ TEST_F(BiaxialRun, CiScaleTestReproducesThePapersPattern) {
   // Issue 19's readings of the same run: σ̄ at the paper's ten strains (σ1 over its largest value,
   // so none above 1), the specimen and normalized Fig. 15 pictures, and the clusters of touching
   // cracks. By the end the cracks gather in bands: their largest cluster beats the median of as
-  // many random bonds (at the CI scale by 10 to about 6, docs/compression-test.md).
+  // many random bonds (at the CI scale 10 cracks against 7, docs/compression-test.md).
   const auto& sb = summary.at("sigma_bar_at_paper_strains").at("sigma_bar");
   ASSERT_EQ(sb.size(), 10u);
   for (const auto& v : sb) {
