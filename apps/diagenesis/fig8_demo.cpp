@@ -138,15 +138,17 @@ int main(int argc, char** argv) {
     if (!q.label && q.gap <= sedrock::voxel::cement_increment_mm(q.r, mean_r, q.l, ref)) ++need;
   const std::array<CementParams, 6> panels{CementParams{2, 0, 0}, {0, 0, 0}, {-2, 0, 0}, {0, 1, 0}, {0, 0, 0}, {0, -1, 0}};
   const char* names[6] = {"(a) ξ = 2", "(b) ξ = 0", "(c) ξ = −2", "(d) ζ = 1", "(e) ζ = 0", "(f) ζ = −1"};
-  const int gap = 8, head = 24;
+  const int gap = 8, head = 24, title = 30;
   namespace app = sedrock::app;
-  app::Canvas cv(3 * n + 4 * gap, 2 * (n + head) + 3 * gap + 40);
+  app::Canvas cv(3 * n + 4 * gap, title + 2 * (n + head) + 3 * gap + 40);
+  const std::string heading = "Fig. 8: cement of Eq. 16, every panel at the porosity of (e)";
+  cv.text(gap, 6, heading, app::colours::black, app::Canvas::fit_scale(heading, 1.6, 3 * n + 2 * gap));
   std::size_t pore = 0;
   for (const Pixel& q : px) pore += q.label == 0;
   for (int k = 0; k < 6; ++k) {
     CementParams p = panels[k];
     p.kappa = solve_kappa(px, mean_r, p, need);
-    const int ox = gap + (k % 3) * (n + gap), oy = gap + head + (k / 3) * (n + head + gap);
+    const int ox = gap + (k % 3) * (n + gap), oy = title + gap + head + (k / 3) * (n + head + gap);
     sedrock::voxel::RgbImage im;
     im.width = n;
     im.height = n;
@@ -169,7 +171,7 @@ int main(int argc, char** argv) {
     std::printf("%s: kappa=%.4g mm^(1-zeta), porosity %.4f -> %.4f\n", names[k], p.kappa,
                 double(pore) / (n * n), double(pore - cement) / (n * n));
   }
-  const int ly = 2 * (n + head) + 3 * gap;
+  const int ly = title + 2 * (n + head) + 3 * gap;
   const std::vector<app::LegendEntry> legend{{"pore", sedrock::voxel::label_colour(0)},
                                              {"grain", sedrock::voxel::label_colour(1)},
                                              {"cement", sedrock::voxel::label_colour(2)}};
