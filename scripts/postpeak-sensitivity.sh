@@ -2,9 +2,10 @@
 # Why does sedrock's compression test soften faster after the peak than the paper's (issue 19,
 # part 1; docs/compression-test.md, "The curve after the peak")? One bonded specimen, saved once
 # (genesis.bin), tested again with one setting changed at a time: platen friction, a quarter of the
-# strain rate, local damping 0.7, half and 1.5 times the spread of the bond strengths (drawn again
-# on the same bonds), shear-to-normal strength ratios 1 and 2, half the servo gain, no integral
-# servo term; and a new specimen of aspect 2:1 (its own genesis, the same seed). Then a Markdown
+# strain rate (or half: variant rate_half, the cheaper full-scale check), local damping 0.7, half
+# and 1.5 times the spread of the bond strengths (drawn again on the same bonds), shear-to-normal
+# strength ratios 1 and 2, half the servo gain, no integral servo term; and a new specimen of
+# aspect 2:1 (its own genesis, the same seed). rate_half is not among "all". Then a Markdown
 # table of σ̄ = σ1/max σ1 at the paper's ten strains, the peak and the broken fraction at 0.714%
 # (scripts/sensitivity_table.py). A complete variant (its summary.json) is not run again.
 #   bash scripts/postpeak-sensitivity.sh [OUT=out/sensitivity] [SCALE=0.5] [RATE=2] [VARIANTS="all"] [THREADS=2] [GENESIS=]
@@ -77,6 +78,7 @@ for v in $variants; do
   merge "$(toml_of "$v")" > "$out/$v.toml"
   r=$rate
   [ "$v" = rate_quarter ] && r=$(python3 -c "print($rate / 4)")
+  [ "$v" = rate_half ] && r=$(python3 -c "print($rate / 2)")
   src=(--genesis "$genesis")
   [ "$v" = aspect_2 ] && src=()
   echo "[sensitivity] $v"
