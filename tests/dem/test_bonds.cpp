@@ -26,15 +26,15 @@ ContactParams paper_contact() {
   p.friction = 0.6;
   return p;
 }
-// Two disks of the paper's density and contact stiffnesses, no gravity, a 1 ns step.
-SystemConfig bonded_pair_config() {
+// Disks of the paper's density and contact stiffnesses, no gravity, time step `dt_s`.
+SystemConfig paper_disks(double dt_s) {
   SystemConfig c;
   c.dimension = 2;
   c.gravity_m_s2 = Vec3::Zero();
   c.material.density_kg_m3 = 2646;
   c.material.kn_N_m = 4.0e10;
   c.material.kt_N_m = 2.65e10;
-  c.dt_s = 1e-9;
+  c.dt_s = dt_s;
   return c;
 }
 }  // namespace
@@ -107,7 +107,7 @@ TEST(BondLaw, UnbreakableBondCarriesAnyTension) {
 }
 
 TEST(BondedPair, PulledApartBreaksAtTheStretchOfItsStrengthAndIsRecorded) {
-  const SystemConfig c = bonded_pair_config();
+  const SystemConfig c = paper_disks(1e-9);
   System s(c);
   const double r = 0.2e-3;
   s.add_grain(Vec3(0, 0, 0), r, 10);
@@ -179,7 +179,7 @@ TEST(BondStrengths, DrawsHaveTheStatedMeanAndDeviationAndRepeat) {
 // apart breaks at the stretch of its new strength; the genesis's own draw again (same seed, same
 // distribution) gives every bond the same limits to the bit; another spread moves them.
 TEST(BondedPair, NewStrengthsMoveTheBreakAndTheGenesisDrawRepeats) {
-  const SystemConfig c = bonded_pair_config();
+  const SystemConfig c = paper_disks(1e-9);
   const double r = 0.2e-3;
   auto break_stretch = [&](double sc_new) {
     System s(c);
@@ -243,13 +243,7 @@ System small_bonded_specimen(int threads) {
   sp.n_grains = 273;
   sp.seed = 5;
   sp.seating_stress_pa = 0.28e6;
-  SystemConfig c;
-  c.dimension = 2;
-  c.gravity_m_s2 = Vec3::Zero();
-  c.material.density_kg_m3 = 2646;
-  c.material.kn_N_m = 4e10;
-  c.material.kt_N_m = 2.65e10;
-  c.dt_s = 1.8e-8;
+  SystemConfig c = paper_disks(1.8e-8);
   c.skin_m = 0.05e-3;
   c.threads = threads;
   SpecimenReport rep;
