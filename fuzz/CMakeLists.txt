@@ -11,7 +11,7 @@ set(SEDROCK_FUZZ_COMMON ${S}/config.cpp ${S}/dem_config.cpp ${S}/summary.cpp ${S
 # The apps' command lines (apps/common/command_lines.cpp) with the stage readers they merge into.
 set(SEDROCK_FUZZ_OPTIONS ${SEDROCK_FUZZ_COMMON} ${A}/command_lines.cpp ${S}/resources.cpp
     ${S}/compression_options.cpp ${S}/diagenesis_options.cpp ${S}/flow_options.cpp)
-foreach(h pack_csv cracks_csv stress_strain_csv checkpoint config_toml args biaxial_config diagenesis_options
+foreach(h pack_csv cracks_csv stress_strain_csv checkpoint config_toml args biaxial_config diagenesis_options lammps_dump
         flow_options label_tiff)
   set(src fuzz_${h}.cpp)
   if(h STREQUAL "config_toml" OR h STREQUAL "args")

@@ -37,7 +37,7 @@ fuzz_one() {
 }
 extra=("$@")
 harnesses=(pack_csv cracks_csv stress_strain_csv checkpoint config_toml args biaxial_config diagenesis_options flow_options
-           label_tiff)
+           label_tiff lammps_dump)
 # The harnesses are single-threaded and independent: as many at once as there are cores (each with
 # its own seed, corpus copy and log, so a run's inputs do not depend on what runs beside it).
 jobs_max=$(nproc)

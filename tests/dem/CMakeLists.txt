@@ -10,5 +10,6 @@ sedrock_add_test(NAME test_dem_verification LABEL verification
   SPLIT_LABEL unit
   SPLIT_FILTER "Verification.CheckpointRejectsGarbage:Walls.TimeStepLimitIsEnforced:Protocols.SedimentSetupRejectsImpossibleRequests:BondStrengths.DrawsHaveTheStatedMeanAndDeviationAndRepeat:CompressionTest.BadPlansAreRefused:System2D.GravityOutOfThePlaneIsAnError:TwoD.NeighbourListOfDisksMatchesBruteForceAndKeepsBonds")
 sedrock_add_test(NAME test_dem_crack_io LABEL unit SOURCES test_crack_io.cpp LIBS sedrock::dem)
+sedrock_add_test(NAME test_dem_lammps_dump LABEL unit SOURCES test_lammps_dump.cpp LIBS sedrock::dem)
 sedrock_add_test(NAME test_dem_fuzz_regressions LABEL unit SOURCES test_fuzz_regressions.cpp LIBS sedrock::dem)
 target_compile_definitions(test_dem_fuzz_regressions PRIVATE SEDROCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
