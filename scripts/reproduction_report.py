@@ -16,6 +16,8 @@ import os
 import shutil
 import sys
 
+from sensitivity_table import PAPER as PAPER_SIGMA_BAR  # σ̄ from the paper's Eqs. 18-19
+
 OUT, DOC = sys.argv[1], sys.argv[2]
 FIG_DIR = os.path.join(os.path.dirname(DOC), "figures", "reproduction")
 
@@ -160,7 +162,7 @@ if b:
         "—", "—")
     # Fig. 15 after the paper's fits: σ̄ = σ1/max σ1 at its ten states (issue 19).
     sb = b.get("sigma_bar_at_paper_strains")
-    paper_sb = [0.877, 0.933, 0.955, 0.985, 0.999, 1.0, 0.983, 0.974, 0.966, 0.959]
+    paper_sb = PAPER_SIGMA_BAR
     if sb:
         for x, v, p in zip(sb["strain"], sb["sigma_bar"], paper_sb):
             if v is None:

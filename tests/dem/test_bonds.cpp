@@ -370,14 +370,8 @@ TEST(BondedAssembly, RigidlyRotatedItFeelsNoForce) {
   // outcome, not of each term: the stiff bonds correct a small kinematic error of the law, such as
   // lever arms of R instead of the distance to the contact point, within a few steps; with that
   // error the forces here are 0.034 N normal and 0.048 N shear.)
-  SystemConfig c;
-  c.dimension = 2;
-  c.gravity_m_s2 = Vec3::Zero();
-  c.material.density_kg_m3 = 2646;
-  c.material.kn_N_m = 4.0e10;
-  c.material.kt_N_m = 2.65e10;
+  SystemConfig c = paper_disks(1.8e-8);
   c.material.local_damping = 0;
-  c.dt_s = 1.8e-8;
   System s(c);
   const double r = 0.23e-3, pitch = 2 * r + 0.5e-6;
   int n = 0;
