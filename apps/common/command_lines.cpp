@@ -27,7 +27,8 @@ DiagenesisCommandLine parse_diagenesis_command_line(int argc, char** argv) {
          flake_thk = 0, aggregate_radius = 0, exclusion = 0;
   std::uint64_t seed = 0;
   int threads = 0, per_aggregate = 0;
-  bool no_cement = false;
+  bool no_cement = false, nrrd = false;
+  std::string max_memory;
   app.add_option("--config", config, "TOML config file (unknown keys are errors); options below override it")
       ->check(CLI::ExistingFile);
   app.add_option("--pack", pack, "pack CSV (id,x,y,z,r in metres; '# box' line)");
@@ -39,6 +40,9 @@ DiagenesisCommandLine parse_diagenesis_command_line(int argc, char** argv) {
   auto* t = app.add_option("--target-porosity", target, "final porosity in [0,1]: solve kappa for it");
   k->excludes(t);
   app.add_flag("--no-cement", no_cement, "skip cementation");
+  app.add_option("--max-memory", max_memory,
+                 "bound on memory, e.g. 8G: a larger image is computed tile by tile (docs/voxel.md)");
+  app.add_flag("--nrrd", nrrd, "also write labels.nhdr + labels.raw (NRRD; always in a tiled run)");
   app.add_option("--seed", seed, "random seed (clay)");
   app.add_option("--out", out, "output folder");
   app.add_option("--threads", threads, "worker threads, 1..256 (not given: all cores)")->check(CLI::Range(1, kMaxThreads));
@@ -76,6 +80,8 @@ DiagenesisCommandLine parse_diagenesis_command_line(int argc, char** argv) {
   }
   if (given("--target-porosity")) o.target_porosity = target;
   if (no_cement) o.cement_enabled = false;
+  if (nrrd) o.write_nrrd = true;
+  if (given("--max-memory")) o.max_memory_bytes = parse_memory_bytes(max_memory, "--max-memory");
   if (given("--seed")) o.seed = seed;
   if (given("--out")) {
     if (out.empty()) fail("--out", "must not be empty");

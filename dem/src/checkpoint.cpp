@@ -1,7 +1,7 @@
 // Binary checkpoints: the complete solver state, so that a resumed run is bitwise identical to the
 // uninterrupted one at the same thread count (same binary).
 //
-// Format 4: magic "SDRKCKP4" (the last byte the format digit), the format number (uint32), then every field written on its own
+// Format 5: magic "SDRKCKP5" (the last byte the format digit), the format number (uint32), then every field written on its own
 // (scalars as their bytes, arrays as a uint64 count followed by the elements; a struct is never
 // written as a block, so a change of a struct cannot be misread silently: it changes the format
 // number), the producer string (app and stage), and last a 64-bit FNV-1a checksum of everything
@@ -10,7 +10,8 @@
 // thread split (drawn at each list build), the periodic axes and the pairs' periodic images;
 // format 2 files are still read (the split is redrawn, nothing is periodic). Format 4 added each
 // bond's area, own springs, force-free contact overlap and contact history (cement bonds) and the
-// pending state; older files get the contact bond's area.
+// pending state; older files get the contact bond's area. Format 5 added material.spin_drag (older
+// files: true, the only behaviour they knew).
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -23,8 +24,8 @@
 namespace sedrock::dem {
 
 namespace {
-constexpr char kMagic[8] = {'S', 'D', 'R', 'K', 'C', 'K', 'P', '4'};  // the last byte: the format's digit
-constexpr std::uint32_t kFormat = 4;
+constexpr char kMagic[8] = {'S', 'D', 'R', 'K', 'C', 'K', 'P', '5'};  // the last byte: the format's digit
+constexpr std::uint32_t kFormat = 5;
 constexpr std::uint32_t kOldestFormat = 2;
 
 std::uint64_t fnv1a(const char* data, std::size_t n) {
@@ -126,6 +127,8 @@ struct CheckpointIO {
     auto& m = c.material;
     io.f(m.density_kg_m3); io.f(m.kn_N_m); io.f(m.kt_N_m); io.f(m.friction); io.f(m.cohesion_N);
     io.f(m.beta_s); io.f(m.gamma_n_per_s); io.f(m.alpha_per_s); io.f(m.local_damping);
+    if (io.format >= 5) io.f(m.spin_drag);
+    else m.spin_drag = true;
     int model = static_cast<int>(c.contact_model);
     io.f(model);
     c.contact_model = static_cast<ContactModel>(model);

@@ -867,16 +867,17 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
       Vec3* W2 = p_.w.data();
       const double* II2 = p_.inv_I.data();
       const double half = 0.5 * dt, inv_post = 1.0 / (1.0 + alpha_ * half);
+      const double inv_post_w = 1.0 / (1.0 + spin_alpha() * half);
       const double cl = config_.material.local_damping;
       if (cl > 0)
         for (int i = lo; i < hi; ++i) {
           V2[i] = (V2[i] + (half * IMm[i]) * locally_damped(Fo[i], V2[i], cl)) * inv_post;
-          W2[i] = (W2[i] + (half * II2[i]) * locally_damped(To[i], W2[i], cl)) * inv_post;
+          W2[i] = (W2[i] + (half * II2[i]) * locally_damped(To[i], W2[i], cl)) * inv_post_w;
         }
       else
         for (int i = lo; i < hi; ++i) {
           V2[i] = (V2[i] + (half * IMm[i]) * Fo[i]) * inv_post;
-          W2[i] = (W2[i] + (half * II2[i]) * To[i]) * inv_post;
+          W2[i] = (W2[i] + (half * II2[i]) * To[i]) * inv_post_w;
         }
     }
     // Unbalanced-force statistics of this thread's rows (their forces are final here).
@@ -1014,6 +1015,7 @@ void System::step_with() {
   // the region for the build (itself parallel) and opens a second one for the forces.
   const double dt = dt_, half = 0.5 * dt_;
   const double damp_pre = 1.0 - alpha_ * half;  // explicit half of the drag (Crank-Nicolson)
+  const double damp_pre_w = 1.0 - spin_alpha() * half;  // the same on the spin (material.spin_drag)
   const bool two_d = config_.dimension == 2;
   const int nt = thread_count();
   prepare_force_pass(nt);  // the split of the last build; a rebuild below redraws it
@@ -1044,10 +1046,10 @@ void System::step_with() {
     for (int i = lo; i < hi; ++i) {
       if (cl > 0) {
         V[i] = V[i] * damp_pre + (half * IM[i]) * locally_damped(F[i], V[i], cl);
-        W[i] = W[i] * damp_pre + (half * II[i]) * locally_damped(T[i], W[i], cl);
+        W[i] = W[i] * damp_pre_w + (half * II[i]) * locally_damped(T[i], W[i], cl);
       } else {
         V[i] = V[i] * damp_pre + (half * IM[i]) * F[i];
-        W[i] = W[i] * damp_pre + (half * II[i]) * T[i];
+        W[i] = W[i] * damp_pre_w + (half * II[i]) * T[i];
       }
       if (two_d) {
         V[i].z() = 0;

@@ -15,6 +15,7 @@ dem::MaterialSI read_material(Config& c, const dem::MaterialSI& d) {
   m.beta_s = c.number("material.beta_s", d.beta_s);
   m.gamma_n_per_s = c.number("material.gamma_n_per_s", d.gamma_n_per_s);
   m.alpha_per_s = c.number("material.alpha_per_s", d.alpha_per_s);
+  m.spin_drag = c.boolean("material.spin_drag", d.spin_drag);
   return m;
 }
 
@@ -55,7 +56,8 @@ dem::SizeDistribution read_sizes(Config& c, const dem::SizeDistribution& d) {
 Json material_json(const dem::MaterialSI& m) {
   return Json{{"density_kg_m3", m.density_kg_m3}, {"kn_N_m", m.kn_N_m},         {"kt_N_m", m.kt_N_m},
               {"friction", m.friction},           {"cohesion_N", m.cohesion_N}, {"beta_s", m.beta_s},
-              {"gamma_n_per_s", m.gamma_n_per_s}, {"alpha_per_s", m.alpha_per_s}};
+              {"gamma_n_per_s", m.gamma_n_per_s}, {"alpha_per_s", m.alpha_per_s},
+              {"spin_drag", m.spin_drag}};
 }
 
 dem::MaterialSI depositional_material_defaults() {

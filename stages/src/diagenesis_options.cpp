@@ -22,6 +22,26 @@ voxel::FlakeOrientation flake_orientation_of(const std::string& s, const std::st
   fail(field, "must be \"normal\" or \"parallel\", got \"" + s + "\"");
 }
 
+std::int64_t parse_memory_bytes(const std::string& text, const std::string& field) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    fail(field, "must be a size such as 8G, 512M or a number of bytes, got \"" + text + "\"");
+  }
+  double unit = 1;
+  const std::string suffix = text.substr(used);
+  if (suffix == "K" || suffix == "KiB") unit = 1024.0;
+  else if (suffix == "M" || suffix == "MiB") unit = 1024.0 * 1024;
+  else if (suffix == "G" || suffix == "GiB") unit = 1024.0 * 1024 * 1024;
+  else if (suffix == "T" || suffix == "TiB") unit = 1024.0 * 1024 * 1024 * 1024;
+  else if (!suffix.empty()) fail(field, "has an unknown unit '" + suffix + "' (K, M, G or T: binary, 8G = 8 GiB)");
+  const double bytes = v * unit;
+  if (!std::isfinite(bytes) || !(bytes >= 1) || bytes > 9.0e18) fail(field, "must be a positive size, got \"" + text + "\"");
+  return static_cast<std::int64_t>(bytes);
+}
+
 void read_diagenesis_config(Config& cfg, const std::string& p, bool with_paths, DiagenesisOptions& o) {
   // Keys that lost their unit-free names: a clear message instead of "unknown key".
   for (const auto& [old_key, new_key] :
@@ -62,6 +82,8 @@ void read_diagenesis_config(Config& cfg, const std::string& p, bool with_paths, 
   o.write_vdb = cfg.boolean(p + "outputs.vdb", o.write_vdb);
   o.write_png = cfg.boolean(p + "outputs.png", o.write_png);
   o.write_s2 = cfg.boolean(p + "outputs.s2", o.write_s2);
+  o.write_nrrd = cfg.boolean(p + "outputs.nrrd", o.write_nrrd);
+  if (cfg.has(p + "max_memory")) o.max_memory_bytes = parse_memory_bytes(cfg.string(p + "max_memory", ""), p + "max_memory");
   const std::string c = p + "clay.";
   o.clay.lining_fraction = cfg.number(c + "lining_fraction", o.clay.lining_fraction);
   o.clay.filling_fraction = cfg.number(c + "filling_fraction", o.clay.filling_fraction);

@@ -1,6 +1,8 @@
 // Region porosity and profiles through the voxel library.
 #include "sedrock/stages/pack_measures.hpp"
 
+#include <limits>
+
 #include <unordered_map>
 
 #include <cmath>
@@ -16,6 +18,7 @@
 #include "sedrock/voxel/images.hpp"
 #include "sedrock/voxel/measures.hpp"
 #include "sedrock/voxel/rasterize.hpp"
+#include "sedrock/voxel/tiles.hpp"
 
 namespace sedrock::app {
 
@@ -39,10 +42,21 @@ voxel::Box3 power_cell_domain(const dem::Pack& pack) {
   return d;
 }
 
+namespace {
+/// The pore fraction of `region` at `voxel_m`, rasterized by tiles of at most 2^26 voxels (about
+/// 300 MB at a time): the same count as the whole region's grid, for regions of any size.
+double pore_fraction(const std::vector<voxel::Sphere>& spheres, const Region& region, double voxel_m) {
+  const auto lattice = voxel::make_lattice(voxel::box_from_region(region), voxel_m, std::numeric_limits<std::int64_t>::max());
+  const voxel::TilePlan plan = voxel::plan_tiles(lattice, std::int64_t{1} << 26);
+  std::int64_t pores = 0;
+  for (std::int64_t t = 0; t < plan.tiles(); ++t)
+    pores += voxel::rasterize_spheres(spheres, voxel::tile_lattice(lattice, plan, t)).label_counts()[0];
+  return static_cast<double>(pores) / static_cast<double>(lattice.count());
+}
+}  // namespace
+
 double voxel_porosity(const dem::Pack& pack, const Region& region, double voxel_m) {
-  const auto lattice = voxel::make_lattice(voxel::box_from_region(region), voxel_m);
-  const auto grid = voxel::rasterize_spheres(spheres_of(pack), lattice);
-  return voxel::porosity(grid.to_volume());
+  return pore_fraction(spheres_of(pack), region, voxel_m);
 }
 
 std::vector<std::array<double, 2>> porosity_profile_z(const dem::Pack& pack, const Region& region, double z0,
@@ -53,8 +67,7 @@ std::vector<std::array<double, 2>> porosity_profile_z(const dem::Pack& pack, con
     Region r = region;
     r[4] = z;
     r[5] = z + bin_m;
-    const auto lattice = voxel::make_lattice(voxel::box_from_region(r), voxel_m);
-    out.push_back({z + 0.5 * bin_m, voxel::porosity(voxel::rasterize_spheres(spheres, lattice).to_volume())});
+    out.push_back({z + 0.5 * bin_m, pore_fraction(spheres, r, voxel_m)});
   }
   return out;
 }

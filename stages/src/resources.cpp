@@ -1,6 +1,7 @@
 // Resource checks made before a run allocates (see resources.hpp).
 #include "sedrock/stages/resources.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -22,6 +23,19 @@ double machine_memory_bytes() {
     if (end != v.c_str() && lim > 0) bytes = std::min(bytes, lim);
   }
   return bytes > 0 ? bytes : 1e300;
+}
+
+double process_rss_bytes() {
+  std::ifstream f("/proc/self/statm");
+  double total = 0, resident = 0;
+  if (!(f >> total >> resident)) return 0;
+  return resident * double(sysconf(_SC_PAGE_SIZE));
+}
+
+double process_peak_rss_bytes() {
+  struct rusage u {};
+  if (getrusage(RUSAGE_SELF, &u) != 0) return 0;
+  return double(u.ru_maxrss) * 1024.0;  // kilobytes on Linux
 }
 
 double dem_run_bytes(double n_grains, int dimension, int walls) {

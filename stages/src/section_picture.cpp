@@ -63,7 +63,7 @@ void write_middle_section(const std::string& path, const voxel::LabelVolume& v, 
   static constexpr const char* kAxis[3] = {"x", "y", "z"};
   std::ostringstream t;
   t.precision(4);
-  t << what << ": section " << kAxis[axis] << " = " << (v.lattice.origin_m[axis] + (mid + 0.5) * v.lattice.voxel_m) * 1e3
+  t << what << ": section " << kAxis[axis] << " = " << v.lattice.centre_m(axis, mid) * 1e3
     << " mm";
   write_label_section(path, v, axis, mid, t.str(), section_zoom(std::min(d[a], d[b])));
 }

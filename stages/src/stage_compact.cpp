@@ -81,6 +81,45 @@ CompactPlan read_compact_plan(Config& cfg, const CompactOverrides& o) {
   return out;
 }
 
+Json compaction_measures(const dem::Pack& input, const dem::Pack& result, double voxel_m) {
+  const dem::Box& box0 = input.box;
+  const double h0 = dem::pack_top(input) - box0.lo[2];
+  const auto ov = dem::overlap_stats(result);
+  const auto region = paper_region(box0);
+  const auto layer = paper_layer(box0, input.periodic);
+  const Json phi_region = porosity_or_null(result, region, voxel_m, "paper's region");
+  const Json phi_layer = porosity_or_null(result, layer, voxel_m, "golden layer");
+  const auto profile = region_is_valid(layer)
+                           ? porosity_profile_z(result, layer, box0.lo[2], result.box.hi[2], 0.2e-3, 10e-6)
+                           : std::vector<std::array<double, 2>>{};
+  Json prof = Json::array();
+  for (const auto& p : profile) prof.push_back({p[0], p[1]});
+  // Whole-pack porosity from volumes: bulk = box footprint × compacted height; solid = Σ V - Σ lens.
+  const double bulk = result.box.extent(0) * result.box.extent(1) * (result.box.hi[2] - result.box.lo[2]);
+  const double phi_whole = 1 - (ov.grain_volume_m3 - ov.lens_volume_m3) / bulk;
+  // The strain the grains actually saw: those starting in the golden layer, and all of them.
+  const auto [strain_layer, tracked_layer] = tracked_vertical_strain(input, result, layer);
+  const Region everything{box0.lo[0], box0.hi[0], box0.lo[1], box0.hi[1], box0.lo[2], box0.lo[2] + 2 * h0};
+  const auto [strain_all, tracked_all] = tracked_vertical_strain(input, result, everything);
+  auto num_or_null = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+  return Json{{"n_grains", result.grains.size()},
+              {"tracked_strain_layer", num_or_null(strain_layer)},
+              {"tracked_grains_layer", tracked_layer},
+              {"tracked_strain_whole", num_or_null(strain_all)},
+              {"pack_height_m", result.box.hi[2] - result.box.lo[2]},
+              {"porosity_region", phi_region},
+              {"region_m", region_json(region)},
+              {"porosity_layer", phi_layer},
+              {"layer_m", region_json(layer)},
+              {"porosity_whole", phi_whole},
+              {"porosity_profile_z", prof},
+              {"voxel_size_m", voxel_m},
+              {"overlap_volume_fraction", ov.overlap_volume_fraction()},
+              {"max_overlap_over_rmin", ov.max_overlap_m / dem::radius_quantiles(dem::radii(result), {0.0})[0]},
+              {"mean_overlap_m", ov.mean_overlap_m},
+              {"coordination_number", ov.coordination}};
+}
+
 Json run_compact(const CompactPlan& p, const std::string& pack_path, const std::string& out,
                  const std::string& resume) {
   Stopwatch clock;
@@ -146,15 +185,13 @@ Json run_compact(const CompactPlan& p, const std::string& pack_path, const std::
   }
   result.box.hi[2] = std::min(result.box.hi[2], box0.lo[2] + (1 - plan.target_reduction) * h0 + 1e-15);
   if (method == "wall") result.box = cres.final_box;
-  const auto ov = dem::overlap_stats(result);
-  const auto region = paper_region(box0);
-  const auto layer = paper_layer(box0, input.periodic);
   result.seed = input.seed;
   // A grain pushed more than its radius into a wall leaves its centre outside the box: a pack
   // that every reader refuses (dem::check_pack). Found here, with its cause, not by the next stage.
   try {
     dem::check_pack(result, "the compacted pack");
   } catch (const dem::InputError& e) {
+    const auto ov = dem::overlap_stats(result);
     throw dem::SimulationError(std::string(e.what()) + ". The grains interpenetrate instead of rearranging: the largest overlap is " +
                                std::to_string(ov.max_overlap_m / dem::radius_quantiles(dem::radii(result), {0.0})[0]) +
                                " of the smallest radius and the wall stress " + std::to_string(cres.wall_stress_pa) +
@@ -164,26 +201,12 @@ Json run_compact(const CompactPlan& p, const std::string& pack_path, const std::
   }
   dem::write_pack_csv(out + "/pack.csv", result, "sedrock-compact method " + method);  // before the measures
   dem::write_vtp(out + "/final.vtp", result);
-  const Json phi_region = porosity_or_null(result, region, voxel_m, "paper's region");
-  const Json phi_layer = porosity_or_null(result, layer, voxel_m, "golden layer");
-  const auto profile = region_is_valid(layer)
-                           ? porosity_profile_z(result, layer, box0.lo[2], result.box.hi[2], 0.2e-3, 10e-6)
-                           : std::vector<std::array<double, 2>>{};
-  Json prof = Json::array();
-  for (const auto& p : profile) prof.push_back({p[0], p[1]});
-  // Whole-pack porosity from volumes: bulk = box footprint × compacted height; solid = Σ V - Σ lens.
-  const double bulk = result.box.extent(0) * result.box.extent(1) * (result.box.hi[2] - result.box.lo[2]);
-  const double phi_whole = 1 - (ov.grain_volume_m3 - ov.lens_volume_m3) / bulk;
-  // The strain the grains actually saw: those starting in the golden layer, and all of them.
-  const auto [strain_layer, tracked_layer] = tracked_vertical_strain(input, result, layer);
-  const Region everything{box0.lo[0], box0.hi[0], box0.lo[1], box0.hi[1], box0.lo[2], box0.lo[2] + 2 * h0};
-  const auto [strain_all, tracked_all] = tracked_vertical_strain(input, result, everything);
-  auto num_or_null = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+  const Json m = compaction_measures(input, result, voxel_m);
   Json summary{
       {"app", "sedrock-compact"},
       {"method", method},
       {"input_pack", pack_path},
-      {"n_grains", result.grains.size()},
+      {"n_grains", m["n_grains"]},
       {"bulk_volume_reduction", cres.reduction},
       {"target_reached", method == "shift" || cres.reached_target},
       {"h0_rule", method == "shift" ? "(shift: every height scales by 1 - reduction)" : dem::h0_rule_name(plan.h0_rule)},
@@ -191,43 +214,29 @@ Json run_compact(const CompactPlan& p, const std::string& pack_path, const std::
       {"h0_top_m", h0},
       {"h0_half_density_m", h0_half},
       {"seated_step", cres.seated_step >= 0 ? Json(cres.seated_step) : Json(nullptr)},
-      {"shift_factor", method == "shift" ? Json(1 - plan.target_reduction) : Json(nullptr)},
-      {"tracked_strain_layer", num_or_null(strain_layer)},
-      {"tracked_grains_layer", tracked_layer},
-      {"tracked_strain_whole", num_or_null(strain_all)},
-      {"pack_height_m", result.box.hi[2] - result.box.lo[2]},
-      {"porosity_region", phi_region},
-      {"region_m", region_json(region)},
-      {"porosity_layer", phi_layer},
-      {"layer_m", region_json(layer)},
-      {"porosity_whole", phi_whole},
-      {"porosity_profile_z", prof},
-      {"voxel_size_m", voxel_m},
-      {"overlap_volume_fraction", ov.overlap_volume_fraction()},
-      {"max_overlap_over_rmin", ov.max_overlap_m / dem::radius_quantiles(dem::radii(result), {0.0})[0]},
-      {"mean_overlap_m", ov.mean_overlap_m},
-      {"coordination_number", ov.coordination},
-      {"wall_stress_pa", cres.wall_stress_pa},
-      {"wall_stress_note", "scales with the (softened) contact stiffness kn_N_m"},
-      {"inertial_number", inertial},
-      {"strain_rate_per_s", method == "wall" ? plan.strain_rate_per_s : 0.0},
-      {"steps", steps},
-      {"threads", sc.threads},
-      {"wall_seconds", clock.seconds()},
-      {"seed", input.seed >= 0 ? Json(input.seed) : Json(nullptr)},  // the input pack's (no draws here)
-      {"unbalanced_force_ratio", unbalanced},
-      {"config", {{"file", p.config_file}, {"axes", axes}, {"material", material_json(sc.material)},
-                  {"wall_friction", wall_friction < 0 ? sc.material.friction : wall_friction},
-                  {"floor_friction", friction.floor < 0 ? sc.material.friction : friction.floor},
-                  {"platen_friction", friction.platen < 0 ? sc.material.friction : friction.platen},
-                  {"side_wall_friction", friction.sides < 0 ? sc.material.friction : friction.sides},
-                  {"seat_stress_factor", plan.seat_stress_factor}}}};
+      {"shift_factor", method == "shift" ? Json(1 - plan.target_reduction) : Json(nullptr)}};
+  for (const auto& [k, v] : m.items()) summary[k] = v;
+  summary["wall_stress_pa"] = cres.wall_stress_pa;
+  summary["wall_stress_note"] = "scales with the (softened) contact stiffness kn_N_m";
+  summary["inertial_number"] = inertial;
+  summary["strain_rate_per_s"] = method == "wall" ? plan.strain_rate_per_s : 0.0;
+  summary["steps"] = steps;
+  summary["threads"] = sc.threads;
+  summary["wall_seconds"] = clock.seconds();
+  summary["seed"] = input.seed >= 0 ? Json(input.seed) : Json(nullptr);  // the input pack's (no draws here)
+  summary["unbalanced_force_ratio"] = unbalanced;
+  summary["config"] = {{"file", p.config_file}, {"axes", axes}, {"material", material_json(sc.material)},
+                       {"wall_friction", wall_friction < 0 ? sc.material.friction : wall_friction},
+                       {"floor_friction", friction.floor < 0 ? sc.material.friction : friction.floor},
+                       {"platen_friction", friction.platen < 0 ? sc.material.friction : friction.platen},
+                       {"side_wall_friction", friction.sides < 0 ? sc.material.friction : friction.sides},
+                       {"seat_stress_factor", plan.seat_stress_factor}};
   write_summary(out, summary);
-  std::cerr << "compaction (" << method << "): reduction " << cres.reduction << ", porosity region " << phi_region.dump()
-            << ", layer " << phi_layer.dump() << ", whole " << phi_whole << ", overlap volume fraction "
-            << ov.overlap_volume_fraction() << ", wall stress " << cres.wall_stress_pa << " Pa; H0 "
+  std::cerr << "compaction (" << method << "): reduction " << cres.reduction << ", porosity region " << m["porosity_region"].dump()
+            << ", layer " << m["porosity_layer"].dump() << ", whole " << m["porosity_whole"].dump()
+            << ", overlap volume fraction " << m["overlap_volume_fraction"].dump() << ", wall stress " << cres.wall_stress_pa << " Pa; H0 "
             << (method == "shift" ? h0_half : cres.h0_m) << " m (top " << h0 << ", half density " << h0_half
-            << "); strain of the layer's grains " << strain_layer << "\n";
+            << "); strain of the layer's grains " << m["tracked_strain_layer"].dump() << "\n";
   return summary;
 }
 

@@ -7,10 +7,13 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
+#include "sedrock/stages/diagenesis_parts.hpp"
 #include "sedrock/stages/pack_measures.hpp"
+#include "sedrock/stages/resources.hpp"
 #include "sedrock/stages/section_picture.hpp"
 #include "sedrock/dem/atomic_file.hpp"
 #include "sedrock/dem/errors.hpp"
@@ -22,6 +25,7 @@
 #include "sedrock/voxel/errors.hpp"
 #include "sedrock/voxel/images.hpp"
 #include "sedrock/voxel/measures.hpp"
+#include "sedrock/voxel/nrrd.hpp"
 #include "sedrock/voxel/rasterize.hpp"
 #include "sedrock/voxel/two_point.hpp"
 
@@ -30,20 +34,6 @@ namespace sedrock::app {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string csv_profiles(const voxel::LabelVolume& v) {
-  std::ostringstream s;
-  s.precision(8);
-  s << "# porosity of each slice normal to the axis; position = slice centre (m)\naxis,index,position_m,porosity\n";
-  const char* names[3] = {"x", "y", "z"};
-  for (int a = 0; a < 3; ++a) {
-    const auto p = voxel::porosity_profile(v, a);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      s << names[a] << "," << i << "," << v.lattice.centre_m(a, static_cast<std::int64_t>(i)) << "," << p[i] << "\n";
-    }
-  }
-  return s.str();
-}
 
 std::string csv_s2(const voxel::TwoPointCorrelation& t) {
   std::ostringstream s;
@@ -55,24 +45,36 @@ std::string csv_s2(const voxel::TwoPointCorrelation& t) {
 
 }  // namespace
 
-Json run_diagenesis(const DiagenesisOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  std::unique_ptr<tbb::global_control> threads;
-  if (o.threads > 0) {
-    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
+std::string diagenesis_profiles_csv(const voxel::VoxelLattice& lattice, const std::array<std::vector<double>, 3>& profiles) {
+  std::ostringstream s;
+  s.precision(8);
+  s << "# porosity of each slice normal to the axis; position = slice centre (m)\naxis,index,position_m,porosity\n";
+  const char* names[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    const auto& p = profiles[static_cast<std::size_t>(a)];
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      s << names[a] << "," << i << "," << lattice.centre_m(a, static_cast<std::int64_t>(i)) << "," << p[i] << "\n";
+    }
   }
-  const dem::Pack pack = dem::read_pack_csv(o.pack);
+  return s.str();
+}
+
+DiagenesisInputs prepare_diagenesis(const DiagenesisOptions& o) {
+  DiagenesisInputs in;
+  in.pack = dem::read_pack_csv(o.pack);
+  const dem::Pack& pack = in.pack;
   if (pack.dimension != 3) throw voxel::InputError("pack: diagenesis needs a 3D pack (found a 2D one)");
   // A periodic pack brings the images of the grains that straddle its faces: the voxels and the
   // power cells near a face see the grains across it.
   const dem::Pack imaged = dem::with_periodic_images(pack);
-  std::vector<voxel::Sphere> spheres;
-  spheres.reserve(imaged.grains.size());
-  for (const auto& g : imaged.grains) spheres.push_back({{g.x, g.y, g.z}, g.r});
-  if (spheres.empty()) throw voxel::InputError("pack: no grains");
+  in.spheres.reserve(imaged.grains.size());
+  for (const auto& g : imaged.grains) in.spheres.push_back({{g.x, g.y, g.z}, g.r});
+  if (in.spheres.empty()) throw voxel::InputError("pack: no grains");
   voxel::Box3 domain{pack.box.lo, pack.box.hi};
   const voxel::Box3 region = o.region_m ? voxel::box_from_region(*o.region_m) : domain;
-  const voxel::VoxelLattice lattice = voxel::make_lattice(region, o.voxel_m);  // checks NaN, size, 2^31
+  // A bounded run is computed by tiles, never held at once: its image may exceed 2^31 voxels.
+  in.lattice = voxel::make_lattice(region, o.voxel_m,
+                                   o.max_memory_bytes > 0 ? std::numeric_limits<std::int64_t>::max() : voxel::kMaxVoxels);
   const double tol = 1e-9 * (domain.extent_m(0) + domain.extent_m(1) + domain.extent_m(2));
   if (!domain.contains(region, tol)) {
     std::ostringstream m;
@@ -82,12 +84,93 @@ Json run_diagenesis(const DiagenesisOptions& o) {
       << domain.hi_m[2] << "] m";
     throw voxel::InputError(m.str());
   }
+  std::vector<voxel::Sphere> originals;  // R̄ of Eq. 16 is over the pack's own grains, not the images
+  for (const auto& g : pack.grains) originals.push_back({{g.x, g.y, g.z}, g.r});
+  in.mean_radius_m = voxel::mean_radius_m(originals);
+  return in;
+}
+
+Json diagenesis_summary(const DiagenesisOptions& o, const DiagenesisInputs& in, const DiagenesisMeasures& m,
+                        const voxel::CementParams& cement, std::size_t hidden, const voxel::ClayStats& clay_stats) {
+  const voxel::VoxelLattice& lattice = in.lattice;
+  Json summary;
+  summary["porosity_before"] = m.porosity_before;
+  summary["porosity_after"] = m.porosity_after;
+  summary["grain_fraction"] = m.grain_fraction;
+  summary["cement_fraction"] = m.cement_fraction;
+  summary["clay_fraction"] = m.clay_fraction;
+  summary["clay_lining_voxels"] = clay_stats.lining_voxels;
+  summary["clay_filling_voxels"] = clay_stats.filling_voxels;
+  Json conn;
+  conn["x"] = m.connected_porosity[0];
+  conn["y"] = m.connected_porosity[1];
+  conn["z"] = m.connected_porosity[2];
+  summary["connected_porosity"] = conn;
+  summary["connectivity"] = "6-connected pore voxels touching both faces normal to the axis, fraction of bulk";
+  summary["specific_surface_per_m"] = m.specific_surface_per_m;
+  summary["cement_enabled"] = o.cement_enabled;
+  summary["kappa"] = o.cement_enabled ? Json(cement.kappa) : Json(nullptr);
+  summary["kappa_unit"] = "mm^(1-zeta)";
+  summary["kappa_solved"] = o.cement_enabled && o.target_porosity.has_value();
+  summary["target_porosity"] = o.target_porosity ? Json(*o.target_porosity) : Json(nullptr);
+  summary["xi"] = cement.xi;
+  summary["zeta"] = cement.zeta;
+  summary["mean_radius_m"] = in.mean_radius_m;
+  summary["hidden_grains"] = hidden;
+  const auto covered = voxel::region_from_box(lattice.covered_box());
+  summary["region_m"] = Json(std::vector<double>(covered.begin(), covered.end()));
+  summary["voxel_size_m"] = lattice.voxel_m;
+  summary["dims"] = {lattice.dims[0], lattice.dims[1], lattice.dims[2]};
+  summary["grains"] = in.pack.grains.size();
+  summary["seed"] = o.seed;
+  summary["pack"] = o.pack;
+  if (!o.start_image.empty()) summary["start_image"] = o.start_image;
+  summary["config"] = o.config_source;
+  return summary;
+}
+
+std::int64_t tile_capacity_voxels(const DiagenesisOptions& o, const voxel::VoxelLattice& lattice) {
+  const double faces = 8.0 * static_cast<double>(lattice.dims[0] * lattice.dims[1] +
+                                                 lattice.dims[0] * lattice.dims[2] + lattice.dims[1] * lattice.dims[2]);
+  const double held = process_rss_bytes(), margin = 64.0 * 1024 * 1024;
+  const double left = static_cast<double>(o.max_memory_bytes) - held - faces - margin;
+  const double voxels = left / kTiledBytesPerVoxel;
+  if (!(voxels >= voxel::kBlockVoxels)) {
+    std::ostringstream m;
+    const double mib = 1024.0 * 1024.0;
+    m << "'--max-memory' " << static_cast<double>(o.max_memory_bytes) / mib << " MiB is too small: the pack and its power cells hold "
+      << held / mib << " MiB, the tiles' shared faces need " << faces / mib << " MiB and a tile of one 8^3 block "
+      << kTiledBytesPerVoxel * voxel::kBlockVoxels / mib << " MiB more (and " << margin / mib << " MiB of slack)";
+    throw voxel::InputError(m.str());
+  }
+  return static_cast<std::int64_t>(std::min(voxels, 9.0e18));
+}
+
+Json run_diagenesis(const DiagenesisOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::unique_ptr<tbb::global_control> threads;
+  if (o.threads > 0) {
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
+  }
+  const DiagenesisInputs in = prepare_diagenesis(o);
+  const dem::Pack& pack = in.pack;
+  const std::vector<voxel::Sphere>& spheres = in.spheres;
+  const voxel::VoxelLattice& lattice = in.lattice;
   // Outputs go to a folder taken (created, locked, checked) before the long work starts.
   make_output_dir(o.out);
 
   std::cerr << "diagenesis: " << pack.grains.size() << " grains (" << spheres.size() - pack.grains.size()
             << " periodic images), " << lattice.dims[0] << "x" << lattice.dims[1] << "x"
             << lattice.dims[2] << " voxels of " << lattice.voxel_m * 1e6 << " um\n";
+  // The power cells, once for the whole image (a tiled run shares them among its tiles).
+  std::optional<voxel::CementGeometry> geometry;
+  if (o.cement_enabled) geometry.emplace(spheres, power_cell_domain(pack), lattice.covered_box(), in.mean_radius_m);
+  if (o.max_memory_bytes > 0) {
+    const std::int64_t capacity = tile_capacity_voxels(o, lattice);
+    if (capacity < lattice.count()) return run_diagenesis_tiled(o, in, geometry, capacity, t0);
+  } else if (lattice.count() > voxel::kMaxVoxels) {
+    throw voxel::InputError("region: more than 2^31 voxels; bound the memory (--max-memory) to compute it by tiles");
+  }
   voxel::LabelGrid grid = o.start_image.empty() ? voxel::rasterize_spheres(spheres, lattice)
                                                 : voxel::LabelGrid::read_vdb(o.start_image);
   if (!o.start_image.empty()) {
@@ -100,28 +183,22 @@ Json run_diagenesis(const DiagenesisOptions& o) {
   }
   const auto before = grid.label_counts();
   const double n = static_cast<double>(lattice.count());
-  const double porosity_before = static_cast<double>(before[0]) / n;
-  std::vector<voxel::Sphere> originals;  // R̄ of Eq. 16 is over the pack's own grains, not the images
-  for (const auto& g : pack.grains) originals.push_back({{g.x, g.y, g.z}, g.r});
-  const double mean_radius = voxel::mean_radius_m(originals);
+  DiagenesisMeasures m;
+  m.porosity_before = static_cast<double>(before[0]) / n;
   voxel::CementParams cement = o.cement;
-  std::size_t hidden = 0;
   const double clay_total = o.clay.lining_fraction + o.clay.filling_fraction;
-  if (o.cement_enabled) {
-    const voxel::Box3 cell_domain = power_cell_domain(pack);
-    voxel::CementGeometry geometry(spheres, cell_domain, lattice.covered_box(), mean_radius);
-    hidden = geometry.hidden_count();
+  if (geometry) {
     if (o.target_porosity) {
       // Clay fills exactly clay_total of the bulk after cement: cement aims at target + clay.
       const double cement_target = *o.target_porosity + clay_total;
       if (cement_target > 1) throw voxel::InputError("target_porosity: target plus clay fractions exceed 1");
       try {
-        cement.kappa = voxel::solve_kappa_for_porosity(grid, geometry, cement, cement_target);
+        cement.kappa = voxel::solve_kappa_for_porosity(grid, *geometry, cement, cement_target);
       } catch (const voxel::InputError& e) {
         throw voxel::InputError(std::string("target_porosity: ") + e.what());
       }
     }
-    voxel::apply_cement(grid, geometry, cement);
+    voxel::apply_cement(grid, *geometry, cement);
   } else if (o.target_porosity) {
     throw voxel::InputError("target_porosity: needs cementation (remove --no-cement)");
   }
@@ -131,39 +208,16 @@ Json run_diagenesis(const DiagenesisOptions& o) {
   if (clay_total > 0) clay_stats = voxel::apply_clay(grid, spheres, clay);
 
   const voxel::LabelVolume vol = grid.to_volume();
-  Json summary;
-  summary["porosity_before"] = porosity_before;
-  summary["porosity_after"] = voxel::porosity(vol);
-  summary["grain_fraction"] = voxel::label_fraction(vol, voxel::Label::grain);
-  summary["cement_fraction"] = voxel::label_fraction(vol, voxel::Label::cement);
-  summary["clay_fraction"] = voxel::label_fraction(vol, voxel::Label::clay);
-  summary["clay_lining_voxels"] = clay_stats.lining_voxels;
-  summary["clay_filling_voxels"] = clay_stats.filling_voxels;
-  Json conn;
-  conn["x"] = voxel::connected_porosity(vol, 0);
-  conn["y"] = voxel::connected_porosity(vol, 1);
-  conn["z"] = voxel::connected_porosity(vol, 2);
-  summary["connected_porosity"] = conn;
-  summary["connectivity"] = "6-connected pore voxels touching both faces normal to the axis, fraction of bulk";
-  summary["specific_surface_per_m"] = voxel::specific_surface_per_m(vol);
-  summary["cement_enabled"] = o.cement_enabled;
-  summary["kappa"] = o.cement_enabled ? Json(cement.kappa) : Json(nullptr);
-  summary["kappa_unit"] = "mm^(1-zeta)";
-  summary["kappa_solved"] = o.cement_enabled && o.target_porosity.has_value();
-  summary["target_porosity"] = o.target_porosity ? Json(*o.target_porosity) : Json(nullptr);
-  summary["xi"] = cement.xi;
-  summary["zeta"] = cement.zeta;
-  summary["mean_radius_m"] = mean_radius;
-  summary["hidden_grains"] = hidden;
-  const auto covered = voxel::region_from_box(lattice.covered_box());
-  summary["region_m"] = Json(std::vector<double>(covered.begin(), covered.end()));
-  summary["voxel_size_m"] = lattice.voxel_m;
-  summary["dims"] = {lattice.dims[0], lattice.dims[1], lattice.dims[2]};
-  summary["grains"] = pack.grains.size();
-  summary["seed"] = o.seed;
-  summary["pack"] = o.pack;
-  if (!o.start_image.empty()) summary["start_image"] = o.start_image;
-  summary["config"] = o.config_source;
+  m.porosity_after = voxel::porosity(vol);
+  m.grain_fraction = voxel::label_fraction(vol, voxel::Label::grain);
+  m.cement_fraction = voxel::label_fraction(vol, voxel::Label::cement);
+  m.clay_fraction = voxel::label_fraction(vol, voxel::Label::clay);
+  for (int a = 0; a < 3; ++a) {
+    m.connected_porosity[static_cast<std::size_t>(a)] = voxel::connected_porosity(vol, a);
+    m.profiles[static_cast<std::size_t>(a)] = voxel::porosity_profile(vol, a);
+  }
+  m.specific_surface_per_m = voxel::specific_surface_per_m(vol);
+  Json summary = diagenesis_summary(o, in, m, cement, geometry ? geometry->hidden_count() : 0, clay_stats);
 
   Json files = Json::array();
   const fs::path out(o.out);
@@ -175,6 +229,13 @@ Json run_diagenesis(const DiagenesisOptions& o) {
     grid.write_vdb((out / "labels.vdb").string());
     files.push_back("labels.vdb");
   }
+  if (o.write_nrrd) {
+    voxel::NrrdWriter nrrd((out / "labels.nhdr").string(), lattice);
+    nrrd.write(vol);
+    nrrd.commit();
+    files.push_back("labels.nhdr");
+    files.push_back("labels.raw");
+  }
   if (o.write_png) {
     write_middle_section((out / "section_xy.png").string(), vol, 2, "labels");
     write_middle_section((out / "section_xz.png").string(), vol, 1, "labels");
@@ -183,10 +244,16 @@ Json run_diagenesis(const DiagenesisOptions& o) {
     files.push_back("section_xz.png");
     files.push_back("section_yz.png");
   }
-  dem::write_file_atomic((out / "profiles.csv").string(), csv_profiles(vol));
+  dem::write_file_atomic((out / "profiles.csv").string(), diagenesis_profiles_csv(lattice, m.profiles));
   files.push_back("profiles.csv");
   if (o.write_s2) {
-    if (lattice.count() <= 300LL * 300 * 300) {
+    // The padded FFT holds about 16 bytes for each of (n + 64)^3 voxels.
+    double s2_bytes = 16.0;
+    for (int a = 0; a < 3; ++a) s2_bytes *= static_cast<double>(lattice.dims[a] + 64);
+    const bool s2_fits = o.max_memory_bytes == 0 || s2_bytes <= static_cast<double>(o.max_memory_bytes) - process_rss_bytes();
+    if (!s2_fits) {
+      summary["s2_skipped"] = "its padded FFT would exceed --max-memory";
+    } else if (lattice.count() <= 300LL * 300 * 300) {
       const std::int64_t smallest = std::min({lattice.dims[0], lattice.dims[1], lattice.dims[2]});
       const std::int64_t max_lag = std::min<std::int64_t>(64, smallest / 2);
       const auto s2 = voxel::two_point_correlation(vol, voxel::Label::pore, max_lag);
@@ -206,7 +273,7 @@ Json run_diagenesis(const DiagenesisOptions& o) {
   summary["files"] = files;
   summary["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_summary(o.out, summary);  // adds the version
-  std::cerr << "diagenesis: porosity " << porosity_before << " -> " << summary["porosity_after"].get<double>();
+  std::cerr << "diagenesis: porosity " << m.porosity_before << " -> " << summary["porosity_after"].get<double>();
   if (o.cement_enabled) std::cerr << " (kappa " << cement.kappa << ")";
   std::cerr << ", outputs in " << o.out << "\n";
   summary["version"] = sedrock::kVersion;

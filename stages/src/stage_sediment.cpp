@@ -127,6 +127,57 @@ SedimentPlan read_sediment_plan(Config& cfg, const SedimentOverrides& o) {
   return plan;
 }
 
+Json sediment_summary(const std::string& app, const dem::Pack& pack, const SedimentPlan& plan, const SettleRecord& rec) {
+  const dem::SedimentSetup& setup = plan.setup;
+  const double voxel_m = plan.voxel_m;
+  const double top = dem::pack_top(pack);
+  const auto ov = dem::overlap_stats(pack);
+  const auto region = paper_region(setup.box);
+  const auto layer = paper_layer(setup.box, pack.periodic);
+  const Json phi_region = porosity_or_null(pack, region, voxel_m, "paper's region");
+  const Json phi_layer = porosity_or_null(pack, layer, voxel_m, "golden layer");
+  const auto profile = region_is_valid(layer)
+                           ? porosity_profile_z(pack, layer, setup.box.lo[2], top, 0.2e-3, 10e-6)
+                           : std::vector<std::array<double, 2>>{};
+  Json prof = Json::array();
+  for (const auto& p : profile) prof.push_back({p[0], p[1]});
+  double rmin = 1e300;
+  for (const auto& gr : pack.grains) rmin = std::min(rmin, gr.r);
+  dem::Random rng_in(setup.seed + 7777);
+  const dem::SystemConfig& sc = plan.system;
+  return Json{
+      {"app", app},
+      {"n_grains", pack.grains.size()},
+      {"pack_height_m", top - setup.box.lo[2]},
+      {"periodic_sides", setup.periodic_sides},
+      {"pack_surface_height_m", dem::pack_top_half_density(pack, 20e-6) - setup.box.lo[2]},
+      {"porosity_region", phi_region},
+      {"region_m", region_json(region)},
+      {"porosity_layer", phi_layer},
+      {"layer_m", region_json(layer)},
+      {"voxel_size_m", voxel_m},
+      {"porosity_profile_z", prof},
+      {"steps", rec.steps},
+      {"converged", rec.converged},
+      {"unbalanced_force_ratio", rec.unbalanced_force_ratio},
+      {"max_overlap_over_rmin", ov.max_overlap_m / rmin},
+      {"coordination_number", ov.coordination},
+      {"size_curve_input", size_curve_json(setup.sizes.sample(rng_in, 20000))},
+      {"size_curve_output", size_curve_json(dem::radii(pack))},
+      {"gravity_number_C", rec.gravity_number_C},
+      {"alpha_bar", rec.alpha_bar},
+      {"dt_s", sc.dt_s},
+      {"dt_over_critical", rec.dt_over_critical},
+      {"box_m", region_json({setup.box.lo[0], setup.box.hi[0], setup.box.lo[1], setup.box.hi[1],
+                                  setup.box.lo[2], setup.box.hi[2]})},
+      {"threads", rec.threads},
+      {"wall_seconds", 0.0},
+      {"seed", setup.seed},
+      {"config", {{"file", plan.config_file}, {"material", material_json(sc.material)},
+                  {"sizes", setup.sizes.describe()}, {"placement", plan.placement}, {"criterion", plan.settle.criterion},
+                  {"measure", plan.measure}}}};
+}
+
 Json run_sediment(SedimentPlan plan, const std::string& out, const std::string& resume) {
   Stopwatch clock;
   dem::SedimentSetup& setup = plan.setup;
@@ -134,7 +185,6 @@ Json run_sediment(SedimentPlan plan, const std::string& out, const std::string& 
   const dem::SettleOptions& so = plan.settle;
   const dem::DropOptions& drop = plan.drop;
   const std::string& placement = plan.placement;
-  const std::string& measure = plan.measure;
   const double voxel_m = plan.voxel_m;
   const long snapshot_every = plan.snapshot_every, checkpoint_every = plan.checkpoint_every;
   const long progress_every = plan.progress_every;
@@ -185,59 +235,26 @@ Json run_sediment(SedimentPlan plan, const std::string& out, const std::string& 
 
   // --- outputs ---
   dem::Pack pack = sys.to_pack(out_box);
-  const double top = dem::pack_top(pack);
-  pack.box.hi[2] = std::max(setup.box.hi[2], top);
+  pack.box.hi[2] = std::max(setup.box.hi[2], dem::pack_top(pack));
   pack.seed = std::int64_t(setup.seed);
-  const auto ov = dem::overlap_stats(pack);
-  const auto region = paper_region(setup.box);
-  const auto layer = paper_layer(setup.box, pack.periodic);
   // The pack first: a failure in the measures below must not lose the run.
   dem::write_pack_csv(out + "/pack.csv", pack,
                       "sedrock-sediment seed " + std::to_string(setup.seed) + ", " + std::to_string(res.steps) + " steps");
   dem::write_vtp(out + "/final.vtp", pack);
-  const Json phi_region = porosity_or_null(pack, region, voxel_m, "paper's region");
-  const Json phi_layer = porosity_or_null(pack, layer, voxel_m, "golden layer");
-  const auto profile = region_is_valid(layer)
-                           ? porosity_profile_z(pack, layer, setup.box.lo[2], top, 0.2e-3, 10e-6)
-                           : std::vector<std::array<double, 2>>{};
-  Json prof = Json::array();
-  for (const auto& p : profile) prof.push_back({p[0], p[1]});
-  double rmin = 1e300;
-  for (const auto& gr : pack.grains) rmin = std::min(rmin, gr.r);
-  dem::Random rng_in(setup.seed + 7777);
-  Json summary{
-      {"app", "sedrock-sediment"},
-      {"n_grains", pack.grains.size()},
-      {"pack_height_m", top - setup.box.lo[2]},
-      {"periodic_sides", setup.periodic_sides},
-      {"pack_surface_height_m", dem::pack_top_half_density(pack, 20e-6) - setup.box.lo[2]},
-      {"porosity_region", phi_region},
-      {"region_m", region_json(region)},
-      {"porosity_layer", phi_layer},
-      {"layer_m", region_json(layer)},
-      {"voxel_size_m", voxel_m},
-      {"porosity_profile_z", prof},
-      {"steps", res.steps},
-      {"converged", res.converged},
-      {"unbalanced_force_ratio", res.ratio},
-      {"max_overlap_over_rmin", ov.max_overlap_m / rmin},
-      {"coordination_number", ov.coordination},
-      {"size_curve_input", size_curve_json(setup.sizes.sample(rng_in, 20000))},
-      {"size_curve_output", size_curve_json(dem::radii(pack))},
-      {"gravity_number_C", sys.gravity_number()},
-      {"alpha_bar", sys.alpha_bar()},
-      {"dt_s", sc.dt_s},
-      {"dt_over_critical", sc.dt_s / sys.critical_dt_s()},
-      {"box_m", region_json({setup.box.lo[0], setup.box.hi[0], setup.box.lo[1], setup.box.hi[1],
-                                  setup.box.lo[2], setup.box.hi[2]})},
-      {"threads", sc.threads},
-      {"wall_seconds", clock.seconds()},
-      {"seed", setup.seed},
-      {"config", {{"file", plan.config_file}, {"material", material_json(sc.material)},
-                  {"sizes", setup.sizes.describe()}, {"placement", placement}, {"criterion", so.criterion}, {"measure", measure}}}};
+  SettleRecord rec;
+  rec.steps = res.steps;
+  rec.converged = res.converged;
+  rec.unbalanced_force_ratio = res.ratio;
+  rec.gravity_number_C = sys.gravity_number();
+  rec.alpha_bar = sys.alpha_bar();
+  rec.dt_over_critical = sc.dt_s / sys.critical_dt_s();
+  rec.threads = sc.threads;
+  Json summary = sediment_summary("sedrock-sediment", pack, plan, rec);
+  summary["wall_seconds"] = clock.seconds();
   write_summary(out, summary);
-  std::cerr << "porosity: region " << phi_region.dump() << ", layer " << phi_layer.dump() << "; pack height "
-            << (top - setup.box.lo[2]) * 1e3 << " mm; " << res.steps << " steps; " << clock.seconds() << " s\n";
+  std::cerr << "porosity: region " << summary["porosity_region"].dump() << ", layer " << summary["porosity_layer"].dump()
+            << "; pack height " << summary["pack_height_m"].get<double>() * 1e3 << " mm; " << res.steps << " steps; "
+            << clock.seconds() << " s\n";
   return summary;
 }
 

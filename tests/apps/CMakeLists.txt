@@ -46,3 +46,38 @@ add_dependencies(test_flow_app sedrock-flow)
 gtest_discover_tests(test_flow_app TEST_FILTER "FlowApp.*" PROPERTIES LABELS verification TIMEOUT ${SEDROCK_T300})
 gtest_discover_tests(test_flow_app TEST_FILTER "FlowAppErrors.*" TEST_SUFFIX "" PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})
 sedrock_add_test(NAME test_apps_crack_null_model LABEL unit SOURCES test_crack_null_model.cpp LIBS sedrock::stages)
+# sedrock-lammps: the exported jobs run by LAMMPS (Debian's lammps, installed by
+# scripts/install-deps.sh) and imported back, both engines on one sedimentation (verification), and
+# what the export and import refuse (unit).
+find_program(SEDROCK_LMP lmp)
+find_program(SEDROCK_MPIRUN mpirun)
+if(NOT SEDROCK_LMP)
+  message(WARNING "LAMMPS (lmp) not found: the LammpsApp tests will fail (bash scripts/install-deps.sh installs it)")
+  set(SEDROCK_LMP "lmp-not-found")
+endif()
+if(NOT SEDROCK_MPIRUN)
+  set(SEDROCK_MPIRUN "mpirun-not-found")
+endif()
+add_executable(test_lammps_app test_lammps_app.cpp)
+target_link_libraries(test_lammps_app PRIVATE sedrock::stages nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_lammps_app PRIVATE
+  SEDROCK_LAMMPS_EXE="$<TARGET_FILE:sedrock-lammps>"
+  SEDROCK_SEDIMENT_EXE="$<TARGET_FILE:sedrock-sediment>"
+  SEDROCK_DIAGENESIS_EXE="$<TARGET_FILE:sedrock-diagenesis>"
+  SEDROCK_LMP_EXE="${SEDROCK_LMP}"
+  SEDROCK_MPIRUN_EXE="${SEDROCK_MPIRUN}"
+  SEDROCK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
+  SEDROCK_APPS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+add_dependencies(test_lammps_app sedrock-lammps sedrock-sediment sedrock-diagenesis)
+gtest_discover_tests(test_lammps_app TEST_FILTER "LammpsApp.*" PROPERTIES LABELS verification TIMEOUT ${SEDROCK_T600} PROCESSORS 2)
+gtest_discover_tests(test_lammps_app TEST_FILTER "LammpsAppErrors.*" TEST_SUFFIX "" PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})
+# Tiled diagenesis against the whole image (verification) and its refusals (unit).
+add_executable(test_diagenesis_tiles test_diagenesis_tiles.cpp)
+target_link_libraries(test_diagenesis_tiles PRIVATE sedrock::stages sedrock_voxel_testpack nlohmann_json::nlohmann_json
+                      GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_diagenesis_tiles PRIVATE
+  SEDROCK_DIAGENESIS_EXE="$<TARGET_FILE:sedrock-diagenesis>"
+  SEDROCK_APPS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+add_dependencies(test_diagenesis_tiles sedrock-diagenesis)
+gtest_discover_tests(test_diagenesis_tiles TEST_FILTER "DiagenesisTiles.*" PROPERTIES LABELS verification TIMEOUT ${SEDROCK_T300} PROCESSORS 2)
+gtest_discover_tests(test_diagenesis_tiles TEST_FILTER "DiagenesisTilesErrors.*" TEST_SUFFIX "" PROPERTIES LABELS unit TIMEOUT ${SEDROCK_T300})

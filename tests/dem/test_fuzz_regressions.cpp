@@ -75,7 +75,7 @@ TEST(FuzzRegressions, FormatTwoCheckpointStillLoads) {
     (void)System::parse_checkpoint(bytes, "future.bin");
     ADD_FAILURE() << "format 9 accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("formats 2 to 4"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("formats 2 to 5"), std::string::npos) << e.what();
   }
 }
 

@@ -41,6 +41,26 @@ TEST(Verification, TerminalVelocityUnderDrag) {
   EXPECT_NEAR(s.velocity_m_s(0).z(), -(9.81 / 100) * (1 - std::exp(-100 * t)), 1e-6);
 }
 
+TEST(Verification, DragOnTheSpinDecaysItOrNotAsTheSwitchSays) {
+  // I dω/dt = -α I ω  =>  ω(t) = ω0 e^{-αt} with material.spin_drag (the default); without it a free
+  // sphere keeps its spin exactly while its velocity still decays (the LAMMPS job's drag).
+  for (const bool spin_drag : {true, false}) {
+    SystemConfig c = base(3);
+    c.gravity_m_s2 = Vec3::Zero();
+    c.material.alpha_per_s = 100;
+    c.material.spin_drag = spin_drag;
+    System s(c);
+    s.add_grain(Vec3::Zero(), 1e-4, 0);
+    s.set_velocity(0, Vec3(1, 0, 0));
+    s.set_angular_velocity(0, Vec3(0, 0, 50));
+    s.run(10000);
+    const double decay = std::exp(-100 * 0.01);
+    EXPECT_NEAR(s.velocity_m_s(0).x(), decay, 1e-6);
+    if (spin_drag) EXPECT_NEAR(s.angular_velocity_rad_s(0).z(), 50 * decay, 50e-6);
+    else EXPECT_DOUBLE_EQ(s.angular_velocity_rad_s(0).z(), 50.0);
+  }
+}
+
 TEST(Verification, SphereAtRestOnFloor) {
   SystemConfig c = base(3);
   c.material.gamma_n_per_s = 5e4;

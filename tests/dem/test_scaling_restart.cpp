@@ -69,6 +69,26 @@ TEST(Verification, RestartIsBitwiseIdentical) {
   }
 }
 
+TEST(Verification, CheckpointCarriesTheSpinDragSwitch) {
+  // Format 5: a run without the drag on the spin resumes without it (the LAMMPS comparison job).
+  SedimentSetup st;
+  st.n_grains = 100;
+  st.box.hi = {1.2e-3, 1.2e-3, 1.5e-3};
+  Pack placed;
+  SystemConfig cfg = settle_config(true, 1);
+  cfg.material.spin_drag = false;
+  System a = make_sediment_system(st, cfg, placed);
+  a.run(500);
+  const std::string path = ::testing::TempDir() + "/ck_spin.bin";
+  a.save_checkpoint(path);
+  EXPECT_FALSE(System::load_checkpoint(path).config().material.spin_drag);
+  cfg.material.spin_drag = true;
+  System b = make_sediment_system(st, cfg, placed);
+  b.run(1);
+  b.save_checkpoint(path);
+  EXPECT_TRUE(System::load_checkpoint(path).config().material.spin_drag);
+}
+
 TEST(Verification, CheckpointRejectsGarbage) {
   const std::string path = ::testing::TempDir() + "/garbage.bin";
   {

@@ -38,3 +38,4 @@ add_executable(voxel_transport_study transport_study.cpp)
 target_link_libraries(voxel_transport_study PRIVATE sedrock::voxel)
 sedrock_add_test(NAME voxel_transport_test LABEL verification SOURCES test_transport.cpp LIBS sedrock::voxel
                  SPLIT_LABEL unit SPLIT_FILTER "TransportUnit.*")
+sedrock_add_test(NAME voxel_tiles_test LABEL unit SOURCES test_tiles.cpp LIBS sedrock::voxel)

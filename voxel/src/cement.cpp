@@ -215,24 +215,10 @@ CementStats apply_cement(LabelGrid& grid, const CementGeometry& geometry, const 
   return stats;
 }
 
-double solve_kappa_for_porosity(const LabelGrid& grid_in, const CementGeometry& geometry, const CementParams& params,
-                                double target) {
-  CementParams p = params;
-  p.kappa = 0;
+std::vector<double> critical_kappas(const LabelGrid& grid_in, const CementGeometry& geometry, const CementParams& p) {
   validate_cement_params(p);
-  if (!std::isfinite(target) || target < 0 || target > 1) {
-    throw InputError("target porosity must be a fraction in [0, 1]");
-  }
   const auto& g = geometry.impl();
-  const double n = static_cast<double>(grid_in.lattice().count());
-  const double phi0 = pore_fraction(grid_in);
-  std::ostringstream msg;
-  if (target > phi0 + 0.5 / n) {
-    msg << "target porosity " << target << " is unreachable: the porosity before cementation is " << phi0
-        << " and cement only lowers it";
-    throw InputError(msg.str());
-  }
-  // Collect every pore voxel's critical κ (read-only pass, one vector per thread).
+  // Every pore voxel's critical κ (read-only pass, one vector per thread, joined in thread order).
   tbb::enumerable_thread_specific<std::vector<double>> per_thread;
   const std::vector<double> factor = size_factors(g, p.xi);
   const VoxelLattice& lat = grid_in.lattice();
@@ -250,14 +236,44 @@ double solve_kappa_for_porosity(const LabelGrid& grid_in, const CementGeometry& 
   });
   std::vector<double> kc;
   for (const auto& v : per_thread) kc.insert(kc.end(), v.begin(), v.end());
-  const std::int64_t need = static_cast<std::int64_t>(std::ceil((phi0 - target) * n - 1e-9));
-  if (need <= 0) return 0.0;
-  if (need > static_cast<std::int64_t>(kc.size())) {
-    msg << "target porosity " << target << " is unreachable for xi=" << p.xi << ", zeta=" << p.zeta
-        << ": even kappa -> infinity (cement up to (Rmean/R)^xi * l in every cell) leaves porosity "
-        << phi0 - static_cast<double>(kc.size()) / n;
+  return kc;
+}
+
+std::int64_t kappa_rank_for_porosity(double phi0, std::int64_t voxels, double target) {
+  if (!std::isfinite(target) || target < 0 || target > 1) {
+    throw InputError("target porosity must be a fraction in [0, 1]");
+  }
+  const double n = static_cast<double>(voxels);
+  if (target > phi0 + 0.5 / n) {
+    std::ostringstream msg;
+    msg << "target porosity " << target << " is unreachable: the porosity before cementation is " << phi0
+        << " and cement only lowers it";
     throw InputError(msg.str());
   }
+  return static_cast<std::int64_t>(std::ceil((phi0 - target) * n - 1e-9));
+}
+
+void check_kappa_rank(std::int64_t rank, std::int64_t candidates, double phi0, std::int64_t voxels, const CementParams& p,
+                      double target) {
+  if (rank <= static_cast<std::int64_t>(candidates)) return;
+  std::ostringstream msg;
+  msg << "target porosity " << target << " is unreachable for xi=" << p.xi << ", zeta=" << p.zeta
+      << ": even kappa -> infinity (cement up to (Rmean/R)^xi * l in every cell) leaves porosity "
+      << phi0 - static_cast<double>(candidates) / static_cast<double>(voxels);
+  throw InputError(msg.str());
+}
+
+double solve_kappa_for_porosity(const LabelGrid& grid_in, const CementGeometry& geometry, const CementParams& params,
+                                double target) {
+  CementParams p = params;
+  p.kappa = 0;
+  validate_cement_params(p);
+  const std::int64_t n = grid_in.lattice().count();
+  const double phi0 = pore_fraction(grid_in);
+  const std::int64_t need = kappa_rank_for_porosity(phi0, n, target);
+  std::vector<double> kc = critical_kappas(grid_in, geometry, p);
+  if (need <= 0) return 0.0;
+  check_kappa_rank(need, static_cast<std::int64_t>(kc.size()), phi0, n, p, target);
   auto nth = kc.begin() + (need - 1);
   std::nth_element(kc.begin(), nth, kc.end());
   return *nth;

@@ -32,13 +32,13 @@ std::array<double, 6> region_from_box(const Box3& b) {
 Box3 VoxelLattice::covered_box() const {
   Box3 b;
   for (int a = 0; a < 3; ++a) {
-    b.lo_m[a] = origin_m[a];
-    b.hi_m[a] = origin_m[a] + static_cast<double>(dims[a]) * voxel_m;
+    b.lo_m[a] = origin_m[a] + static_cast<double>(first[a]) * voxel_m;
+    b.hi_m[a] = origin_m[a] + static_cast<double>(first[a] + dims[a]) * voxel_m;
   }
   return b;
 }
 
-VoxelLattice make_lattice(const Box3& region, double voxel_m) {
+VoxelLattice make_lattice(const Box3& region, double voxel_m, std::int64_t max_voxels) {
   static const char* axis_name[3] = {"x", "y", "z"};
   if (!std::isfinite(voxel_m) || voxel_m <= 0) {
     std::ostringstream m;
@@ -71,13 +71,14 @@ VoxelLattice make_lattice(const Box3& region, double voxel_m) {
     lat.dims[a] = static_cast<std::int64_t>(std::min<long double>(n, 1e18L));
     total *= n;
   }
-  if (total > static_cast<long double>(kMaxVoxels)) {
+  if (total > static_cast<long double>(max_voxels)) {
     // Refused before anything is allocated; the label image alone takes 4 bytes a voxel.
     std::ostringstream m;
-    m << "voxel size " << voxel_m << " m gives " << static_cast<double>(total)
-      << " voxels, more than the limit of 2^31 (the label image alone would need "
+    m << "voxel size " << voxel_m << " m gives " << static_cast<double>(total) << " voxels, more than the limit of "
+      << (max_voxels == kMaxVoxels ? std::string("2^31") : std::to_string(max_voxels))
+      << " (the label image alone would need "
       << static_cast<double>(total) * 4.0 / (1024.0 * 1024.0 * 1024.0)
-      << " GiB); use a larger voxel or a smaller region";
+      << " GiB); use a larger voxel, a smaller region, or a tiled run (--max-memory)";
     throw InputError(m.str());
   }
   return lat;

@@ -97,11 +97,15 @@ std::int64_t pore_solid_face_count(const LabelVolume& v) {
   return faces;
 }
 
-double specific_surface_per_m(const LabelVolume& v) {
-  const double h = v.lattice.voxel_m;
-  const double n = static_cast<double>(v.lattice.count());
+double specific_surface_from_faces(std::int64_t faces, std::int64_t voxels, double h) {
+  const double n = static_cast<double>(voxels);
   if (n == 0) return 0;
-  return (2.0 / 3.0) * static_cast<double>(pore_solid_face_count(v)) * h * h / (n * h * h * h);
+  return (2.0 / 3.0) * static_cast<double>(faces) * h * h / (n * h * h * h);
+}
+
+double specific_surface_per_m(const LabelVolume& v) {
+  return specific_surface_from_faces(v.lattice.count() > 0 ? pore_solid_face_count(v) : 0, v.lattice.count(),
+                                     v.lattice.voxel_m);
 }
 
 }  // namespace sedrock::voxel

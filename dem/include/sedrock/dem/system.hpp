@@ -28,6 +28,9 @@ struct MaterialSI {
   double beta_s = 0;             ///< stiffness-proportional damping β (s)
   double gamma_n_per_s = 0;      ///< normal dashpot γn (1/s): F = -m_eff γn v_n
   double alpha_per_s = 0;        ///< velocity-proportional (fluid) damping α (1/s), Eq. 3
+  /// The drag α also acts on the spin, -α I ω (true: the paper's Eq. 3 read for both); false
+  /// leaves the spin undamped by it, as a LAMMPS job can express it (`fix addforce` has no torque).
+  bool spin_drag = true;
   /// PFC's local damping coefficient c in [0, 1): each component of the resultant force and
   /// moment on a grain is reduced by c·|F|·sign(v) (no dashpots, no drag on absolute velocity).
   double local_damping = 0;
@@ -277,6 +280,7 @@ class System {
   double L_ = 1, T_ = 1, V_ = 1, F_ = 1, M_ = 1;  // unit conversions to SI
   ContactParams law_;                             // solver units
   double alpha_ = 0, dt_ = 0;                      // solver units
+  double spin_alpha() const { return config_.material.spin_drag ? alpha_ : 0.0; }  // the drag on ω
   Vec3 g_ = Vec3::Zero();                          // solver units
   Particles p_;
   NeighborList nlist_;

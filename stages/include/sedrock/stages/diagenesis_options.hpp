@@ -26,12 +26,21 @@ struct DiagenesisOptions {
   std::string out = "diagenesis-out";
   int threads = 0;                                 ///< 1..256; 0 (not given): all cores
   bool write_tiff = true, write_vdb = true, write_png = true, write_s2 = true;
+  bool write_nrrd = false;                         ///< labels.nhdr + labels.raw (always in a tiled run)
+  /// A bound on the run's memory (bytes; 0: none): an image that does not fit is computed tile by
+  /// tile (voxel/tiles.hpp), with the same labels and measures (docs/voxel.md, "Images larger
+  /// than memory").
+  std::int64_t max_memory_bytes = 0;
   std::string config_source;
   /// A labels.vdb of this region and voxel size to start from instead of rasterizing the pack
   /// (the chain's clay stage starts from the cement stage's image); the pack still gives the
   /// grains (power cells, clay sites). Not a config key.
   std::string start_image;
 };
+
+/// @brief Bytes from "8G", "512M", "64K", "1T" (binary units: 8G = 8 GiB) or a whole number of
+/// bytes; throws dem::InputError naming `field` for anything else, zero or negative.
+std::int64_t parse_memory_bytes(const std::string& text, const std::string& field);
 
 /// @brief Read the diagenesis keys under `prefix` ("" for sedrock-diagenesis's own file,
 /// "diagenesis." in a chain) into `o`. With `with_paths` false, `pack` and `out` are not keys

@@ -20,7 +20,8 @@ std::vector<voxel::Sphere> spheres_of(const dem::Pack& pack);
 voxel::Box3 power_cell_domain(const dem::Pack& pack);
 
 /// @brief Voxel porosity of `region` at voxel size `voxel_m` (fraction in [0, 1]). A periodic
-/// pack's grains are seen with their images (dem::with_periodic_images).
+/// pack's grains are seen with their images (dem::with_periodic_images). The region is rasterized
+/// by tiles of at most 2^26 voxels, so that a region of any size is measured in bounded memory.
 double voxel_porosity(const dem::Pack& pack, const Region& region, double voxel_m);
 
 /// @brief Check, before any work, that `voxel_m` voxelizes `region` (at least one voxel a side, at

@@ -8,6 +8,11 @@ namespace sedrock::app {
 /// Memory this process may use (bytes): the physical memory, or a smaller cgroup limit.
 double machine_memory_bytes();
 
+/// This process's resident memory now (bytes, from /proc/self/statm; 0 if unknown).
+double process_rss_bytes();
+/// This process's peak resident memory so far (bytes, getrusage).
+double process_peak_rss_bytes();
+
 /// Estimated peak bytes of a DEM run of `n_grains` (particle arrays, Verlet list with its rebuild
 /// buffers, wall histories for `walls` walls, the packs written at the end). Measured against the
 /// peak resident size of sedimentation, compaction and biaxial runs; see docs/reliability.md.

@@ -40,6 +40,12 @@ struct CompactPlan {
 /// dem::InputError naming the field.
 CompactPlan read_compact_plan(Config& cfg, const CompactOverrides& o);
 
+/// @brief The measures of a compacted pack `result` (the keys of sedrock-compact's summary.json
+/// that depend on the packs alone, docs/file-formats.md): porosity in the paper's region, the golden
+/// layer and the whole box, the profile, overlaps, coordination, and the vertical strain the grains
+/// saw, tracked by id from `input` (the pack the compaction started from; its box fixes the region).
+Json compaction_measures(const dem::Pack& input, const dem::Pack& result, double voxel_m);
+
 /// @brief Compact the pack in `pack_path` into folder `out` (created), a wall compaction from
 /// checkpoint `resume` if not empty. Returns the summary written to out/summary.json (last).
 Json run_compact(const CompactPlan& plan, const std::string& pack_path, const std::string& out,

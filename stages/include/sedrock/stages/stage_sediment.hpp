@@ -42,6 +42,21 @@ struct SedimentPlan {
 /// field.
 SedimentPlan read_sediment_plan(Config& cfg, const SedimentOverrides& o);
 
+/// What a settling run reports beside the pack (the LAMMPS job's import fills it from its record).
+struct SettleRecord {
+  long steps = 0;
+  bool converged = false;
+  double unbalanced_force_ratio = 0;  ///< mean unbalanced / mean contact force at the end
+  double gravity_number_C = 0, alpha_bar = 0, dt_over_critical = 0;
+  int threads = 1;
+};
+
+/// @brief The summary of a settled pack (the keys of sedrock-sediment's summary.json,
+/// docs/file-formats.md), `app` its producer: the porosity in the paper's region and the golden
+/// layer, the profile, overlaps, size curves, and the run's record. "wall_seconds" is 0 (the
+/// caller's to set). `pack` is the pack as written (its box top raised to the highest grain).
+Json sediment_summary(const std::string& app, const dem::Pack& pack, const SedimentPlan& plan, const SettleRecord& rec);
+
 /// @brief Run the sedimentation into folder `out` (created), from checkpoint `resume` if not
 /// empty. Returns the summary it wrote to out/summary.json (the last file written).
 Json run_sediment(SedimentPlan plan, const std::string& out, const std::string& resume);

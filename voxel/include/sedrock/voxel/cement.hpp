@@ -64,6 +64,20 @@ struct CementStats {
 /// left alone. Parallel over blocks. Throws InputError on bad parameters.
 CementStats apply_cement(LabelGrid& grid, const CementGeometry& geometry, const CementParams& params);
 
+/// @brief The critical κ of every pore voxel of `grid` that a finite κ turns to cement (see
+/// solve_kappa_for_porosity), in no particular order: what the κ solve selects from, one tile at a
+/// time for an image larger than memory (voxel/tiles.hpp, KthSmallest).
+std::vector<double> critical_kappas(const LabelGrid& grid, const CementGeometry& geometry, const CementParams& params);
+
+/// @brief The rank k of the critical κ that brings a porosity `phi0` of `voxels` voxels to `target`
+/// (k = ⌈(φ0 − target)·N⌉; k ≤ 0: κ = 0 already does). Throws InputError if the target is not a
+/// fraction or above φ0.
+std::int64_t kappa_rank_for_porosity(double phi0, std::int64_t voxels, double target);
+/// @brief Throws InputError (the lowest porosity the model reaches) if `rank` exceeds the number of
+/// voxels that any finite κ cements, `candidates`.
+void check_kappa_rank(std::int64_t rank, std::int64_t candidates, double phi0, std::int64_t voxels, const CementParams& p,
+                      double target);
+
 /// @brief κ (mm^(1−ζ)) that brings the porosity of `grid` to `target_porosity` ∈ [0, 1] for the
 /// given ξ and ζ (params.kappa is ignored). For each pore voxel the model gives a critical κ above
 /// which it turns to cement (κc = gap / ((R̄/R)^ξ·l^ζ) if gap ≤ (R̄/R)^ξ·l, else never); porosity is

@@ -32,14 +32,18 @@ inline constexpr std::int64_t kMaxVoxels = std::int64_t{1} << 31;
 /// @brief The voxel lattice of a region: voxel (i,j,k) is the cube with lower corner
 /// origin + (i,j,k)·h and centre origin + (i+½, j+½, k+½)·h; i in [0, dims[0]), etc.
 struct VoxelLattice {
-  std::array<double, 3> origin_m{0, 0, 0};  ///< lower corner of voxel (0,0,0)
+  std::array<double, 3> origin_m{0, 0, 0};  ///< lower corner of voxel (0,0,0) of the whole image
   double voxel_m = 0;                       ///< edge length h
   std::array<std::int64_t, 3> dims{0, 0, 0};
+  /// A tile of a larger image (voxel/tiles.hpp): the whole image's index of this lattice's voxel
+  /// (0,0,0); 0 for a whole image. Centres are computed from the whole image's index, so a tile's
+  /// voxels are the whole image's to the bit.
+  std::array<std::int64_t, 3> first{0, 0, 0};
 
   std::int64_t count() const { return dims[0] * dims[1] * dims[2]; }
-  /// Centre of voxel index `i` along `axis` (m).
+  /// Centre of voxel index `i` (of this lattice) along `axis` (m).
   double centre_m(int axis, std::int64_t i) const {
-    return origin_m[axis] + (static_cast<double>(i) + 0.5) * voxel_m;
+    return origin_m[axis] + (static_cast<double>(first[axis] + i) + 0.5) * voxel_m;
   }
   /// The box actually covered (dims·h from the origin).
   Box3 covered_box() const;
@@ -48,8 +52,9 @@ struct VoxelLattice {
 /// @brief Lattice covering `region` at voxel size `voxel_m`. The number of voxels along each axis is
 /// the region's extent divided by h, rounded to the nearest integer (at least 1); the covered region
 /// is reported by covered_box(). Throws InputError on a NaN/infinite value, a non-positive voxel
-/// size, an empty or inverted region, or more than kMaxVoxels voxels (checked before any allocation).
-VoxelLattice make_lattice(const Box3& region, double voxel_m);
+/// size, an empty or inverted region, or more than `max_voxels` voxels (checked before any
+/// allocation; a tiled image, never held at once, may pass a larger bound).
+VoxelLattice make_lattice(const Box3& region, double voxel_m, std::int64_t max_voxels = kMaxVoxels);
 
 /// @brief Check a sphere list: finite centres, finite positive radii. Throws InputError naming the
 /// index of the first bad sphere.

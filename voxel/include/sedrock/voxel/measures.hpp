@@ -30,6 +30,9 @@ double connected_porosity(const LabelVolume& volume, int axis);
 /// count overestimates by that factor. Divided by the bulk volume N·h³.
 double specific_surface_per_m(const LabelVolume& volume);
 
+/// @brief specific_surface_per_m from its face count: `faces` pore–solid faces among `voxels`
+/// voxels of edge `voxel_m` (1/m; 0 for no voxels).
+double specific_surface_from_faces(std::int64_t faces, std::int64_t voxels, double voxel_m);
 /// @brief Raw count of pore–solid voxel faces inside the volume (no correction).
 std::int64_t pore_solid_face_count(const LabelVolume& volume);
 

@@ -1,0 +1,170 @@
+// The diagenesis of an image larger than memory, tile by tile (diagenesis_parts.hpp,
+// docs/voxel.md "Images larger than memory").
+//
+// Every voxel's label depends only on its centre, the grains and the power cells: a tile's lattice
+// keeps the whole image's origin and indices (VoxelLattice::first), so rasterizing and cementing a
+// tile gives the whole image's labels there, to the bit. The power cells are built once for the
+// whole image. A κ solved for a target porosity is the k-th smallest critical κ over the whole
+// image, found in two passes over the tiles (voxel::KthSmallest). The measures are gathered by
+// voxel::TiledMeasures. The labels go to labels.raw as each tile is done; the middle sections
+// are cut from the tiles that hold them.
+#include <iostream>
+
+#include "sedrock/dem/atomic_file.hpp"
+#include "sedrock/stages/diagenesis_parts.hpp"
+#include "sedrock/stages/resources.hpp"
+#include "sedrock/stages/section_picture.hpp"
+#include "sedrock/voxel/errors.hpp"
+#include "sedrock/voxel/measures.hpp"
+#include "sedrock/voxel/nrrd.hpp"
+#include "sedrock/voxel/rasterize.hpp"
+#include "sedrock/voxel/tiles.hpp"
+
+namespace sedrock::app {
+
+namespace {
+
+/// The whole image's middle section normal to `axis`, gathered from the tiles that hold it.
+struct Section {
+  int axis = 2;
+  std::int64_t index = 0;  ///< the whole image's slice index (dims / 2, as write_middle_section)
+  voxel::LabelVolume slice;
+
+  Section(const voxel::VoxelLattice& whole, int a) : axis(a), index(whole.dims[a] / 2) {
+    slice.lattice = whole;
+    slice.lattice.dims[a] = 1;
+    slice.lattice.first[a] = whole.first[a] + index;
+    slice.labels.assign(static_cast<std::size_t>(slice.lattice.count()), 0);
+  }
+  void take(const voxel::LabelVolume& tile) {
+    const auto& f = tile.lattice.first;
+    const auto& d = tile.lattice.dims;
+    const std::int64_t local = slice.lattice.first[axis] - f[axis];
+    if (local < 0 || local >= d[axis]) return;
+    for (std::int64_t k = 0; k < d[2]; ++k)
+      for (std::int64_t j = 0; j < d[1]; ++j)
+        for (std::int64_t i = 0; i < d[0]; ++i) {
+          const std::int64_t q[3] = {i, j, k};
+          if (q[axis] != local) continue;
+          std::int64_t g[3] = {f[0] + i - slice.lattice.first[0], f[1] + j - slice.lattice.first[1],
+                               f[2] + k - slice.lattice.first[2]};
+          g[axis] = 0;
+          slice.labels[slice.index(g[0], g[1], g[2])] = tile.at(i, j, k);
+        }
+  }
+};
+
+}  // namespace
+
+Json run_diagenesis_tiled(const DiagenesisOptions& o, const DiagenesisInputs& in,
+                          const std::optional<voxel::CementGeometry>& geometry, std::int64_t max_tile_voxels,
+                          std::chrono::steady_clock::time_point t0) {
+  const voxel::VoxelLattice& whole = in.lattice;
+  if (o.clay.lining_fraction + o.clay.filling_fraction > 0)
+    throw voxel::InputError("'--max-memory': clay is added on the whole image only (its flakes are placed one after "
+                            "another over all of it); this image needs tiles. Add clay to a region that fits, or raise the bound");
+  if (!o.start_image.empty()) throw voxel::InputError("'--max-memory': a start image is read whole; this image needs tiles");
+  if (o.target_porosity && !geometry) throw voxel::InputError("target_porosity: needs cementation (remove --no-cement)");
+  const voxel::TilePlan plan = voxel::plan_tiles(whole, max_tile_voxels);
+  const std::int64_t tiles = plan.tiles();
+  std::cerr << "diagenesis: " << whole.count() << " voxels in " << tiles << " tiles of up to " << plan.tile_dims[0] << "x"
+            << plan.tile_dims[1] << "x" << plan.tile_dims[2] << " (--max-memory "
+            << static_cast<double>(o.max_memory_bytes) / (1024.0 * 1024 * 1024) << " GiB)\n";
+  const double n = static_cast<double>(whole.count());
+  double last_report_s = -1e300;
+  auto progress = [&](const char* pass, std::int64_t t) {  // every 10 s, and at each pass's end
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (t + 1 < tiles && s - last_report_s < 10) return;
+    last_report_s = s;
+    std::cerr << "[tiles] " << pass << " tile " << t + 1 << " of " << tiles << "  elapsed " << static_cast<long>(s) << " s\n";
+  };
+
+  // κ for a target porosity: the k-th smallest critical κ of the whole image, in two passes.
+  voxel::CementParams cement = o.cement;
+  std::int64_t pores_before = 0;
+  if (o.target_porosity) {
+    voxel::KthSmallest kth;
+    bool none_needed = false;  // the porosity is at the target already: κ = 0
+    voxel::CementParams p = cement;
+    p.kappa = 0;
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::int64_t t = 0; t < tiles; ++t) {
+        const voxel::LabelGrid grid = voxel::rasterize_spheres(in.spheres, voxel::tile_lattice(whole, plan, t));
+        if (pass == 0) pores_before += grid.label_counts()[0];
+        for (double kc : voxel::critical_kappas(grid, *geometry, p)) kth.offer(kc);
+        progress(pass == 0 ? "kappa, pass 1:" : "kappa, pass 2:", t);
+        if (pass == 0 && t + 1 == tiles) {
+          const double phi0 = static_cast<double>(pores_before) / n;
+          try {
+            const std::int64_t need = voxel::kappa_rank_for_porosity(phi0, whole.count(), *o.target_porosity);
+            voxel::check_kappa_rank(need, kth.count(), phi0, whole.count(), p, *o.target_porosity);
+            if (need <= 0) {
+              none_needed = true;
+              pass = 2;  // no second pass
+            } else {
+              kth.choose(need);
+            }
+          } catch (const voxel::InputError& e) {
+            throw voxel::InputError(std::string("target_porosity: ") + e.what());
+          }
+        }
+      }
+    cement.kappa = none_needed ? 0.0 : kth.result();
+  }
+
+  // The image, tile by tile: rasterize, cement, measure, write.
+  voxel::TiledMeasures measures(whole, plan);
+  const std::filesystem::path out(o.out);
+  voxel::NrrdWriter nrrd((out / "labels.nhdr").string(), whole);
+  std::vector<Section> sections;
+  if (o.write_png)
+    for (int a : {2, 1, 0}) sections.emplace_back(whole, a);
+  pores_before = 0;
+  for (std::int64_t t = 0; t < tiles; ++t) {
+    voxel::LabelGrid grid = voxel::rasterize_spheres(in.spheres, voxel::tile_lattice(whole, plan, t));
+    pores_before += grid.label_counts()[0];
+    if (geometry) voxel::apply_cement(grid, *geometry, cement);
+    const voxel::LabelVolume vol = grid.to_volume();
+    measures.add(t, vol);
+    nrrd.write(vol);
+    for (auto& s : sections) s.take(vol);
+    progress("image:", t);
+  }
+  nrrd.commit();
+
+  DiagenesisMeasures m;
+  m.porosity_before = static_cast<double>(pores_before) / n;
+  m.porosity_after = measures.porosity();
+  m.grain_fraction = measures.label_fraction(voxel::Label::grain);
+  m.cement_fraction = measures.label_fraction(voxel::Label::cement);
+  m.clay_fraction = measures.label_fraction(voxel::Label::clay);
+  for (int a = 0; a < 3; ++a) {
+    m.connected_porosity[static_cast<std::size_t>(a)] = measures.connected_porosity(a);
+    m.profiles[static_cast<std::size_t>(a)] = measures.porosity_profile(a);
+  }
+  m.specific_surface_per_m = measures.specific_surface_per_m();
+  Json summary = diagenesis_summary(o, in, m, cement, geometry ? geometry->hidden_count() : 0, voxel::ClayStats{});
+  Json files = Json::array({"labels.nhdr", "labels.raw"});
+  for (const auto& s : sections) {
+    static constexpr const char* kName[3] = {"section_yz.png", "section_xz.png", "section_xy.png"};
+    write_middle_section((out / kName[s.axis]).string(), s.slice, s.axis, "labels");
+    files.push_back(kName[s.axis]);
+  }
+  dem::write_file_atomic((out / "profiles.csv").string(), diagenesis_profiles_csv(whole, m.profiles));
+  files.push_back("profiles.csv");
+  if (o.write_s2) summary["s2_skipped"] = "a tiled run (the padded FFT needs the whole image)";
+  summary["tiles"] = {{"count", tiles},
+                      {"tile_dims", {plan.tile_dims[0], plan.tile_dims[1], plan.tile_dims[2]}},
+                      {"max_memory_bytes", o.max_memory_bytes},
+                      {"peak_memory_bytes", process_peak_rss_bytes()},
+                      {"not_written", "labels.tif and labels.vdb (a tiled run writes the labels as NRRD)"}};
+  summary["files"] = files;
+  summary["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_summary(o.out, summary);
+  std::cerr << "diagenesis (tiles): porosity " << m.porosity_before << " -> " << m.porosity_after;
+  if (o.cement_enabled) std::cerr << " (kappa " << cement.kappa << ")";
+  std::cerr << ", peak memory " << process_peak_rss_bytes() / (1024.0 * 1024 * 1024) << " GiB, outputs in " << o.out << "\n";
+  return summary;
+}
+
+}  // namespace sedrock::app
