@@ -135,6 +135,28 @@ TEST(LammpsApp, ExportRunImportRoundTrip) {
   EXPECT_NEAR(compacted.box.hi[2] - compacted.box.lo[2], c["pack_height_m"].get<double>(), 1e-15);
 }
 
+// Periodic sides: the job's boundary is periodic in x and y with the period as its box, and the
+// import keeps the pack periodic with that box.
+TEST(LammpsApp, PeriodicSidesRoundTrip) {
+  ASSERT_TRUE(have_lammps()) << "LAMMPS (" << kLmp << ") is not installed: bash scripts/install-deps.sh";
+  const std::string d = run_dir("periodic");
+  const std::string cfg = kConfigs + "/lammps/fig4-no-spin-drag.toml";
+  ASSERT_EQ(run({kApp, "export", "--config", cfg, "--stage", "sediment", "--grains", "600", "--periodic-sides", "--out",
+                 d + "/sed"},
+                d + "/export.log"), 0)
+      << slurp(d + "/export.log");
+  EXPECT_NE(slurp(d + "/sed/in.lammps").find("boundary       p p m"), std::string::npos);
+  EXPECT_EQ(slurp(d + "/sed/in.lammps").find("xplane"), std::string::npos) << "no walls across a periodic axis";
+  ASSERT_EQ(run_in(d + "/sed", {kLmp, "-in", "in.lammps"}), 0) << slurp(d + "/sed/out.txt");
+  ASSERT_EQ(run({kApp, "import", "--dump", d + "/sed/final.dump", "--config", cfg, "--out", d + "/imp"}, d + "/import.log"), 0)
+      << slurp(d + "/import.log");
+  const sedrock::dem::Pack p = sedrock::dem::read_pack_csv(d + "/imp/pack.csv");
+  EXPECT_TRUE(p.periodic[0] && p.periodic[1] && !p.periodic[2]);
+  const double side = std::sqrt(600.0 / 14000.0) * 5e-3;
+  EXPECT_NEAR(p.box.hi[0] - p.box.lo[0], side, 1e-15);
+  EXPECT_TRUE(summary(d + "/imp")["periodic_sides"].get<bool>());
+}
+
 // The same sedimentation by both engines, from the same placement (the exporter places the grains
 // as sedrock-sediment does), on 5,000 grains (a 3 mm footprint): the same height (the half-density
 // surface, within 1%) and the same porosity of the column under the golden layer's footprint from
