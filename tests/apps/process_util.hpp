@@ -25,12 +25,16 @@ inline std::string slurp(const std::string& p) {
   return ss.str();
 }
 
-// Start `args` (no shell), stderr to `log`. Returns the pid.
-inline pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+// Start `args` (no shell), stderr to `log` (and stdout too with `stdout_too`, else to /dev/null),
+// in folder `cwd` if given (`log` is then relative to it, or absolute). Returns the pid.
+inline pid_t spawn(const std::vector<std::string>& args, const std::string& log, const std::string& cwd = "",
+                   bool stdout_too = false) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
+  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&fa, cwd.c_str());
   posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  if (stdout_too) posix_spawn_file_actions_adddup2(&fa, 2, 1);
+  else posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);

@@ -2,7 +2,6 @@
 // scripts/install-deps.sh installs), imported back, and taken by sedrock-diagenesis; the same small
 // sedimentation run by both engines; and the export's and import's refusals.
 #include <gtest/gtest.h>
-#include <spawn.h>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -34,18 +33,8 @@ int run(const std::vector<std::string>& args, const std::string& log) { return w
 
 /// Run `args` in folder `dir` (the LAMMPS job reads its files from there), output to dir/out.txt.
 int run_in(const std::string& dir, const std::vector<std::string>& args) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
-  posix_spawn_file_actions_addopen(&fa, 1, "out.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? wait_exit(pid) : -1;
+  fs::remove(dir + "/out.txt");
+  return wait_exit(spawn(args, "out.txt", dir, true));
 }
 
 json summary(const std::string& dir) { return json::parse(slurp(dir + "/summary.json")); }
