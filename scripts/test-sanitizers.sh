@@ -23,6 +23,9 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 #   Protocols.CompactionAlongTwoAxesReachesReduction;
 # - Hardening.CompactionThatPushesAGrainThroughTheWallStopsWithItsCause (an 800-grain sedimentation
 #   and compaction, 11 s in Release): the pack check it reaches runs in
-#   PackIO.CheckPackGivesAPackInMemoryTheReadersChecks, the compaction in Protocols.*.
-slow='^(Reconstruct\.|HexLattice\.ModuliMatchTheClosedForm$|CompressionTest\.RestartInTheMiddleEqualsTheUninterruptedRun$|Protocols\.CompactionH0RulesMeasureFromTheirOwnHeight$|Hardening\.CompactionThatPushesAGrainThroughTheWallStopsWithItsCause$)'
+#   PackIO.CheckPackGivesAPackInMemoryTheReadersChecks, the compaction in Protocols.*;
+# - LammpsApp.SameSedimentationBothEngines (266 s here, 33 s in Release: a 5,000-grain
+#   sedimentation): sedrock-lammps's export and import run in LammpsApp.ExportRunImportRoundTrip
+#   and PeriodicSidesRoundTrip, the sedimentation in the single-stage tests.
+slow='^(Reconstruct\.|LammpsApp\.SameSedimentationBothEngines$|HexLattice\.ModuliMatchTheClosedForm$|CompressionTest\.RestartInTheMiddleEqualsTheUninterruptedRun$|Protocols\.CompactionH0RulesMeasureFromTheirOwnHeight$|Hardening\.CompactionThatPushesAGrainThroughTheWallStopsWithItsCause$)'
 ctest --test-dir build-asan -L "unit|verification" -E "$slow" --output-on-failure -j"$(nproc)" "$@"
