@@ -81,35 +81,35 @@ Json run_diagenesis_tiled(const DiagenesisOptions& o, const DiagenesisInputs& in
 
   // κ for a target porosity: the k-th smallest critical κ of the whole image, in two passes.
   voxel::CementParams cement = o.cement;
-  std::int64_t pores_before = 0;
   if (o.target_porosity) {
     voxel::KthSmallest kth;
-    bool none_needed = false;  // the porosity is at the target already: κ = 0
     voxel::CementParams p = cement;
     p.kappa = 0;
-    for (int pass = 0; pass < 2; ++pass)
+    // One pass over the tiles: every voxel's critical κ offered to `kth`; the pore voxels counted.
+    auto pass = [&](const char* name) {
+      std::int64_t pores = 0;
       for (std::int64_t t = 0; t < tiles; ++t) {
         const voxel::LabelGrid grid = voxel::rasterize_spheres(in.spheres, voxel::tile_lattice(whole, plan, t));
-        if (pass == 0) pores_before += grid.label_counts()[0];
+        pores += grid.label_counts()[0];
         for (double kc : voxel::critical_kappas(grid, *geometry, p)) kth.offer(kc);
-        progress(pass == 0 ? "kappa, pass 1:" : "kappa, pass 2:", t);
-        if (pass == 0 && t + 1 == tiles) {
-          const double phi0 = static_cast<double>(pores_before) / n;
-          try {
-            const std::int64_t need = voxel::kappa_rank_for_porosity(phi0, whole.count(), *o.target_porosity);
-            voxel::check_kappa_rank(need, kth.count(), phi0, whole.count(), p, *o.target_porosity);
-            if (need <= 0) {
-              none_needed = true;
-              pass = 2;  // no second pass
-            } else {
-              kth.choose(need);
-            }
-          } catch (const voxel::InputError& e) {
-            throw voxel::InputError(std::string("target_porosity: ") + e.what());
-          }
-        }
+        progress(name, t);
       }
-    cement.kappa = none_needed ? 0.0 : kth.result();
+      return pores;
+    };
+    const double phi0 = static_cast<double>(pass("kappa, pass 1:")) / n;
+    try {
+      const std::int64_t need = voxel::kappa_rank_for_porosity(phi0, whole.count(), *o.target_porosity);
+      voxel::check_kappa_rank(need, kth.count(), phi0, whole.count(), p, *o.target_porosity);
+      if (need <= 0) {
+        cement.kappa = 0;  // the porosity is at the target already
+      } else {
+        kth.choose(need);
+        pass("kappa, pass 2:");
+        cement.kappa = kth.result();
+      }
+    } catch (const voxel::InputError& e) {
+      throw voxel::InputError(std::string("target_porosity: ") + e.what());
+    }
   }
 
   // The image, tile by tile: rasterize, cement, measure, write.
@@ -119,7 +119,7 @@ Json run_diagenesis_tiled(const DiagenesisOptions& o, const DiagenesisInputs& in
   std::vector<Section> sections;
   if (o.write_png)
     for (int a : {2, 1, 0}) sections.emplace_back(whole, a);
-  pores_before = 0;
+  std::int64_t pores_before = 0;
   for (std::int64_t t = 0; t < tiles; ++t) {
     voxel::LabelGrid grid = voxel::rasterize_spheres(in.spheres, voxel::tile_lattice(whole, plan, t));
     pores_before += grid.label_counts()[0];
