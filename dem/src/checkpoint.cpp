@@ -1,7 +1,7 @@
 // Binary checkpoints: the complete solver state, so that a resumed run is bitwise identical to the
 // uninterrupted one at the same thread count (same binary).
 //
-// Format 5: magic "SDRKCKP5" (the last byte the format digit), the format number (uint32), then every field written on its own
+// Format 6: magic "SDRKCKP6" (the last byte the format digit), the format number (uint32), then every field written on its own
 // (scalars as their bytes, arrays as a uint64 count followed by the elements; a struct is never
 // written as a block, so a change of a struct cannot be misread silently: it changes the format
 // number), the producer string (app and stage), and last a 64-bit FNV-1a checksum of everything
@@ -11,10 +11,15 @@
 // format 2 files are still read (the split is redrawn, nothing is periodic). Format 4 added each
 // bond's area, own springs, force-free contact overlap and contact history (cement bonds) and the
 // pending state; older files get the contact bond's area. Format 5 added material.spin_drag (older
-// files: true, the only behaviour they knew).
+// files: true, the only behaviour they knew). Format 6 made the contact law a choice: the law's
+// name and its SI settings ([contact]) replace the model number, the law writes its own constants
+// (Law::fields) for the grains and for each wall, the contact bonds' linear constants follow, and
+// each wall keeps the sum of its contacts' stiffness (the servo's gain). Older files ran the linear
+// law: their constants serve the law and the bonds alike.
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "sedrock/dem/atomic_file.hpp"
@@ -24,8 +29,8 @@
 namespace sedrock::dem {
 
 namespace {
-constexpr char kMagic[8] = {'S', 'D', 'R', 'K', 'C', 'K', 'P', '5'};  // the last byte: the format's digit
-constexpr std::uint32_t kFormat = 5;
+constexpr char kMagic[8] = {'S', 'D', 'R', 'K', 'C', 'K', 'P', '6'};  // the last byte: the format's digit
+constexpr std::uint32_t kFormat = 6;
 constexpr std::uint32_t kOldestFormat = 2;
 
 std::uint64_t fnv1a(const char* data, std::size_t n) {
@@ -39,6 +44,7 @@ std::uint64_t fnv1a(const char* data, std::size_t n) {
 
 struct Writer {
   std::ostringstream o;
+  std::string path;
   std::uint32_t format = kFormat;
   template <class T>
   void raw(const T& v) {
@@ -113,9 +119,28 @@ void each(IO& io, std::vector<T>& v) {
   for (auto& e : v) io.f(e);
 }
 
+// The contact law's settings: its name and its SI constants by key (format 6).
 template <class IO>
-void contact_params(IO& io, ContactParams& c) {
-  io.f(c.kn); io.f(c.kt); io.f(c.friction); io.f(c.cohesion); io.f(c.beta); io.f(c.gamma_n);
+void law_settings(IO& io, LawSettings& ls) {
+  io.f(ls.model);
+  std::vector<std::pair<std::string, double>> kv(ls.values.begin(), ls.values.end());
+  io.count(kv);
+  for (auto& [key, value] : kv) {
+    io.f(key);
+    io.f(value);
+  }
+  ls.values = std::map<std::string, double>(kv.begin(), kv.end());
+}
+
+// Constants of the law at `index`, written by the law itself; read into a fresh alternative.
+template <class IO>
+void law_params(IO& io, std::size_t index, LawParams& p) {
+  ContactLaws::with(index, [&](auto law) {
+    using Law = decltype(law);
+    using P = typename Law::Params;
+    if (!std::holds_alternative<P>(p)) p = P{};
+    Law::fields(io, std::get<P>(p));
+  });
 }
 }  // namespace
 
@@ -129,9 +154,19 @@ struct CheckpointIO {
     io.f(m.beta_s); io.f(m.gamma_n_per_s); io.f(m.alpha_per_s); io.f(m.local_damping);
     if (io.format >= 5) io.f(m.spin_drag);
     else m.spin_drag = true;
-    int model = static_cast<int>(c.contact_model);
-    io.f(model);
-    c.contact_model = static_cast<ContactModel>(model);
+    if (io.format >= 6) {
+      law_settings(io, c.contact);
+    } else {
+      int model = 0;  // formats 2-5: the only law was linear, number 0
+      io.f(model);
+      if (model != 0) throw InputError("checkpoint '" + io.path + "' is corrupt: contact model " + std::to_string(model));
+      c.contact = LawSettings{};
+    }
+    try {
+      s.law_index_ = ContactLaws::index_of(c.contact.model);
+    } catch (const InputError& e) {
+      throw InputError("checkpoint '" + io.path + "': " + e.what());
+    }
     io.f(c.gravity_m_s2); io.f(c.dt_s); io.f(c.skin_m); io.f(c.scale_radius_m); io.f(c.threads);
     io.f(c.sort_every_builds); io.f(c.disk_thickness_m); io.f(c.dimensionless); io.f(c.allow_large_dt);
     if (io.format >= 3)
@@ -144,7 +179,13 @@ struct CheckpointIO {
     io.f(s.dimensionless_);
     io.f(s.initialized_);
     io.f(s.L_); io.f(s.T_); io.f(s.V_); io.f(s.F_); io.f(s.M_);
-    contact_params(io, s.law_);
+    if (io.format >= 6) {
+      law_params(io, s.law_index_, s.law_);
+      LinearLaw::fields(io, s.bond_law_);
+    } else {
+      law_params(io, 0, s.law_);  // the linear law's constants, which the bonds used too
+      s.bond_law_ = std::get<LinearLaw::Params>(s.law_);
+    }
     io.f(s.alpha_); io.f(s.dt_); io.f(s.g_);
     auto& p = s.p_;
     each(io, p.id); each(io, p.tag); each(io, p.x); each(io, p.v); each(io, p.w); each(io, p.f); each(io, p.t);
@@ -161,13 +202,14 @@ struct CheckpointIO {
       int mode = static_cast<int>(w.mode);
       io.f(mode);
       w.mode = static_cast<WallMode>(mode);
-      contact_params(io, w.contact);
+      law_params(io, s.law_index_, w.contact);
       io.f(w.servo_target_stress); io.f(w.servo_gain); io.f(w.servo_max_speed); io.f(w.servo_alpha); io.f(w.servo_integral_gain); io.f(w.servo_error_sum);
       io.f(w.area);
       for (int& a : w.area_walls) io.f(a);
       io.f(w.area_factor);
       io.f(w.force);
       io.f(w.contacts);
+      if (io.format >= 6) io.f(w.stiffness_sum);
     }
     io.count(s.wall_shear_);
     for (auto& ws : s.wall_shear_) each(io, ws);
@@ -309,7 +351,7 @@ void System::validate_after_load(const std::string& path) const {
       bad("bond grain tags");
     if (bonds_.state[b] > 3) bad("bond state");
   }
-  if (static_cast<int>(config_.contact_model) != 0) bad("contact model");
+  if (law_index_ >= ContactLaws::size) bad("contact law");
 }
 
 std::uint64_t System::checkpoint_checksum(const char* data, std::size_t n) { return fnv1a(data, n); }

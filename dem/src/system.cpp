@@ -31,7 +31,10 @@ inline Vec3 locally_damped(const Vec3& f, const Vec3& v, double c) {
 }
 }  // namespace
 
-System::System(const SystemConfig& c) : config_(c), dimensionless_(c.dimensionless) { validate_config(c); }
+System::System(const SystemConfig& c) : config_(c), dimensionless_(c.dimensionless) {
+  validate_config(c);
+  law_index_ = ContactLaws::index_of(c.contact.model);
+}
 
 void System::validate_config(const SystemConfig& c) {
   if (c.dimension != 2 && c.dimension != 3) throw InputError("'dimension' must be 2 or 3");
@@ -56,6 +59,17 @@ void System::validate_config(const SystemConfig& c) {
                      std::to_string(c.gravity_m_s2.z()) + ")");
   if (c.threads < 1 || c.threads > 256) throw InputError("'threads' must lie in 1..256, got " + std::to_string(c.threads));
   if (c.sort_every_builds < 0) throw InputError("'sort_every_builds' must be >= 0");
+  with_contact_law(c.contact.model, [&](auto law) {
+    using Law = decltype(law);
+    for (const auto& [key, value] : c.contact.values) {
+      bool known = false;
+      for (const LawKey& k : Law::keys()) known = known || key == k.key;
+      if (!known)
+        throw InputError("'contact." + key + "' is not a constant of the " + Law::name + " law");
+      if (std::isnan(value)) throw InputError("'contact." + key + "' is NaN");
+    }
+    Law::validate(m, c.contact, c.dimension);
+  });
   for (int a = 0; a < 3; ++a) {
     if (!c.periodic[std::size_t(a)]) continue;
     const char* axis = a == 0 ? "x" : a == 1 ? "y" : "z";
@@ -202,7 +216,7 @@ void System::set_wall_area(int i, double area_m2) {
 
 void System::set_wall_friction(int i, double mu) {
   require_finite_nonneg(mu, "wall friction");
-  walls_.at(std::size_t(i)).contact.friction = mu;
+  set_law_friction(walls_.at(std::size_t(i)).contact, mu);
   wall_friction_set_.resize(walls_.size(), false);
   wall_friction_set_[std::size_t(i)] = true;
 }
@@ -219,9 +233,20 @@ void System::set_position(int i, const Vec3& x_m) {
 }
 
 double System::critical_dt_s() const {
-  double mmin = std::numeric_limits<double>::infinity();
+  double mmin = std::numeric_limits<double>::infinity(), rmin = mmin;
   for (double m : p_.m) mmin = std::min(mmin, m);
-  return std::sqrt(mmin * M_ / config_.material.kn_N_m);
+  for (double r : p_.r) rmin = std::min(rmin, r);
+  double crit = 0;
+  ContactLaws::with(law_index_, [&](auto law) {
+    crit = decltype(law)::critical_dt_s(config_.material, config_.contact, rmin * L_, mmin * M_);
+  });
+  return crit;
+}
+
+const char* System::critical_dt_rule() const {
+  const char* rule = "";
+  ContactLaws::with(law_index_, [&](auto law) { rule = decltype(law)::critical_dt_rule; });
+  return rule;
 }
 
 void System::set_periodicity() {
@@ -242,9 +267,13 @@ void System::initialize() {
     double rmax = config_.scale_radius_m;
     if (!(rmax > 0))
       for (double r : p_.r) rmax = std::max(rmax, r);
-    scales_ = dimensionless_ ? Scales::of_largest_grain(rmax, config_.material.density_kg_m3,
-                                                        config_.material.kn_N_m, config_.dimension,
-                                                        config_.disk_thickness_m)
+    law_index_ = ContactLaws::index_of(config_.contact.model);
+    double stiffness_scale = 0;
+    ContactLaws::with(law_index_, [&](auto law) {
+      stiffness_scale = decltype(law)::scale_stiffness_N_m(config_.material, config_.contact, rmax);
+    });
+    scales_ = dimensionless_ ? Scales::of_largest_grain(rmax, config_.material.density_kg_m3, stiffness_scale,
+                                                        config_.dimension, config_.disk_thickness_m)
                              : Scales::identity();
     L_ = scales_.length_m;
     T_ = scales_.time_s();
@@ -262,12 +291,13 @@ void System::initialize() {
       p_.inv_I[i] *= I_;
     }
     const auto& m = config_.material;
-    law_.kn = m.kn_N_m / scales_.stiffness_N_m;
-    law_.kt = m.kt_N_m / scales_.stiffness_N_m;
-    law_.friction = m.friction;
-    law_.cohesion = m.cohesion_N / F_;
-    law_.beta = m.beta_s / T_;
-    law_.gamma_n = m.gamma_n_per_s * T_;
+    LawParams wall_law;
+    ContactLaws::with(law_index_, [&](auto law) {
+      using Law = decltype(law);
+      law_ = Law::make(m, config_.contact, scales_, rmax / L_);
+      wall_law = Law::make_wall(m, config_.contact, scales_, rmax / L_);
+    });
+    bond_law_ = LinearLaw::make(m, config_.contact, scales_, rmax / L_);
     alpha_ = m.alpha_per_s * T_;
     dt_ = config_.dt_s / T_;
     g_ = config_.gravity_m_s2 * (T_ * T_ / L_);
@@ -277,9 +307,9 @@ void System::initialize() {
       auto& w = walls_[k];
       w.point /= L_;
       w.velocity /= V_;
-      const double mu = w.contact.friction;
-      w.contact = law_;
-      if (wall_friction_set_[k]) w.contact.friction = mu;
+      const double mu = law_friction(w.contact);
+      w.contact = wall_law;
+      if (wall_friction_set_[k]) set_law_friction(w.contact, mu);
       w.servo_target_stress /= stress_unit;
       w.servo_gain *= stress_unit / V_;
       w.servo_max_speed /= V_;
@@ -294,12 +324,12 @@ void System::initialize() {
   const double crit = critical_dt_s();
   if (config_.dt_s > crit && !config_.allow_large_dt) {
     std::ostringstream s;
-    s << "'dt_s' = " << config_.dt_s << " s exceeds the stability limit sqrt(m_min/Kn) = " << crit
+    s << "'dt_s' = " << config_.dt_s << " s exceeds the stability limit " << critical_dt_rule() << " = " << crit
       << " s (use --force to run anyway)";
     throw SimulationError(s.str());
   }
   if (config_.dt_s > 0.2 * crit)
-    std::cerr << "warning: dt = " << config_.dt_s << " s is above 0.2 sqrt(m_min/Kn) = " << 0.2 * crit
+    std::cerr << "warning: dt = " << config_.dt_s << " s is above 0.2 " << critical_dt_rule() << " = " << 0.2 * crit
               << " s; contacts may be poorly resolved\n";
   if (first_time) {
     // First force evaluation. Later calls only re-check the time step: evaluating the forces
@@ -336,10 +366,11 @@ void System::scale_radii(double factor, int only) {
 void System::set_grain_friction(double mu) {
   require_finite_nonneg(mu, "friction");
   config_.material.friction = mu;
-  law_.friction = mu;
+  set_law_friction(law_, mu);
+  bond_law_.friction = mu;
   wall_friction_set_.resize(walls_.size(), false);
   for (std::size_t w = 0; w < walls_.size(); ++w)
-    if (!wall_friction_set_[w]) walls_[w].contact.friction = mu;
+    if (!wall_friction_set_[w]) set_law_friction(walls_[w].contact, mu);
 }
 
 void System::set_damping(double local_damping, double alpha_per_s) {
@@ -360,7 +391,7 @@ void System::set_time_step(double dt_s) {
   require_finite_positive(dt_s, "dt_s");
   const double crit = critical_dt_s();
   if (dt_s > crit && !config_.allow_large_dt)
-    throw SimulationError("'dt_s' = " + std::to_string(dt_s) + " s exceeds the stability limit sqrt(m_min/Kn) = " +
+    throw SimulationError("'dt_s' = " + std::to_string(dt_s) + " s exceeds the stability limit " + critical_dt_rule() + " = " +
                           std::to_string(crit) + " s");
   config_.dt_s = dt_s;
   dt_ = initialized_ ? dt_s / T_ : dt_;
@@ -623,7 +654,7 @@ void System::compute_forces(bool second_kick) {
   const int nt = thread_count();
   prepare_force_pass(nt);
   const bool want = stats_wanted();
-  with_contact_model(config_.contact_model, [&](auto model) {
+  ContactLaws::with(law_index_, [&](auto model) {
     if (per_.any()) {
 #pragma omp parallel num_threads(nt)
       force_pass<decltype(model), true>(omp_get_thread_num(), nt, second_kick, want);
@@ -643,7 +674,9 @@ template <class Model, bool Periodic>
 void System::force_pass(int tid, int nt, bool second_kick, bool want) {
   // Called by every thread of a parallel region (the barriers below bind to it).
   const double dt = dt_;
-  const ContactParams law = law_;
+  using P = typename Model::Params;
+  const P law = std::get<P>(law_);           // the contact law's constants
+  const ContactParams bond_law = bond_law_;  // the contact bonds' springs and dashpots
   const bool two_d = config_.dimension == 2;
   int* row_contacts = row_contacts_.data();
   const std::size_t nw_par = walls_.size();
@@ -726,7 +759,7 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
           // rotation of the pair then gives no relative velocity.
           const double ai = ri - 0.5 * overlap, aj = R[j] - 0.5 * overlap;
           const Vec3 vrel = Vv[j] - Vv[i] - (ai * W[i] + aj * W[j]).cross(nrm);
-          const double meff = law.gamma_n != 0 ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
+          const double meff = bond_law.gamma_n != 0 || Model::needs_mass(law) ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
           const double sgn = TG[i] < TG[j] ? 1.0 : -1.0;  // the bond's frame runs from the lower tag
           const BondConstants& bc = bonds_.constants[std::size_t(b)];
           Vec3 sb = sgn * bonds_.shear[std::size_t(b)];
@@ -739,13 +772,13 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
             ov_contact = overlap - bc.contact_ref;
             if (ov_contact > 0) {
               sc = sgn * bonds_.contact_shear[std::size_t(b)];
-              contact_f = Model::eval(nrm, ov_contact, ri * R[j] / rs, vrel, sc, meff, dt, law).force_on_b;
+              contact_f = Model::eval(PairGeometry{nrm, ov_contact, ri * R[j] / rs, vrel, meff}, sc, dt, law).force_on_b;
             }
             bonds_.contact_shear[std::size_t(b)] = sgn * sc;
-            bf = cement_bond(nrm, overlap, vrel, sb, dt, law, bc, bonds_unbreakable_);
+            bf = cement_bond(nrm, overlap, vrel, sb, dt, bond_law, bc, bonds_unbreakable_);
             bf.force_on_b += contact_f;
           } else {
-            bf = contact_bond(nrm, overlap, vrel, sb, meff, dt, law, bc, bonds_unbreakable_);
+            bf = contact_bond(nrm, overlap, vrel, sb, meff, dt, bond_law, bc, bonds_unbreakable_);
           }
           bonds_.shear[std::size_t(b)] = sgn * sb;
           if (bf.broke != BondBreak::None) {
@@ -781,10 +814,10 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
           const Vec3 nrm = d * (1.0 / dist);
           const double ai = ri - 0.5 * (rs - dist), aj = R[j] - 0.5 * (rs - dist);
           const Vec3 vrel = Vv[j] - Vv[i] - (ai * W[i] + aj * W[j]).cross(nrm);
-          const double meff = law.gamma_n != 0 ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
+          const double meff = Model::needs_mass(law) ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
           const double sgn = TG[i] < TG[j] ? 1.0 : -1.0;
           Vec3 sb = sgn * bonds_.contact_shear[std::size_t(b)];
-          const ContactForce cf = Model::eval(nrm, overlap, ri * R[j] / rs, vrel, sb, meff, dt, law);
+          const ContactForce cf = Model::eval(PairGeometry{nrm, overlap, ri * R[j] / rs, vrel, meff}, sb, dt, law);
           bonds_.contact_shear[std::size_t(b)] = sgn * sb;
           apply_pair(j, cf.force_on_b, nrm, ai, aj, overlap);
           continue;
@@ -803,8 +836,8 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
         const Vec3 nrm = d * (1.0 / dist);
         const double overlap = rs - dist;
         const Vec3 vrel = Vv[j] - Vv[i] - (ri * W[i] + R[j] * W[j]).cross(nrm);
-        const double meff = law.gamma_n != 0 ? 1.0 / (IMm[i] + IMm[j]) : 0.0;  // only the dashpot needs it
-        const ContactForce cf = Model::eval(nrm, overlap, ri * R[j] / rs, vrel, sh[k], meff, dt, law);
+        const double meff = Model::needs_mass(law) ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
+        const ContactForce cf = Model::eval(PairGeometry{nrm, overlap, ri * R[j] / rs, vrel, meff}, sh[k], dt, law);
         apply_pair(j, cf.force_on_b, nrm, ri, R[j], overlap);
       }
       Fo[i] += fi + Mm[i] * g;  // body force (Eq. 13: C m̄ ĝ) added here, in parallel
@@ -815,6 +848,7 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
     // Walls: each grain of this thread's range against each plane, the same contact law.
     for (std::size_t w = 0; w < nw_par; ++w) {
       const Wall& wl = walls_[w];
+      const P& wlaw = std::get<P>(wl.contact);
       Vec3* wsh = wall_shear_[w].data();
       const std::vector<int>& cand = wall_cand_[w];
       WallPartial wp;
@@ -831,12 +865,13 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
         const Vec3 nrm = -wl.normal;  // from the grain (A) to the wall (B)
         const double overlap = ri - sdist;
         const Vec3 vrel = wl.velocity - Vv[i] - (ri * W[i]).cross(nrm);
-        const ContactForce cf = Model::eval(nrm, overlap, ri, vrel, wsh[i], Mm[i], dt, wl.contact);
+        const ContactForce cf = Model::eval(PairGeometry{nrm, overlap, ri, vrel, Mm[i]}, wsh[i], dt, wlaw);
         const Vec3& F = cf.force_on_b;
         Fo[i] -= F;
         To[i] += ri * (-nrm.cross(F));
         wp.force += F;
         ++wp.contacts;
+        wp.stiffness += Model::tangent_stiffness(wlaw, overlap, ri);
         if (want) {
           const double fm = F.norm();
           wp.sum_abs += fm;
@@ -912,15 +947,18 @@ void System::finish_force_pass(int nt, bool want) {
   for (std::size_t w = 0; w < nw; ++w) {
     Vec3 fsum = Vec3::Zero();
     int ncw = 0;
+    double stiffness = 0;
     for (int t = 0; t < nt; ++t) {
       const WallPartial& wp = wall_partial_[std::size_t(t) * nw + w];
       fsum += wp.force;
       ncw += wp.contacts;
+      stiffness += wp.stiffness;
       wall_sum += wp.sum_abs;
       wall_max = std::max(wall_max, wp.max_abs);
     }
     walls_[w].force = fsum;
     walls_[w].contacts = ncw;
+    walls_[w].stiffness_sum = stiffness;
     wall_nc += ncw;
   }
 
@@ -972,8 +1010,13 @@ void System::update_walls_before_drift() {
     if (w.mode == WallMode::Servo) {
       double gain = w.servo_gain;
       double error = w.servo_target_stress - w.stress();
-      if (w.servo_alpha > 0) {  // PFC: G = α A / (kn N_c Δt)
-        gain = w.servo_alpha * w.area / (w.contact.kn * std::max(w.contacts, 1) * dt_);
+      if (w.servo_alpha > 0) {  // PFC: G = α A / (K Δt), K = Kn N_c for the linear law
+        double k = 0;
+        ContactLaws::with(law_index_, [&](auto law) {
+          using Law = decltype(law);
+          k = Law::servo_stiffness(std::get<typename Law::Params>(w.contact), w.contacts, w.stiffness_sum);
+        });
+        gain = w.servo_alpha * w.area / (k * dt_);
         if (w.servo_integral_gain > 0) {
           w.servo_error_sum += error;
           error += w.servo_integral_gain * w.servo_error_sum;
@@ -1002,7 +1045,7 @@ void System::refresh_forces() {
 void System::step() {
   if (!initialized_) initialize();
   if (forces_stale_) refresh_forces();
-  with_contact_model(config_.contact_model, [&](auto model) {
+  ContactLaws::with(law_index_, [&](auto model) {
     if (per_.any()) step_with<decltype(model), true>();
     else step_with<decltype(model), false>();
   });
@@ -1085,7 +1128,7 @@ void System::step_with() {
   if (nonfinite > 0)
     throw SimulationError("the state is no longer finite at step " + std::to_string(step_) + ": " +
                           std::to_string(nonfinite) + " grains moved to NaN or infinity (a time step far above the "
-                          "stability limit sqrt(m_min/Kn) = " + format_g(critical_dt_s()) + " s? dt = " +
+                          "stability limit " + critical_dt_rule() + " = " + format_g(critical_dt_s()) + " s? dt = " +
                           format_g(config_.dt_s) + " s)");
   if (rebuild) {
     rebuild_list();
@@ -1134,19 +1177,23 @@ double System::kinetic_energy_J() const {
 
 double System::elastic_energy_J() const {
   double e = 0;
-  for (std::size_t i = 0; i < p_.size(); ++i)
-    for (int k = nlist_.offsets[i]; k < nlist_.offsets[i + 1]; ++k) {
-      const std::size_t j = std::size_t(nlist_.partners[std::size_t(k)]);
-      const double ov = p_.r[i] + p_.r[j] - pair_vector(i, k).norm();
-      if (ov > 0 && nlist_.touching[std::size_t(k)])
-        e += 0.5 * law_.kn * ov * ov + 0.5 * law_.kt * nlist_.shear[std::size_t(k)].squaredNorm();
-    }
-  for (std::size_t w = 0; w < walls_.size(); ++w)
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      const double ov = p_.r[i] - (p_.x[i] - walls_[w].point).dot(walls_[w].normal);
-      if (ov > 0)
-        e += 0.5 * walls_[w].contact.kn * ov * ov + 0.5 * walls_[w].contact.kt * wall_shear_[w][i].squaredNorm();
-    }
+  ContactLaws::with(law_index_, [&](auto law) {
+    using Law = decltype(law);
+    using P = typename Law::Params;
+    const P& pl = std::get<P>(law_);
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      for (int k = nlist_.offsets[i]; k < nlist_.offsets[i + 1]; ++k) {
+        const std::size_t j = std::size_t(nlist_.partners[std::size_t(k)]);
+        const double ov = p_.r[i] + p_.r[j] - pair_vector(i, k).norm();
+        if (ov > 0 && nlist_.touching[std::size_t(k)])
+          e += Law::energy(pl, ov, p_.r[i] * p_.r[j] / (p_.r[i] + p_.r[j]), nlist_.shear[std::size_t(k)]);
+      }
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      for (std::size_t i = 0; i < p_.size(); ++i) {
+        const double ov = p_.r[i] - (p_.x[i] - walls_[w].point).dot(walls_[w].normal);
+        if (ov > 0) e += Law::energy(std::get<P>(walls_[w].contact), ov, p_.r[i], wall_shear_[w][i]);
+      }
+  });
   return e * F_ * L_;
 }
 

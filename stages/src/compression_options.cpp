@@ -5,6 +5,7 @@
 #include <set>
 #include <iostream>
 
+#include "sedrock/stages/dem_config.hpp"
 #include "sedrock/stages/resources.hpp"
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/stages/value_checks.hpp"
@@ -146,7 +147,11 @@ void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
   sc.gravity_m_s2 = dem::Vec3::Zero();
   const double mmin = nd == 2 ? m.density_kg_m3 * M_PI * sp.r_min_m * sp.r_min_m * sc.disk_thickness_m
                               : m.density_kg_m3 * 4.0 / 3.0 * M_PI * std::pow(sp.r_min_m, 3);
-  sc.dt_s = c.number("solver.dt_s", 0.2 * std::sqrt(mmin / m.kn_N_m));  // 0.2 sqrt(m_min/kn) as the peers' bench
+  // [contact]: the law of unbonded contacts (the bonds keep the linear springs above).
+  sc.contact = read_contact(c);
+  // 0.2 sqrt(m_min/kn) as the peers' bench, and within 0.2 of the contact law's own limit.
+  const double law_dt = dem::contact_law_critical_dt_s(m, sc.contact, sp.r_min_m, mmin);
+  sc.dt_s = c.number("solver.dt_s", std::min(0.2 * std::sqrt(mmin / m.kn_N_m), 0.2 * law_dt));
   require_positive(sc.dt_s, "solver.dt_s");
   sc.skin_m = c.number("solver.skin_m", 0.2 * sp.r_max_m);
   require_nonneg(sc.skin_m, "solver.skin_m");
@@ -187,6 +192,7 @@ Json run_spec_json(const RunSpec& s) {
               {"specimen", {{"size_m", sp.size_m}, {"n_grains", sp.n_grains}, {"r_min_m", sp.r_min_m},
                             {"r_max_m", sp.r_max_m}, {"seating_stress_pa", sp.seating_stress_pa},
                             {"bonding_gap_m", s.bonding_gap_m}, {"from_file", s.specimen_path}}},
+              {"contact", contact_json(s.system.contact)},
               {"material", {{"density_kg_m3", s.system.material.density_kg_m3}, {"grain_kn_N_m", s.grain_kn_N_m},
                             {"grain_kt_N_m", s.grain_kt_N_m}, {"contact_kn_N_m", s.system.material.kn_N_m},
                             {"contact_kt_N_m", s.system.material.kt_N_m}, {"friction", s.system.material.friction},

@@ -19,6 +19,28 @@ dem::MaterialSI read_material(Config& c, const dem::MaterialSI& d) {
   return m;
 }
 
+dem::LawSettings read_contact(Config& c, const std::string& table) {
+  dem::LawSettings ls;
+  ls.model = c.string(table + ".model", ls.model);
+  try {
+    dem::with_contact_law(ls.model, [&](auto law) {
+      for (const dem::LawKey& k : decltype(law)::keys()) {
+        const std::string key = table + "." + k.key;
+        if (c.has(key)) ls.values[k.key] = c.number(key, k.default_value);
+      }
+    });
+  } catch (const dem::InputError& e) {
+    throw dem::InputError(c.source() + ": " + e.what());
+  }
+  return ls;
+}
+
+Json contact_json(const dem::LawSettings& ls) {
+  Json j{{"model", ls.model}};
+  for (const auto& [key, value] : ls.values) j[key] = value;
+  return j;
+}
+
 void read_solver(Config& c, dem::SystemConfig& sc) {
   sc.dt_s = c.number("solver.dt_s", sc.dt_s);
   sc.skin_m = c.number("solver.skin_m", sc.skin_m);
@@ -72,6 +94,7 @@ dem::MaterialSI depositional_material_defaults() {
 dem::SystemConfig read_system_config(Config& c, int threads_override, bool force) {
   dem::SystemConfig sc;
   sc.material = read_material(c, depositional_material_defaults());
+  sc.contact = read_contact(c);
   sc.dt_s = 1e-6;
   read_solver(c, sc);
   if (threads_override != 0) {  // 0: not given

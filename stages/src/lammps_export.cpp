@@ -44,7 +44,7 @@ std::int64_t id_offset(const dem::Pack& pack) {
 /// Refuse what gran/hooke/history and Debian's LAMMPS cannot do; return the stated differences.
 std::vector<std::string> check_material(const dem::SystemConfig& sc) {
   const dem::MaterialSI& m = sc.material;
-  if (sc.contact_model != dem::ContactModel::Linear) cannot("contact.model", "only the linear law is exported");
+  if (sc.contact.model != dem::LinearLaw::name) cannot("contact.model", "only the linear law is exported");
   if (m.cohesion_N != 0)
     cannot("material.cohesion_N", "= " + dem::format_g(m.cohesion_N) + " N: gran/hooke/history has no cohesion in its Coulomb limit");
   if (m.beta_s != 0)

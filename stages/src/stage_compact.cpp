@@ -225,7 +225,7 @@ Json run_compact(const CompactPlan& p, const std::string& pack_path, const std::
   summary["wall_seconds"] = clock.seconds();
   summary["seed"] = input.seed >= 0 ? Json(input.seed) : Json(nullptr);  // the input pack's (no draws here)
   summary["unbalanced_force_ratio"] = unbalanced;
-  summary["config"] = {{"file", p.config_file}, {"axes", axes}, {"material", material_json(sc.material)},
+  summary["config"] = {{"file", p.config_file}, {"axes", axes}, {"material", material_json(sc.material)}, {"contact", contact_json(sc.contact)},
                        {"wall_friction", wall_friction < 0 ? sc.material.friction : wall_friction},
                        {"floor_friction", friction.floor < 0 ? sc.material.friction : friction.floor},
                        {"platen_friction", friction.platen < 0 ? sc.material.friction : friction.platen},

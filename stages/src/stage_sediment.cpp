@@ -173,7 +173,7 @@ Json sediment_summary(const std::string& app, const dem::Pack& pack, const Sedim
       {"threads", rec.threads},
       {"wall_seconds", 0.0},
       {"seed", setup.seed},
-      {"config", {{"file", plan.config_file}, {"material", material_json(sc.material)},
+      {"config", {{"file", plan.config_file}, {"material", material_json(sc.material)}, {"contact", contact_json(sc.contact)},
                   {"sizes", setup.sizes.describe()}, {"placement", plan.placement}, {"criterion", plan.settle.criterion},
                   {"measure", plan.measure}}}};
 }

@@ -18,6 +18,7 @@
 //    from the paper's Gaussians. Clay carries no load (rays end at clay; the image is cement only).
 #include "sedrock/stages/section_picture.hpp"
 #include "sedrock/stages/stage_triaxial.hpp"
+#include "sedrock/stages/dem_config.hpp"
 
 #include <tbb/global_control.h>
 
@@ -149,6 +150,7 @@ TriaxialPlan read_triaxial_plan(Config& c, int threads, std::uint64_t seed, long
   p.max_bridge_gap_m = c.number("triaxial.max_bridge_gap_m", p.max_bridge_gap_m);
   p.bond_stiffness_factor = c.number("triaxial.bond_stiffness_factor", p.bond_stiffness_factor);
   p.cement_at = c.string("triaxial.cement_at", p.cement_at);
+  p.contact = read_contact(c, "triaxial.contact");
   if (p.cement_at != "confined" && p.cement_at != "unloaded")
     throw dem::InputError("'triaxial.cement_at' must be confined or unloaded, got '" + p.cement_at + "'");
   require_positive(p.density_kg_m3, "triaxial.density_kg_m3");
@@ -240,7 +242,9 @@ Json run_triaxial(const TriaxialPlan& plan, const dem::Pack& compacted, const vo
   // A bond's springs act beside the contact's; a neck is at most π Rmax² (its rays end at the
   // smaller radius), so a pair is at most (1 + factor (Rmax/R̄)²) kn stiff.
   const double k_max = m.kn_N_m * (1 + plan.bond_stiffness_factor * (r_max / r_bar) * (r_max / r_bar));
-  sc.dt_s = 0.2 * std::sqrt(m_min / k_max);
+  sc.contact = plan.contact;  // the law of unbonded contacts ([triaxial.contact]); bonds stay linear
+  sc.dt_s = std::min(0.2 * std::sqrt(m_min / k_max),
+                     0.2 * dem::contact_law_critical_dt_s(m, sc.contact, r_min, m_min));
   sc.skin_m = 0.2 * r_max;
   sc.threads = plan.threads;
   sc.allow_large_dt = plan.force;
@@ -342,6 +346,7 @@ Json run_triaxial(const TriaxialPlan& plan, const dem::Pack& compacted, const vo
                  {"mean_bond_radius_m", std::sqrt(area_sum / nb / M_PI)},
                  {"cement_fraction_of_bond_area", area_sum > 0 ? cement_sum / area_sum : 0.0},
                  {"contact_kn_N_m", m.kn_N_m},
+                 {"contact", contact_json(plan.contact)},
                  {"bond_stiffness_factor", plan.bond_stiffness_factor},
                  {"cement_at", plan.cement_at},
                  {"xi", cement.xi},

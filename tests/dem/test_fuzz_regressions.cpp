@@ -75,8 +75,31 @@ TEST(FuzzRegressions, FormatTwoCheckpointStillLoads) {
     (void)System::parse_checkpoint(bytes, "future.bin");
     ADD_FAILURE() << "format 9 accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("formats 2 to 5"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("formats 2 to 6"), std::string::npos) << e.what();
   }
+}
+
+// Format 5, the last before the contact law became a choice: linear5.bin (three grains, a contact
+// bond, gravity, a PFC servo on the top wall), written by the format-5 code (commit 57bf1f4), and
+// linear5_plus50.bin, the same run 50 steps on. Loaded by this build, the first runs those 50 steps
+// to the second's state bit for bit: the linear law read from an old file is the law it ran.
+TEST(FuzzRegressions, FormatFiveCheckpointContinuesBitwiseAsItsOwnCodeDid) {
+  const auto dir = std::filesystem::path(SEDROCK_SOURCE_DIR) / "fuzz" / "corpus" / "checkpoint";
+  System a = System::load_checkpoint((dir / "linear5.bin").string(), "format5-seed");
+  const System b = System::load_checkpoint((dir / "linear5_plus50.bin").string(), "format5-seed");
+  EXPECT_EQ(a.config().contact.model, "linear");
+  a.run(50);
+  ASSERT_EQ(a.step_count(), b.step_count());
+  ASSERT_EQ(a.size(), b.size());
+  for (int i = 0; i < int(a.size()); ++i) {
+    EXPECT_EQ(a.position_m(i), b.position_m(i)) << i;
+    EXPECT_EQ(a.velocity_m_s(i), b.velocity_m_s(i)) << i;
+    EXPECT_EQ(a.angular_velocity_rad_s(i), b.angular_velocity_rad_s(i)) << i;
+  }
+  for (int w = 0; w < a.wall_count(); ++w) EXPECT_EQ(a.wall_point_m(w), b.wall_point_m(w)) << w;
+  EXPECT_EQ(a.wall_point_m(5).z(), b.wall_point_m(5).z());
+  EXPECT_NE(a.wall_point_m(5).z(), 6e-4) << "the servo moved the top wall";
+  EXPECT_EQ(a.intact_bond_count(), b.intact_bond_count());
 }
 
 // The format-4 seed of the checkpoint corpus: a cement bond broken in shear (its pair listed as a

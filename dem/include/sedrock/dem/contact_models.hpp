@@ -1,49 +1,84 @@
-// The registry of contact laws for grain-grain and grain-wall contacts. The pair loop in
-// system.cpp is written once as a template over a model; each model is a small stateless evaluator
-// in its own header (contact_law.hpp for the linear law). To add a law (Hertz-Mindlin, say): write
-// its evaluator beside linear_contact(), give it a model struct with the same eval() signature, and
-// add one enum value and one case below. Nothing else changes.
+// The interaction layer's registry: the contact laws of unbonded grain-grain and grain-wall
+// contacts, selected at run time by name (`contact.model` of a config, LawSettings::model).
 //
-// Bonds are not a contact model: a bonded pair is evaluated by contact_bond() (bond_law.hpp) with
-// the same contact parameters, whatever the model; a broken bond falls back to the model.
+// A law is one type in its own header under laws/ (laws/linear.hpp is the model to copy). It owns
+//   - its constants: `Params` in solver units (with a `friction` member, the one constant System
+//     changes during a run), `keys()` (its SI keys of [contact]), `validate()`, `make()` and
+//     `make_wall()` (SI -> solver units for grain pairs and for a grain on a wall),
+//     `scale_stiffness_N_m()` (K* of the dimensionless units, Eq. 12);
+//   - its force: `eval(PairGeometry, shear history, dt, Params)` -> ContactForce, and `needs_mass()`;
+//   - the stiffness it reports: `critical_dt_s()` with `critical_dt_rule` (the stable step),
+//     `tangent_stiffness()` and `servo_stiffness()` (the PFC servo's gain);
+//   - its elastic `energy()`, its `name` and its checkpoint `fields()`.
+// The pair loop (system.cpp) computes the pair's geometry once (PairGeometry) and calls the law's
+// eval() through a template instantiated for every registered law; nothing else in the engine
+// names a law. To add one: write laws/<law>.hpp, include it below and append it to ContactLaws.
+//
+// Bonds are laws of the same layer with their own constants (bond_law.hpp): a contact bond's
+// springs are the linear constants of [material] whatever the contact law, a cement bond has its
+// own, and a broken bond's pair goes on under the contact law.
 #pragma once
+#include <cstddef>
 #include <string>
+#include <tuple>
+#include <variant>
 
-#include "sedrock/dem/contact_law.hpp"
+#include "sedrock/dem/errors.hpp"
+#include "sedrock/dem/laws/linear.hpp"
 
 namespace sedrock::dem {
 
-enum class ContactModel : int {
-  Linear = 0,  ///< linear spring-dashpot-slider, Eq. 6-9 (contact_law.hpp)
-};
-
-/// The linear law as a model: overlap, effective radius (unused here), relative velocity,
-/// history, effective mass, time step, parameters -> force on B.
-struct LinearContactModel {
-  static constexpr const char* name = "linear";
-  SEDROCK_ALWAYS_INLINE static ContactForce eval(const Vec3& n, double overlap, double /*r_eff*/,
-                                                 const Vec3& v_rel, Vec3& shear, double m_eff, double dt,
-                                                 const ContactParams& p) {
-    return linear_contact(n, overlap, v_rel, shear, m_eff, dt, p);
+/// A list of law types: their parameter variant and a run-time dispatch by index.
+template <class... Laws>
+struct LawList {
+  using Params = std::variant<typename Laws::Params...>;
+  static constexpr std::size_t size = sizeof...(Laws);
+  /// Call `f(Law{})` with the law registered at `index` (0: the first).
+  template <class F>
+  static void with(std::size_t index, F&& f) {
+    std::size_t k = 0;
+    const bool found = ((k++ == index ? (f(Laws{}), true) : false) || ...);
+    if (!found) throw InputError("no contact law number " + std::to_string(index));
+  }
+  /// The index of the law called `name`; throws InputError listing the registered names.
+  static std::size_t index_of(const std::string& name) {
+    std::size_t k = 0, found = size;
+    ((name == Laws::name ? (found = k, ++k) : ++k), ...);
+    if (found == size) {
+      std::string all;
+      ((all += (all.empty() ? "" : ", ") + std::string("\"") + Laws::name + "\""), ...);
+      throw InputError("'contact.model' = \"" + name + "\" is not a contact law; the laws are " + all);
+    }
+    return found;
   }
 };
 
-/// @brief Call `f(Model{})` with the evaluator type registered for `m`.
+/// The registered laws, in checkpoint order (an index is saved with a state: append, never reorder).
+using ContactLaws = LawList<LinearLaw>;
+/// The constants of whichever law a system runs (solver units).
+using LawParams = ContactLaws::Params;
+
+/// @brief Call `f(Law{})` with the law called `name` (LawSettings::model).
 template <class F>
-void with_contact_model(ContactModel m, F&& f) {
-  switch (m) {
-    case ContactModel::Linear:
-      f(LinearContactModel{});
-      return;
-  }
-  f(LinearContactModel{});
+void with_contact_law(const std::string& name, F&& f) {
+  ContactLaws::with(ContactLaws::index_of(name), std::forward<F>(f));
 }
 
-/// Name of a model ("linear"), for summaries.
-inline std::string contact_model_name(ContactModel m) {
-  std::string s = "unknown";
-  with_contact_model(m, [&](auto model) { s = decltype(model)::name; });
-  return s;
+/// @brief The stable time step (s) of the law `s.model` for grains of smallest radius `r_min_m`
+/// and smallest mass `m_min_kg` (sqrt(m_min/Kn) for the linear law): what an app that picks its own
+/// step scales, the same limit System::initialize() enforces.
+inline double contact_law_critical_dt_s(const MaterialSI& m, const LawSettings& s, double r_min_m, double m_min_kg) {
+  double dt = 0;
+  with_contact_law(s.model, [&](auto law) { dt = decltype(law)::critical_dt_s(m, s, r_min_m, m_min_kg); });
+  return dt;
+}
+
+/// The friction μ of a law's constants.
+inline double law_friction(const LawParams& p) {
+  return std::visit([](const auto& q) { return q.friction; }, p);
+}
+inline void set_law_friction(LawParams& p, double mu) {
+  std::visit([mu](auto& q) { q.friction = mu; }, p);
 }
 
 }  // namespace sedrock::dem

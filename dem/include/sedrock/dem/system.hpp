@@ -10,6 +10,7 @@
 #include "sedrock/dem/bonds.hpp"
 #include "sedrock/dem/contact_law.hpp"
 #include "sedrock/dem/contact_models.hpp"
+#include "sedrock/dem/material.hpp"
 #include "sedrock/dem/neighbor_list.hpp"
 #include "sedrock/dem/pack.hpp"
 #include "sedrock/dem/particles.hpp"
@@ -18,29 +19,12 @@
 
 namespace sedrock::dem {
 
-/// Material and contact parameters in SI units.
-struct MaterialSI {
-  double density_kg_m3 = 2650;
-  double kn_N_m = 8.0e10;        ///< normal contact stiffness Kn
-  double kt_N_m = 5.3e10;        ///< tangential stiffness kt
-  double friction = 0.6;         ///< μ
-  double cohesion_N = 0;         ///< c of Eq. 8
-  double beta_s = 0;             ///< stiffness-proportional damping β (s)
-  double gamma_n_per_s = 0;      ///< normal dashpot γn (1/s): F = -m_eff γn v_n
-  double alpha_per_s = 0;        ///< velocity-proportional (fluid) damping α (1/s), Eq. 3
-  /// The drag α also acts on the spin, -α I ω (true: the paper's Eq. 3 read for both); false
-  /// leaves the spin undamped by it, as a LAMMPS job can express it (`fix addforce` has no torque).
-  bool spin_drag = true;
-  /// PFC's local damping coefficient c in [0, 1): each component of the resultant force and
-  /// moment on a grain is reduced by c·|F|·sign(v) (no dashpots, no drag on absolute velocity).
-  double local_damping = 0;
-};
-
 /// Everything that defines a run, SI.
 struct SystemConfig {
   int dimension = 3;                      ///< 3 spheres, 2 disks (in the x-y plane)
   MaterialSI material;
-  ContactModel contact_model = ContactModel::Linear;  ///< law of unbonded contacts (contact_models.hpp)
+  /// The law of unbonded contacts and its own SI constants (`contact.model`, contact_models.hpp).
+  LawSettings contact;
   Vec3 gravity_m_s2 = Vec3(0, 0, -9.81);  ///< body acceleration (2D: must have z = 0)
   double dt_s = 1e-6;                     ///< time step
   double skin_m = 0;                      ///< Verlet skin (0: 0.3 Rmax)
@@ -217,8 +201,10 @@ class System {
   /// ᾱ = α T* (Eq. 12) and C (Eq. 15) actually used.
   double alpha_bar() const { return config_.material.alpha_per_s * scales_.time_s(); }
   double gravity_number() const { return scales_.gravity_number(config_.gravity_m_s2.norm()); }
-  /// Stability limit sqrt(m_min / Kn) (s).
+  /// Stability limit of the contact law (s): sqrt(m_min / Kn) for the linear law.
   double critical_dt_s() const;
+  /// How the contact law computes that limit, for messages ("sqrt(m_min/Kn)").
+  const char* critical_dt_rule() const;
   const Particles& particles() const { return p_; }
   long neighbor_builds() const { return nlist_.builds; }
 
@@ -278,7 +264,9 @@ class System {
   bool dimensionless_ = true;
   bool initialized_ = false;
   double L_ = 1, T_ = 1, V_ = 1, F_ = 1, M_ = 1;  // unit conversions to SI
-  ContactParams law_;                             // solver units
+  std::size_t law_index_ = 0;                     // config_.contact.model in ContactLaws
+  LawParams law_;                                 // the contact law's constants, solver units
+  ContactParams bond_law_;                        // the contact bonds' linear constants ([material]), solver units
   double alpha_ = 0, dt_ = 0;                      // solver units
   double spin_alpha() const { return config_.material.spin_drag ? alpha_ : 0.0; }  // the drag on ω
   Vec3 g_ = Vec3::Zero();                          // solver units
@@ -307,6 +295,7 @@ class System {
     Vec3 force = Vec3::Zero();
     int contacts = 0;
     double sum_abs = 0, max_abs = 0;
+    double stiffness = 0;  // Σ of the law's tangent stiffness over the contacts
   };
   std::vector<WallPartial> wall_partial_;  // [thread][wall]
   struct ForcePartial {  // a thread's share of the step statistics

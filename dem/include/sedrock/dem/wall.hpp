@@ -1,9 +1,10 @@
-// Planar walls: geometry and motion only; their contacts reuse linear_contact (contact_law.hpp).
+// Planar walls: geometry and motion only; their contacts are evaluated by the grains' contact law
+// (contact_models.hpp) with the wall's own constants.
 #pragma once
 #include <array>
 #include <vector>
 
-#include "sedrock/dem/contact_law.hpp"
+#include "sedrock/dem/contact_models.hpp"
 #include "sedrock/dem/vec.hpp"
 
 namespace sedrock::dem {
@@ -21,12 +22,13 @@ struct Wall {
   Vec3 normal = Vec3::UnitZ();  ///< unit, pointing into the domain
   Vec3 velocity = Vec3::Zero();
   WallMode mode = WallMode::Fixed;
-  ContactParams contact;        ///< law for grain-wall contacts (defaults to the grains')
+  LawParams contact;            ///< the contact law's grain-wall constants (the wall's own friction)
   // Servo control: v = clamp(gain (σ_target - σ), ±max_speed) along the normal.
   double servo_target_stress = 0;  ///< target compressive stress on the wall
   double servo_gain = 0;           ///< velocity per unit stress error
   double servo_max_speed = 0;      ///< cap on |v|
-  /// PFC servo: if > 0, the gain is α_s A/(kn N_c Δt), recomputed every step (servo_gain unused).
+  /// PFC servo: if > 0, the gain is α_s A/(K Δt), recomputed every step (servo_gain unused); K is
+  /// the law's servo stiffness of the wall's contacts (Kn N_c for the linear law).
   double servo_alpha = 0;
   /// PFC servo with integral action: v = G (e + servo_integral_gain Σ e), e the stress error of each
   /// step; removes the lag of a pure proportional servo behind a specimen that dilates steadily.
@@ -40,6 +42,7 @@ struct Wall {
   // Results of the last force evaluation.
   Vec3 force = Vec3::Zero();      ///< total force the grains exert on the wall
   int contacts = 0;
+  double stiffness_sum = 0;       ///< Σ dF/dUn over its contacts (the law's tangent stiffness)
 
   /// Compressive normal force: how hard the grains push the wall outwards (along -normal).
   double normal_force() const { return -force.dot(normal); }

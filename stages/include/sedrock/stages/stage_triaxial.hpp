@@ -11,6 +11,7 @@
 #include "sedrock/stages/config.hpp"
 #include "sedrock/dem/bonds.hpp"
 #include "sedrock/dem/compression_test.hpp"
+#include "sedrock/dem/material.hpp"
 #include "sedrock/dem/pack.hpp"
 #include "sedrock/voxel/cement.hpp"
 #include "sedrock/stages/summary.hpp"
@@ -25,6 +26,9 @@ struct TriaxialPlan {
   double grain_kn_N_m = 8.0e10;           ///< the paper's 2D grain stiffnesses (per metre of thickness) ...
   double grain_kt_N_m = 5.3e10;           ///< ... turned into sphere contacts as sedrock-biaxial --dim 3 does
   double friction = 0.6;
+  /// The law of unbonded contacts ([triaxial.contact]; default linear with the springs above);
+  /// the cement bonds keep their linear springs under every law.
+  dem::LawSettings contact;
   double local_damping = 0.5;
   dem::BondStrengths strengths;           ///< the paper's Gaussians (Pa)
   double max_bridge_gap_m = 20e-6;        ///< pairs farther apart are never bonded
