@@ -6,9 +6,10 @@ sedrock_add_test(NAME test_dem_unit LABEL unit
 sedrock_add_test(NAME test_dem_verification LABEL verification
   SOURCES test_collisions.cpp test_rest_and_fall.cpp test_scaling_restart.cpp test_walls.cpp test_protocols.cpp
           test_bonds.cpp test_cement_bonds.cpp test_lattice.cpp test_two_d.cpp test_periodic.cpp
+          test_hertz_mindlin.cpp
   LIBS sedrock::dem
   SPLIT_LABEL unit
-  SPLIT_FILTER "Verification.CheckpointRejectsGarbage:Walls.TimeStepLimitIsEnforced:Protocols.SedimentSetupRejectsImpossibleRequests:BondStrengths.DrawsHaveTheStatedMeanAndDeviationAndRepeat:CompressionTest.BadPlansAreRefused:System2D.GravityOutOfThePlaneIsAnError:TwoD.NeighbourListOfDisksMatchesBruteForceAndKeepsBonds")
+  SPLIT_FILTER "Verification.CheckpointRejectsGarbage:Walls.TimeStepLimitIsEnforced:Protocols.SedimentSetupRejectsImpossibleRequests:BondStrengths.DrawsHaveTheStatedMeanAndDeviationAndRepeat:CompressionTest.BadPlansAreRefused:System2D.GravityOutOfThePlaneIsAnError:TwoD.NeighbourListOfDisksMatchesBruteForceAndKeepsBonds:HertzMindlinLaw.ConstantsAndRefusals")
 sedrock_add_test(NAME test_dem_crack_io LABEL unit SOURCES test_crack_io.cpp LIBS sedrock::dem)
 sedrock_add_test(NAME test_dem_lammps_dump LABEL unit SOURCES test_lammps_dump.cpp LIBS sedrock::dem)
 sedrock_add_test(NAME test_dem_fuzz_regressions LABEL unit SOURCES test_fuzz_regressions.cpp LIBS sedrock::dem)

@@ -24,6 +24,7 @@
 #include <variant>
 
 #include "sedrock/dem/errors.hpp"
+#include "sedrock/dem/laws/hertz_mindlin.hpp"
 #include "sedrock/dem/laws/linear.hpp"
 
 namespace sedrock::dem {
@@ -54,7 +55,7 @@ struct LawList {
 };
 
 /// The registered laws, in checkpoint order (an index is saved with a state: append, never reorder).
-using ContactLaws = LawList<LinearLaw>;
+using ContactLaws = LawList<LinearLaw, HertzMindlinLaw>;
 /// The constants of whichever law a system runs (solver units).
 using LawParams = ContactLaws::Params;
 
