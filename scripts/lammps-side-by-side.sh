@@ -3,17 +3,22 @@
 # sedimentation and the Fig. 5 wall compaction by 18.8%, without the drag on the spin, run by
 # sedrock and by the exported LAMMPS job on 1 and 2 ranks; both compactions start from sedrock's
 # settled pack. Then the Markdown table (scripts/lammps_table.py). A finished run is not run again.
-#   bash scripts/lammps-side-by-side.sh [OUT=out/lammps-sbs] [GRAINS=14000] [THREADS=2]
-# 14,000 grains: about 20 minutes on 2 cores.
+#   bash scripts/lammps-side-by-side.sh [OUT=out/lammps-sbs] [GRAINS=14000] [THREADS=2] [LAW=linear]
+# 14,000 grains: about 20 minutes on 2 cores. LAW = hertz runs the Hertz-Mindlin configs
+# (configs/lammps/fig4-hertz-no-spin-drag.toml, fig5-hertz-no-spin-drag.toml; docs/contact-laws.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 out=${1:-out/lammps-sbs}
 grains=${2:-14000}
 threads=${3:-2}
+law=${4:-linear}
 bin=$root/build/apps
-sed_cfg=$root/configs/lammps/fig4-no-spin-drag.toml
-cmp_cfg=$root/configs/lammps/fig5-no-spin-drag.toml
+case $law in
+  linear) sed_cfg=$root/configs/lammps/fig4-no-spin-drag.toml; cmp_cfg=$root/configs/lammps/fig5-no-spin-drag.toml ;;
+  hertz) sed_cfg=$root/configs/lammps/fig4-hertz-no-spin-drag.toml; cmp_cfg=$root/configs/lammps/fig5-hertz-no-spin-drag.toml ;;
+  *) echo "LAW must be linear or hertz, got '$law'" >&2; exit 2 ;;
+esac
 [ -x $bin/lammps/sedrock-lammps ] || bash scripts/build.sh
 command -v lmp >/dev/null || { echo "LAMMPS (lmp) is not installed: bash scripts/install-deps.sh" >&2; exit 2; }
 mkdir -p "$out"

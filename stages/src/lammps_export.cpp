@@ -41,10 +41,47 @@ std::int64_t id_offset(const dem::Pack& pack) {
   throw dem::InputError("'" + key + "': " + why + "; the LAMMPS job cannot express it (docs/lammps.md)");
 }
 
-/// Refuse what gran/hooke/history and Debian's LAMMPS cannot do; return the stated differences.
+bool is_hertz(const dem::SystemConfig& sc) { return sc.contact.model == dem::HertzMindlinLaw::name; }
+
+/// LAMMPS's `damping tsuji` takes e and turns it into α with a polynomial that does not give e
+/// back; the e to write is the one whose polynomial α is the α sedrock solved for the restitution.
+double lammps_restitution_for(double e) {
+  const double alpha = dem::HertzMindlinLaw::damping_for_restitution(e);
+  if (alpha <= dem::HertzMindlinLaw::lammps_tsuji_damping(1.0)) return 1.0;
+  double lo = 0, hi = 1;  // the polynomial falls from 1.27 at e = 0 to 3e-4 at e = 1
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (dem::HertzMindlinLaw::lammps_tsuji_damping(mid) > alpha ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+/// The `granular` model words of a Hertz-Mindlin contact with Young's modulus `e_pa`, Poisson
+/// ratio `nu` and friction `mu` (pair_coeff and the wall fixes share them).
+std::string hertz_words(const dem::SystemConfig& sc, double e_pa, double nu, double mu) {
+  const auto& ls = sc.contact;
+  return "hertz/material " + num(e_pa) + " " + num(lammps_restitution_for(dem::HertzMindlinLaw::key(ls, "restitution"))) +
+         " " + num(nu) + " tangential mindlin_rescale NULL " +
+         num(dem::HertzMindlinLaw::key(ls, "tangential_damping_ratio")) + " " + num(mu) + " damping tsuji";
+}
+
+/// The wall's words: Debian's LAMMPS (29 Sep 2021) takes a wall's normal modulus as E/(2(1-ν))
+/// (measured: docs/contact-laws.md), so the E written is the one that gives sedrock's grain-wall E*.
+std::string hertz_wall_words(const dem::SystemConfig& sc, double mu) {
+  const auto& ls = sc.contact;
+  const double nu = dem::HertzMindlinLaw::poisson(ls);
+  const double e_star = dem::HertzMindlinLaw::effective_modulus(dem::HertzMindlinLaw::youngs(ls), nu,
+                                                                dem::HertzMindlinLaw::wall_youngs(ls),
+                                                                dem::HertzMindlinLaw::wall_poisson(ls));
+  return hertz_words(sc, 2 * (1 - nu) * e_star, nu, mu);
+}
+
+/// Refuse what the LAMMPS job and Debian's LAMMPS cannot do; return the stated differences.
 std::vector<std::string> check_material(const dem::SystemConfig& sc) {
   const dem::MaterialSI& m = sc.material;
-  if (sc.contact.model != dem::LinearLaw::name) cannot("contact.model", "only the linear law is exported");
+  const bool hertz = is_hertz(sc);
+  if (sc.contact.model != dem::LinearLaw::name && !hertz)
+    cannot("contact.model", "= " + sc.contact.model + ": the linear and the hertz_mindlin laws are exported");
   if (m.cohesion_N != 0)
     cannot("material.cohesion_N", "= " + dem::format_g(m.cohesion_N) + " N: gran/hooke/history has no cohesion in its Coulomb limit");
   if (m.beta_s != 0)
@@ -52,13 +89,24 @@ std::vector<std::string> check_material(const dem::SystemConfig& sc) {
   if (m.local_damping != 0) cannot("material.local_damping", "LAMMPS has no local (PFC) damping");
   if (!(m.kn_N_m > 0) || !(m.kt_N_m >= 0)) cannot("material.kn_N_m", "needs kn > 0 and kt >= 0");
   std::vector<std::string> d;
+  if (hertz) {
+    d.push_back("hertz_mindlin as pair_style granular hertz/material ... tangential mindlin_rescale NULL xt mu damping "
+                "tsuji: the restitution written is " + dem::format_g(lammps_restitution_for(dem::HertzMindlinLaw::key(sc.contact, "restitution"))) +
+                ", whose LAMMPS polynomial gives the damping sedrock solves for e = " +
+                dem::format_g(dem::HertzMindlinLaw::key(sc.contact, "restitution")) + "; the previous contact radius of the "
+                "rescaling is stored by LAMMPS, reconstructed from the normal velocity by sedrock (O(dt^2)).");
+    d.push_back("the walls: fix wall/gran granular with E written so that LAMMPS's wall modulus E/(2(1-nu)) is sedrock's "
+                "grain-wall E*; the tangential stiffness of Debian's wall/gran granular is not Mindlin's 8 G* a "
+                "(docs/contact-laws.md), so the walls' tangential springs differ.");
+  }
   if (m.alpha_per_s > 0 && m.spin_drag)
     d.push_back("the drag -alpha m v acts on the translation only (fix addforce): Debian's LAMMPS (29 Sep 2021) has no "
                 "fix for a drag -alpha I w on the spin proportional to each grain's inertia. For the same job run sedrock with "
                 "'material.spin_drag = false'.");
-  d.push_back("the Coulomb limit is mu times the whole normal force (spring and dashpot) in LAMMPS, mu times the spring "
-              "force in sedrock; the tangential history is projected on the tangent plane in LAMMPS, rotated keeping "
-              "its length in sedrock.");
+  if (!hertz)
+    d.push_back("the Coulomb limit is mu times the whole normal force (spring and dashpot) in LAMMPS, mu times the spring "
+                "force in sedrock; the tangential history is projected on the tangent plane in LAMMPS, rotated keeping "
+                "its length in sedrock.");
   if (m.alpha_per_s > 0)
     d.push_back("the drag is a force on the half-step velocity in LAMMPS, integrated implicitly (Crank-Nicolson) in "
                 "sedrock: they differ by O(alpha dt) = " + dem::format_g(m.alpha_per_s * sc.dt_s) + " relative.");
@@ -108,7 +156,13 @@ std::string deck_head(const dem::SystemConfig& sc, const dem::Pack& pack, const 
   o << "variable       kt equal " << num(m.kt_N_m) << "        # N/m\n";
   o << "variable       gn equal " << num(m.gamma_n_per_s) << "        # 1/s: F = -m_eff gn v_n\n";
   o << "variable       mu equal " << num(m.friction) << "\n";
-  o << "pair_style     gran/hooke/history ${kn} ${kt} ${gn} 0.0 ${mu} 0\npair_coeff     * *\n";
+  if (is_hertz(sc)) {
+    o << "pair_style     granular\npair_coeff     * * "
+      << hertz_words(sc, dem::HertzMindlinLaw::youngs(sc.contact), dem::HertzMindlinLaw::poisson(sc.contact), m.friction)
+      << "\n";
+  } else {
+    o << "pair_style     gran/hooke/history ${kn} ${kt} ${gn} 0.0 ${mu} 0\npair_coeff     * *\n";
+  }
   o << "timestep       " << num(sc.dt_s) << "\n";
   const double g = sc.gravity_m_s2.norm();
   if (g > 0) {
@@ -126,11 +180,16 @@ std::string deck_head(const dem::SystemConfig& sc, const dem::Pack& pack, const 
   return o.str();
 }
 
+/// The wall/gran model words of the job's law with friction `mu`.
+std::string wall_law(const dem::SystemConfig& sc, double mu) {
+  if (is_hertz(sc)) return "granular " + hertz_wall_words(sc, mu);
+  return "hooke/history ${kn} ${kt} ${gn} 0.0 " + num(mu) + " 0";
+}
+
 /// A wall/gran line for a plane (axis x, y or z) with its own friction.
-std::string wall_fix(const std::string& id, const std::string& axis, const std::string& lo, const std::string& hi,
-                     double mu) {
-  return "fix            " + id + " all wall/gran hooke/history ${kn} ${kt} ${gn} 0.0 " + num(mu) + " 0 " + axis +
-         "plane " + lo + ' ' + hi + "\n";
+std::string wall_fix(const dem::SystemConfig& sc, const std::string& id, const std::string& axis, const std::string& lo,
+                     const std::string& hi, double mu) {
+  return "fix            " + id + " all wall/gran " + wall_law(sc, mu) + " " + axis + "plane " + lo + ' ' + hi + "\n";
 }
 
 /// The stopping measures, as sedrock's (docs/lammps.md, "Stopping"): the mean (or largest)
@@ -206,10 +265,10 @@ LammpsExport export_sediment_lammps(const SedimentPlan& plan, const std::string&
   const dem::Box& b = setup.box;
   o << "# the walls: the sides (none across a periodic axis) and the floor; no lid\n";
   if (!setup.periodic_sides) {
-    o << wall_fix("wallx", "x", num(b.lo[0]), num(b.hi[0]), mu);
-    o << wall_fix("wally", "y", num(b.lo[1]), num(b.hi[1]), mu);
+    o << wall_fix(plan.system, "wallx", "x", num(b.lo[0]), num(b.hi[0]), mu);
+    o << wall_fix(plan.system, "wally", "y", num(b.lo[1]), num(b.hi[1]), mu);
   }
-  o << wall_fix("floor", "z", num(b.lo[2]), "NULL", mu);
+  o << wall_fix(plan.system, "floor", "z", num(b.lo[2]), "NULL", mu);
   o << "# settled when the ratio is below " << num(so.criterion) << " (settle.criterion, measure " << plan.measure
     << "), checked every " << so.check_every << " steps,\n# after at least " << so.min_steps
     << " steps, with at most " << num(so.max_floating_fraction) << " of the grains touching no other grain\n";
@@ -271,9 +330,9 @@ LammpsExport export_compact_lammps(const CompactPlan& p, const std::string& pack
   std::ostringstream o;
   o << deck_head(p.system, input, "sedrock wall compaction (sedrock-compact's job) as a LAMMPS job", e.differences, source);
   o << "# the walls: the sides (none across a periodic axis), the floor, and the platen moving down\n";
-  if (!input.periodic[0]) o << wall_fix("wallx", "x", num(b.lo[0]), num(b.hi[0]), mu_of(p.friction.sides));
-  if (!input.periodic[1]) o << wall_fix("wally", "y", num(b.lo[1]), num(b.hi[1]), mu_of(p.friction.sides));
-  o << wall_fix("floor", "z", num(b.lo[2]), "NULL", mu_of(p.friction.floor));
+  if (!input.periodic[0]) o << wall_fix(p.system, "wallx", "x", num(b.lo[0]), num(b.hi[0]), mu_of(p.friction.sides));
+  if (!input.periodic[1]) o << wall_fix(p.system, "wally", "y", num(b.lo[1]), num(b.hi[1]), mu_of(p.friction.sides));
+  o << wall_fix(p.system, "floor", "z", num(b.lo[2]), "NULL", mu_of(p.friction.floor));
   o << "# the platen: from the top grain (z = " << num(top) << " m) down at strain rate " << num(plan.strain_rate_per_s)
     << " 1/s of H0 = " << num(h0) << " m (h0_rule " << dem::h0_rule_name(plan.h0_rule) << "),\n# "
     << steps << " steps to the reduction " << num(plan.target_reduction) << ", then " << plan.relax_steps << " at rest\n";
@@ -282,8 +341,7 @@ LammpsExport export_compact_lammps(const CompactPlan& p, const std::string& pack
   o << "variable       platen_dz equal -v_platen_speed*dt*((step<v_platen_steps)*step+(step>=v_platen_steps)*v_platen_steps)\n";
   o << "variable       platen_z equal " << num(top) << "+v_platen_dz\n";
   o << "region         platen plane 0 0 " << num(top) << " 0 0 -1 side in move NULL NULL v_platen_dz units box\n";
-  o << "fix            platen all wall/gran/region hooke/history ${kn} ${kt} ${gn} 0.0 " << num(mu_of(p.friction.platen))
-    << " 0 region platen\n";
+  o << "fix            platen all wall/gran/region " << wall_law(p.system, mu_of(p.friction.platen)) << " region platen\n";
   o << stop_measures("mean");
   o << "thermo_style   custom step atoms ke v_platen_z v_ratio cpu\nthermo_modify  norm no\n";
   o << "thermo         " << (p.progress_every > 0 ? p.progress_every : 10000) << "\n";

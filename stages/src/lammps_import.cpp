@@ -17,6 +17,22 @@ namespace sedrock::app {
 
 namespace {
 
+/// The contact law's elastic force (N) on a grain of radius `r_m` pressed `overlap_m` into a wall,
+/// at rest (its spring alone; 0 when apart): kn Un for the linear law, 4/3 E* sqrt(R) Un^1.5 for
+/// Hertz-Mindlin. Evaluated by the law itself in SI units.
+double wall_spring_force_N(const dem::SystemConfig& sc, double overlap_m, double r_m) {
+  if (!(overlap_m > 0)) return 0.0;
+  double f = 0;
+  dem::with_contact_law(sc.contact.model, [&](auto law) {
+    using Law = decltype(law);
+    const auto p = Law::make_wall(sc.material, sc.contact, dem::Scales::identity(), r_m);
+    dem::Vec3 shear = dem::Vec3::Zero();
+    const dem::PairGeometry g{dem::Vec3::UnitZ(), overlap_m, r_m, dem::Vec3::Zero(), 1.0};
+    f = Law::eval(g, shear, 0.0, p).normal;
+  });
+  return f;
+}
+
 const char* const kApp = "sedrock-lammps import";
 
 /// What the LAMMPS log says of its runs: "Loop time of T on N procs for S steps with A atoms".
@@ -203,10 +219,9 @@ Json import_lammps(const std::string& dump_path, const std::string& walls_path, 
     const Json m = compaction_measures(input, pack, cplan.voxel_m);
     const double reduction = 1 - (platen - input.box.lo[2]) / h0;
     // The platen's stress from the final overlaps (the spring force; the run ends at rest or near it).
-    const double kn = cplan.system.material.kn_N_m;
     double force = 0, dsum = 0;
     for (const auto& g : pack.grains) {
-      force += kn * std::max(0.0, g.r - (platen - g.z));
+      force += wall_spring_force_N(cplan.system, g.r - (platen - g.z), g.r);
       dsum += 2 * g.r;
     }
     const double area = input.box.extent(0) * input.box.extent(1);
@@ -228,7 +243,7 @@ Json import_lammps(const std::string& dump_path, const std::string& walls_path, 
                    {"shift_factor", nullptr}};
     for (const auto& [k, v] : m.items()) summary[k] = v;
     summary["wall_stress_pa"] = stress;
-    summary["wall_stress_note"] = "the platen's spring force from the final overlaps; scales with the (softened) contact stiffness kn_N_m";
+    summary["wall_stress_note"] = "the platen's spring force from the final overlaps (the contact law at rest); scales with the (softened) contact stiffness";
     summary["inertial_number"] = stress > 0 ? cplan.plan.strain_rate_per_s * dbar * std::sqrt(mat.density_kg_m3 / stress) : 0.0;
     summary["strain_rate_per_s"] = cplan.plan.strain_rate_per_s;
     summary["steps"] = step;

@@ -124,6 +124,52 @@ TEST(LammpsApp, ExportRunImportRoundTrip) {
   EXPECT_NEAR(compacted.box.hi[2] - compacted.box.lo[2], c["pack_height_m"].get<double>(), 1e-15);
 }
 
+// The Hertz-Mindlin law exported (docs/contact-laws.md): the job uses pair_style granular with
+// LAMMPS's restitution chosen so that its Tsuji polynomial gives the damping sedrock solves for
+// e = 0.5 (0.3667: LAMMPS leaves a wall at 0.49995 of its speed with it), walls whose LAMMPS
+// modulus E/(2(1-nu)) is sedrock's grain-wall E*; it runs, settles and comes back; its compaction
+// reports the platen's stress from Hertz's force of the final overlaps.
+TEST(LammpsApp, HertzMindlinJobRoundTrip) {
+  ASSERT_TRUE(have_lammps()) << "LAMMPS (" << kLmp << ") is not installed: bash scripts/install-deps.sh";
+  const std::string d = run_dir("hertz");
+  const std::string cfg = kConfigs + "/lammps/fig4-hertz-no-spin-drag.toml";
+  ASSERT_EQ(run({kApp, "export", "--config", cfg, "--stage", "sediment", "--grains", "1200", "--out", d + "/sed"},
+                d + "/export.log"), 0)
+      << slurp(d + "/export.log");
+  const std::string deck = slurp(d + "/sed/in.lammps");
+  EXPECT_NE(deck.find("pair_style     granular\npair_coeff     * * hertz/material 10000000 0.36665"), std::string::npos)
+      << deck;
+  EXPECT_NE(deck.find("tangential mindlin_rescale NULL 1 0.6 damping tsuji"), std::string::npos);
+  // E_wall = 2 (1 - nu) E* = E / (1 + nu) for walls of the grains' material.
+  EXPECT_NE(deck.find("wall/gran granular hertz/material 9310986.96"), std::string::npos) << deck;
+  ASSERT_EQ(run_in(d + "/sed", {kLmp, "-in", "in.lammps"}), 0) << slurp(d + "/sed/out.txt");
+  ASSERT_EQ(run({kApp, "import", "--dump", d + "/sed/final.dump", "--config", cfg, "--out", d + "/sed-imp"},
+                d + "/import.log"), 0)
+      << slurp(d + "/import.log");
+  const json s = summary(d + "/sed-imp");
+  EXPECT_TRUE(s["converged"].get<bool>()) << "the LAMMPS job halted on the settling criterion";
+  EXPECT_GT(s["porosity_region"].get<double>(), 0.3);
+  EXPECT_LT(s["porosity_region"].get<double>(), 0.5);
+
+  const std::string ccfg = write_config(d, "compact.toml",
+                                        "[compact]\nreduction = 0.1\nstrain_rate_per_s = 4.0\n"
+                                        "[material]\nfriction = 0.6\nalpha_per_s = 10.0\nspin_drag = false\n"
+                                        "[contact]\nmodel = \"hertz_mindlin\"\nyoungs_modulus_Pa = 1.0e7\n"
+                                        "poisson_ratio = 0.074\nrestitution = 0.5\n");
+  ASSERT_EQ(run({kApp, "export", "--config", ccfg, "--stage", "compact", "--pack", d + "/sed-imp/pack.csv", "--out",
+                 d + "/cmp"},
+                d + "/export.log"), 0)
+      << slurp(d + "/export.log");
+  EXPECT_NE(slurp(d + "/cmp/in.lammps").find("wall/gran/region granular hertz/material"), std::string::npos);
+  ASSERT_EQ(run_in(d + "/cmp", {kLmp, "-in", "in.lammps"}), 0) << slurp(d + "/cmp/out.txt");
+  ASSERT_EQ(run({kApp, "import", "--dump", d + "/cmp/final.dump", "--config", ccfg, "--out", d + "/cmp-imp"},
+                d + "/import.log"), 0)
+      << slurp(d + "/import.log");
+  const json c = summary(d + "/cmp-imp");
+  EXPECT_TRUE(c["target_reached"].get<bool>());
+  EXPECT_GT(c["wall_stress_pa"].get<double>(), 0.0) << "Hertz's force of the platen's overlaps";
+}
+
 // Periodic sides: the job's boundary is periodic in x and y with the period as its box, and the
 // import keeps the pack periodic with that box.
 TEST(LammpsApp, PeriodicSidesRoundTrip) {
