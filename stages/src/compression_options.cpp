@@ -8,6 +8,7 @@
 #include "sedrock/stages/dem_config.hpp"
 #include "sedrock/stages/resources.hpp"
 #include "sedrock/dem/errors.hpp"
+#include "sedrock/dem/stiffness_rules.hpp"
 #include "sedrock/stages/value_checks.hpp"
 
 namespace sedrock::app {
@@ -86,17 +87,11 @@ void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
   require_positive(spec.grain_kn_N_m, "material.grain_kn_N_m");
   require_positive(spec.grain_kt_N_m, "material.grain_kt_N_m");
   require_nonneg(m.friction, "material.friction");
-  if (nd == 2) {
-    m.kn_N_m = spec.grain_kn_N_m / 2;
-    m.kt_N_m = spec.grain_kt_N_m / 2;
-  } else {
-    // The 2D stiffness is per metre of thickness: the same contact modulus E_c = kn_contact / t
-    // gives a sphere contact kn = π R̄ E_c / 2 (a bond of area π R̄² over the length 2 R̄).
-    const double rbar = 0.5 * (sp.r_min_m + sp.r_max_m);
-    const double ec = spec.grain_kn_N_m / 2 / 1.0;
-    m.kn_N_m = M_PI * rbar * ec / 2;
-    m.kt_N_m = m.kn_N_m * spec.grain_kt_N_m / spec.grain_kn_N_m;
-  }
+  // The paper's 2D grain stiffnesses as contacts (2D: in series; 3D: the same contact modulus).
+  const dem::ContactSprings springs =
+      dem::contact_springs_from_2d_grains(nd, spec.grain_kn_N_m, spec.grain_kt_N_m, 0.5 * (sp.r_min_m + sp.r_max_m));
+  m.kn_N_m = springs.kn_N_m;
+  m.kt_N_m = springs.kt_N_m;
   const std::string cfg_damping = c.string("material.damping", "local");
   const std::string damping = !f.damping.empty() ? f.damping : cfg_damping;
   if (damping != "local" && damping != "viscous") throw dem::InputError("'material.damping' must be local or viscous");

@@ -19,6 +19,7 @@
 #include "sedrock/stages/section_picture.hpp"
 #include "sedrock/stages/stage_triaxial.hpp"
 #include "sedrock/stages/dem_config.hpp"
+#include "sedrock/dem/stiffness_rules.hpp"
 
 #include <tbb/global_control.h>
 
@@ -234,9 +235,9 @@ Json run_triaxial(const TriaxialPlan& plan, const dem::Pack& compacted, const vo
   sc.gravity_m_s2 = dem::Vec3::Zero();
   auto& m = sc.material;
   m.density_kg_m3 = plan.density_kg_m3;
-  const double e_c = plan.grain_kn_N_m / 2 / 1.0;  // contact modulus (Pa): 2D contact kn over t = 1 m
-  m.kn_N_m = M_PI * r_bar * e_c / 2;
-  m.kt_N_m = m.kn_N_m * plan.grain_kt_N_m / plan.grain_kn_N_m;
+  const dem::ContactSprings springs = dem::contact_springs_from_2d_grains(3, plan.grain_kn_N_m, plan.grain_kt_N_m, r_bar);
+  m.kn_N_m = springs.kn_N_m;
+  m.kt_N_m = springs.kt_N_m;
   m.friction = plan.friction;
   const double m_min = plan.density_kg_m3 * 4.0 / 3.0 * M_PI * r_min * r_min * r_min;
   // A bond's springs act beside the contact's; a neck is at most π Rmax² (its rays end at the
