@@ -1,9 +1,10 @@
 // sedrock-bench: DEM throughput on the shared benchmark jobs, the same work as the LAMMPS and
 // LIGGGHTS inputs beside it. Prints one JSON line with particle_steps_per_s.
-//   sedrock-bench --job sed3d|biax2d --threads N [--steps 20000] [--final FILE] [--periodic]
-// sed3d:  14,000 spheres settling in a walled box (../shared/bench/sed3d).
+//   sedrock-bench --job sed3d|sed3d-hertz|biax2d --threads N [--steps 20000] [--final FILE] [--periodic]
+// sed3d:  14,000 spheres settling in a walled box (sed3d_lammps.in beside this file).
+// sed3d-hertz: the same under Hertz-Mindlin (sed3d_hertz_lammps.in; docs/contact-laws.md).
 // biax2d: 12,130 disks (unit thickness) in a 40 x 60 mm box, the top wall moving down at 0.5 m/s,
-//         kn 8e10, kt 5.3e10 N/m (contact), e = 0.5 dashpot, no bonds (../shared/bench/biax2d).
+//         kn 8e10, kt 5.3e10 N/m (contact), e = 0.5 dashpot, no bonds (biax2d_lammps.in).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
@@ -25,7 +26,7 @@ int body(int argc, char** argv) {
   std::string job = "sed3d", final_path, init;
   int threads = 1;
   long steps = 20000;
-  cli.add_option("--job", job, "benchmark job (sed3d)")->check(CLI::IsMember({"sed3d", "biax2d"}));
+  cli.add_option("--job", job, "benchmark job (sed3d)")->check(CLI::IsMember({"sed3d", "sed3d-hertz", "biax2d"}));
   cli.add_option("--threads", threads, "threads")->check(CLI::PositiveNumber);
   cli.add_option("--steps", steps, "steps")->check(CLI::PositiveNumber);
   cli.add_option("--init", init, "initial state CSV");
@@ -44,13 +45,14 @@ int body(int argc, char** argv) {
     f.close();
     std::remove(probe.c_str());
   }
-  if (init.empty()) init = std::string(SEDROCK_BENCH_DIR) + (job == "sed3d" ? "/sed3d_init.csv" : "/biax2d_init.csv");
+  const bool sed3d = job == "sed3d" || job == "sed3d-hertz";
+  if (init.empty()) init = std::string(SEDROCK_BENCH_DIR) + (sed3d ? "/sed3d_init.csv" : "/biax2d_init.csv");
   const dem::Pack pack = dem::read_pack_csv(init);
   dem::SystemConfig c;
   dem::Box box;
   c.skin_m = skin_m;  // default as the peers' "neighbor 5.0e-5 bin"
   c.threads = threads;
-  if (job == "sed3d") {
+  if (sed3d) {
     // 14,000 spheres settling in a 5 x 5 mm walled box (no lid), peers' spring-dashpot.
     c.material.density_kg_m3 = 2650;
     c.material.kn_N_m = 100;
@@ -58,6 +60,12 @@ int body(int argc, char** argv) {
     c.material.gamma_n_per_s = 5.784e4;
     c.material.friction = 0.6;
     c.dt_s = 1e-6;
+    if (job == "sed3d-hertz") {
+      // The same grains under Hertz-Mindlin, as sed3d_hertz_lammps.in: E = 10 MPa (softened as kn
+      // is), nu = 0.074, e = 0.5; dt = 0.17 of the Rayleigh time of the smallest grain.
+      c.contact.model = "hertz_mindlin";
+      c.contact.values = {{"youngs_modulus_Pa", 1e7}, {"poisson_ratio", 0.074}, {"restitution", 0.5}};
+    }
     box.hi = {5e-3, 5e-3, 12e-3};
     if (periodic)  // the same grains in a 5 x 5 mm period: no side walls, pairs across the faces
       for (int a = 0; a < 2; ++a) {
@@ -85,7 +93,7 @@ int body(int argc, char** argv) {
   if (job == "biax2d") p2.dimension = 2;
   dem::System sys(c);
   sys.add_pack(p2);
-  if (job == "sed3d") {
+  if (sed3d) {
     sys.add_box_walls(box, /*with_top=*/false);
   } else {
     sys.add_box_walls(box, /*with_top=*/true);
