@@ -312,8 +312,8 @@ void System::validate_after_load(const std::string& path) const {
         const int j = nl.partners[std::size_t(k)];
         if (j <= int(i) || std::size_t(j) >= n) bad("neighbour index out of range");
         const unsigned char tk = nl.touching[std::size_t(k)];
-        if (tk > 3) bad("neighbour contact flag");
-        if (tk >= 2) {
+        if (tk > pair_kind::CementContact) bad("neighbour contact flag");
+        if (tk == pair_kind::Bonded || tk == pair_kind::CementContact) {
           if (nl.bond_of.empty()) bad("bonded pair without a bond map");
           const int b = nl.bond_of[std::size_t(k)];
           if (b < 0 || std::size_t(b) >= bonds_.size()) bad("bond index out of range");

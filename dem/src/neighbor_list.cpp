@@ -49,7 +49,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
   if (offsets.size() == std::size_t(n) + 1 && touching.size() == shear.size()) {
     for (int i = 0; i < n; ++i)
       for (int k = offsets[i]; k < offsets[i + 1]; ++k)
-        if (touching[std::size_t(k)] == 1 && shear[std::size_t(k)].squaredNorm() > 0) {
+        if (touching[std::size_t(k)] == pair_kind::Contact && shear[std::size_t(k)].squaredNorm() > 0) {
           const int ta = p.tag[std::size_t(i)], tb = p.tag[std::size_t(partners[std::size_t(k)])];
           ++hist_start[std::size_t(std::min(ta, tb)) + 1];
         }
@@ -59,7 +59,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
     for (int i = 0; i < n; ++i)
       for (int k = offsets[i]; k < offsets[i + 1]; ++k) {
         const Vec3& s = shear[std::size_t(k)];
-        if (touching[std::size_t(k)] == 1 && s.squaredNorm() > 0) {
+        if (touching[std::size_t(k)] == pair_kind::Contact && s.squaredNorm() > 0) {
           const int ta = p.tag[std::size_t(i)], tb = p.tag[std::size_t(partners[std::size_t(k)])];
           const int lo = std::min(ta, tb), hi = std::max(ta, tb);
           hist[std::size_t(fill[std::size_t(lo)]++)] = HistoryEntry{hi, ta < tb ? s : Vec3(-s)};
@@ -201,7 +201,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
           const int jb = index_of_tag[std::size_t(ta == ti ? tb : ta)];  // the partner, j > i
           out.partners.push_back(jb);
           if (periodic) out.image.push_back(static_cast<unsigned char>(min_image(xi, p.x[std::size_t(jb)])));
-          out.touching.push_back(bonds->intact(b) ? 2 : 3);  // 3: a broken force-free bond's contact
+          out.touching.push_back(bonds->intact(b) ? pair_kind::Bonded : pair_kind::CementContact);
           out.shear.push_back(Vec3::Zero());
           out.bond_of.push_back(int(b));
         }
@@ -252,7 +252,7 @@ void NeighborList::build(Particles& p, int dimension, bool reorder,
                     break;
                   }
               }
-              out.touching.push_back(s.squaredNorm() > 0 ? 1 : 0);
+              out.touching.push_back(s.squaredNorm() > 0 ? pair_kind::Contact : pair_kind::Apart);
               out.shear.push_back(s);
               if (with_bonds) out.bond_of.push_back(-1);
             }

@@ -404,8 +404,8 @@ std::vector<int> System::contact_counts(bool include_walls) const {
       const std::size_t j = std::size_t(nlist_.partners[std::size_t(k)]);
       const double rs = p_.r[i] + p_.r[j];
       const unsigned char tk = nlist_.touching[std::size_t(k)];
-      const double ref = tk == 3 ? bonds_.constants[std::size_t(nlist_.bond_of[std::size_t(k)])].contact_ref : 0.0;
-      if (tk == 2 || pair_vector(i, k).norm() < rs - ref) {
+      const double ref = tk == pair_kind::CementContact ? bonds_.constants[std::size_t(nlist_.bond_of[std::size_t(k)])].contact_ref : 0.0;
+      if (tk == pair_kind::Bonded || pair_vector(i, k).norm() < rs - ref) {
         ++c[i];
         ++c[j];
       }
@@ -670,6 +670,177 @@ bool System::stats_wanted() const {
   return stats_interval_ <= 1 || (step_ + 1) % stats_interval_ == 0 || !stats_valid_;
 }
 
+template <class Model>
+[[gnu::noinline]] System::PairResult System::bonded_pair(int i, int j, int k, const Vec3& d, double d2, const typename Model::Params& law,
+                                       const ContactParams& bond_law, std::vector<BondBreakEvent>& broke) {
+  // An intact bond (pair_kind::Bonded), whatever the distance: the bond law, a cement bond's
+  // contact beside it, and the break if it breaks (the pair's kind and history change with it).
+  const double dt = dt_;
+  const Vec3* Vv = p_.v.data();
+  const Vec3* W = p_.w.data();
+  const double* R = p_.r.data();
+  const double* IMm = p_.inv_m.data();
+  const int* TG = p_.tag.data();
+  Vec3* sh = nlist_.shear.data();
+  unsigned char* touch = nlist_.touching.data();
+  const Vec3 xi = p_.x[std::size_t(i)];
+  const double ri = R[i], rs = ri + R[j];
+  const int b = nlist_.bond_of[std::size_t(k)];
+      const double dist = std::sqrt(d2);
+    const Vec3 nrm = d * (1.0 / dist);
+    const double overlap = rs - dist;
+    // Lever arms to the contact point midway through the overlap (or gap): a rigid
+    // rotation of the pair then gives no relative velocity.
+    const double ai = ri - 0.5 * overlap, aj = R[j] - 0.5 * overlap;
+    const Vec3 vrel = Vv[j] - Vv[i] - (ai * W[i] + aj * W[j]).cross(nrm);
+    const double meff = bond_law.gamma_n != 0 || Model::needs_mass(law) ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
+    const double sgn = TG[i] < TG[j] ? 1.0 : -1.0;  // the bond's frame runs from the lower tag
+    const BondConstants& bc = bonds_.constants[std::size_t(b)];
+    Vec3 sb = sgn * bonds_.shear[std::size_t(b)];
+    BondForce bf;
+    Vec3 contact_f = Vec3::Zero(), sc = Vec3::Zero();
+    double ov_contact = 0;
+    if (bc.kn > 0) {
+      // A cement bond: the pair's frictional contact beyond its force-free overlap, and the
+      // bond's parallel springs beside it.
+      ov_contact = overlap - bc.contact_ref;
+      if (ov_contact > 0) {
+        sc = sgn * bonds_.contact_shear[std::size_t(b)];
+        contact_f = Model::eval(PairGeometry{nrm, ov_contact, ri * R[j] / rs, vrel, meff}, sc, dt, law).force_on_b;
+      }
+      bonds_.contact_shear[std::size_t(b)] = sgn * sc;
+      bf = cement_bond(nrm, overlap, vrel, sb, dt, bond_law, bc, bonds_unbreakable_);
+      bf.force_on_b += contact_f;
+    } else {
+      bf = contact_bond(nrm, overlap, vrel, sb, meff, dt, bond_law, bc, bonds_unbreakable_);
+    }
+    bonds_.shear[std::size_t(b)] = sgn * sb;
+    if (bf.broke != BondBreak::None) {
+      bonds_.state[std::size_t(b)] = static_cast<unsigned char>(
+          bf.broke == BondBreak::Tension ? BondState::BrokenTension : BondState::BrokenShear);
+      bonds_.break_step[std::size_t(b)] = step_ + 1;
+      if (bc.contact_ref > 0) {
+        touch[k] = pair_kind::CementContact;  // keeps its listing and force-free overlap
+      } else if (bc.kn > 0) {
+        touch[k] = ov_contact > 0 ? pair_kind::Contact : pair_kind::Apart;  // goes on as an ordinary contact
+        sh[k] = ov_contact > 0 ? sc : Vec3::Zero();
+      } else {
+        // The pair goes on as an ordinary contact, from the capped shear after a shear break.
+        const bool touching_now = bf.broke == BondBreak::Shear && overlap > 0;
+        touch[k] = touching_now ? pair_kind::Contact : pair_kind::Apart;
+        sh[k] = touching_now ? sb : Vec3::Zero();
+      }
+      broke.push_back(BondBreakEvent{b, step_ + 1, xi + ai * nrm, sgn * nrm, bf.broke});
+    }
+  return PairResult{bf.force_on_b, nrm, ai, aj, overlap};
+}
+
+template <class Model>
+void System::wall_pass(int tid, int lo, int hi, bool want) {
+  // Each grain of this thread's rows against each plane, under the contact law's wall constants.
+  using P = typename Model::Params;
+  const double dt = dt_;
+  const std::size_t nw_par = walls_.size();
+  const Vec3* X = p_.x.data();
+  const Vec3* Vv = p_.v.data();
+  const Vec3* W = p_.w.data();
+  const double* R = p_.r.data();
+  const double* Mm = p_.m.data();
+  Vec3* Fo = p_.f.data();
+  Vec3* To = p_.t.data();
+  for (std::size_t w = 0; w < nw_par; ++w) {
+    const Wall& wl = walls_[w];
+    const P& wlaw = std::get<P>(wl.contact);
+    Vec3* wsh = wall_shear_[w].data();
+    const std::vector<int>& cand = wall_cand_[w];
+    WallPartial wp;
+    auto first = std::lower_bound(cand.begin(), cand.end(), lo);
+    auto last = std::lower_bound(first, cand.end(), hi);
+    for (auto it = first; it != last; ++it) {
+      const int i = *it;
+      const double sdist = (X[i] - wl.point).dot(wl.normal);
+      const double ri = R[i];
+      if (sdist >= ri) {
+        wsh[i].setZero();
+        continue;
+      }
+      const Vec3 nrm = -wl.normal;  // from the grain (A) to the wall (B)
+      const double overlap = ri - sdist;
+      const Vec3 vrel = wl.velocity - Vv[i] - (ri * W[i]).cross(nrm);
+      const ContactForce cf = Model::eval(PairGeometry{nrm, overlap, ri, vrel, Mm[i]}, wsh[i], dt, wlaw);
+      const Vec3& F = cf.force_on_b;
+      Fo[i] -= F;
+      To[i] += ri * (-nrm.cross(F));
+      wp.force += F;
+      ++wp.contacts;
+      wp.stiffness += Model::tangent_stiffness(wlaw, overlap, ri);
+      if (want) {
+        const double fm = F.norm();
+        wp.sum_abs += fm;
+        wp.max_abs = std::max(wp.max_abs, fm);
+      }
+    }
+    wall_partial_[std::size_t(tid) * nw_par + w] = wp;
+  }
+}
+
+void System::close_rows(int nt, int lo, int hi, bool second_kick, bool want, ForcePartial& a) {
+  // Called by every thread of the force pass's parallel region: the barrier binds to it.
+  const double dt = dt_;
+  const Vec3 g = g_;
+  const bool two_d = config_.dimension == 2;
+  const double* Mm = p_.m.data();
+  const double* IMm = p_.inv_m.data();
+  Vec3* Fo = p_.f.data();
+  Vec3* To = p_.t.data();
+  // Cross-range contributions to this thread's particles, in a fixed order (source thread,
+  // then list order): deterministic at a given thread count.
+#pragma omp barrier
+  for (int t = 0; t < nt; ++t)
+    for (const auto& d : deferred_[std::size_t(t)])
+      if (d.j >= lo && d.j < hi) {
+        Fo[d.j] += d.f;
+        To[d.j] += d.t;
+      }
+  if (two_d)
+    for (int i = lo; i < hi; ++i) {
+      Fo[i].z() = 0;
+      To[i].x() = To[i].y() = 0;
+    }
+  // Second half kick of step() with the implicit half of the drag:
+  // v(n+1) = (v(n+1/2) + dt/2 F/m) / (1 + α dt/2), here while the forces are hot in cache.
+  if (second_kick) {
+    Vec3* V2 = p_.v.data();
+    Vec3* W2 = p_.w.data();
+    const double* II2 = p_.inv_I.data();
+    const double half = 0.5 * dt, inv_post = 1.0 / (1.0 + alpha_ * half);
+    const double inv_post_w = 1.0 / (1.0 + spin_alpha() * half);
+    const double cl = config_.material.local_damping;
+    if (cl > 0)
+      for (int i = lo; i < hi; ++i) {
+        V2[i] = (V2[i] + (half * IMm[i]) * locally_damped(Fo[i], V2[i], cl)) * inv_post;
+        W2[i] = (W2[i] + (half * II2[i]) * locally_damped(To[i], W2[i], cl)) * inv_post_w;
+      }
+    else
+      for (int i = lo; i < hi; ++i) {
+        V2[i] = (V2[i] + (half * IMm[i]) * Fo[i]) * inv_post;
+        W2[i] = (W2[i] + (half * II2[i]) * To[i]) * inv_post_w;
+      }
+  }
+  // Unbalanced-force statistics of this thread's rows (their forces are final here).
+  if (want) {
+    for (int i = lo; i < hi; ++i) {
+      const Vec3& f = Fo[i];
+      // A grain that touches nothing carries exactly its weight (no contact term was added).
+      // (In 2D the z component was zeroed; the weight has none.)
+      if (f == Mm[i] * g && To[i].squaredNorm() == 0) ++a.floating;
+      const double fu = f.norm();
+      a.sum_u += fu;
+      a.max_u = std::max(a.max_u, fu);
+    }
+  }
+}
+
 template <class Model, bool Periodic>
 void System::force_pass(int tid, int nt, bool second_kick, bool want) {
   // Called by every thread of a parallel region (the barriers below bind to it).
@@ -677,9 +848,7 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
   using P = typename Model::Params;
   const P law = std::get<P>(law_);           // the contact law's constants
   const ContactParams bond_law = bond_law_;  // the contact bonds' springs and dashpots
-  const bool two_d = config_.dimension == 2;
   int* row_contacts = row_contacts_.data();
-  const std::size_t nw_par = walls_.size();
   {
     const int lo = thread_bounds_[std::size_t(tid)], hi = thread_bounds_[std::size_t(tid) + 1];
     {
@@ -749,59 +918,12 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
         if constexpr (Periodic) d += S[IMG[k]];
         const double rs = ri + R[j];
         const double d2 = d.squaredNorm();
-        if (touch[k] == 2) {
-          // An intact bond: evaluated whatever the distance (it may be in tension).
-          const int b = bond_of[k];
-          const double dist = std::sqrt(d2);
-          const Vec3 nrm = d * (1.0 / dist);
-          const double overlap = rs - dist;
-          // Lever arms to the contact point midway through the overlap (or gap): a rigid
-          // rotation of the pair then gives no relative velocity.
-          const double ai = ri - 0.5 * overlap, aj = R[j] - 0.5 * overlap;
-          const Vec3 vrel = Vv[j] - Vv[i] - (ai * W[i] + aj * W[j]).cross(nrm);
-          const double meff = bond_law.gamma_n != 0 || Model::needs_mass(law) ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
-          const double sgn = TG[i] < TG[j] ? 1.0 : -1.0;  // the bond's frame runs from the lower tag
-          const BondConstants& bc = bonds_.constants[std::size_t(b)];
-          Vec3 sb = sgn * bonds_.shear[std::size_t(b)];
-          BondForce bf;
-          Vec3 contact_f = Vec3::Zero(), sc = Vec3::Zero();
-          double ov_contact = 0;
-          if (bc.kn > 0) {
-            // A cement bond: the pair's frictional contact beyond its force-free overlap, and the
-            // bond's parallel springs beside it.
-            ov_contact = overlap - bc.contact_ref;
-            if (ov_contact > 0) {
-              sc = sgn * bonds_.contact_shear[std::size_t(b)];
-              contact_f = Model::eval(PairGeometry{nrm, ov_contact, ri * R[j] / rs, vrel, meff}, sc, dt, law).force_on_b;
-            }
-            bonds_.contact_shear[std::size_t(b)] = sgn * sc;
-            bf = cement_bond(nrm, overlap, vrel, sb, dt, bond_law, bc, bonds_unbreakable_);
-            bf.force_on_b += contact_f;
-          } else {
-            bf = contact_bond(nrm, overlap, vrel, sb, meff, dt, bond_law, bc, bonds_unbreakable_);
-          }
-          bonds_.shear[std::size_t(b)] = sgn * sb;
-          if (bf.broke != BondBreak::None) {
-            bonds_.state[std::size_t(b)] = static_cast<unsigned char>(
-                bf.broke == BondBreak::Tension ? BondState::BrokenTension : BondState::BrokenShear);
-            bonds_.break_step[std::size_t(b)] = step_ + 1;
-            if (bc.contact_ref > 0) {
-              touch[k] = 3;  // a cement bond's contact keeps its listing and force-free overlap
-            } else if (bc.kn > 0) {
-              touch[k] = ov_contact > 0 ? 1 : 0;  // its contact goes on as an ordinary one
-              sh[k] = ov_contact > 0 ? sc : Vec3::Zero();
-            } else {
-              // The pair goes on as an ordinary contact, from the capped shear after a shear break.
-              const bool touching_now = bf.broke == BondBreak::Shear && overlap > 0;
-              touch[k] = touching_now ? 1 : 0;
-              sh[k] = touching_now ? sb : Vec3::Zero();
-            }
-            broke.push_back(BondBreakEvent{b, step_ + 1, xi + ai * nrm, sgn * nrm, bf.broke});
-          }
-          apply_pair(j, bf.force_on_b, nrm, ai, aj, overlap);
+        if (touch[k] == pair_kind::Bonded) {  // evaluated whatever the distance (it may be in tension)
+          const PairResult pr = bonded_pair<Model>(i, j, k, d, d2, law, bond_law, broke);
+          apply_pair(j, pr.force, pr.nrm, pr.ai, pr.aj, pr.overlap);
           continue;
         }
-        if (touch[k] == 3) {
+        if (touch[k] == pair_kind::CementContact) {
           // A broken (or pending) cement bond's contact: an ordinary contact on the overlap beyond
           // its force-free one, its history in the bond's contact slot (frame from the lower tag).
           const int b = bond_of[k];
@@ -825,12 +947,12 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
         if (d2 >= rs * rs) {
           // Apart: forget the history. Test before writing: most listed pairs never touch,
           // and a store per pair per step would dirty the whole history array.
-          touch[k] = 0;
+          if (touch[k] != pair_kind::Apart) touch[k] = pair_kind::Apart;  // no store for the many that stay apart
           continue;
         }
-        if (!touch[k]) {  // a new contact: no tangential history yet
+        if (touch[k] == pair_kind::Apart) {  // a new contact: no tangential history yet
           sh[k].setZero();
-          touch[k] = 1;
+          touch[k] = pair_kind::Contact;
         }
         const double dist = std::sqrt(d2);
         const Vec3 nrm = d * (1.0 / dist);
@@ -845,88 +967,8 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
       To[i] += ti;
     }
 
-    // Walls: each grain of this thread's range against each plane, the same contact law.
-    for (std::size_t w = 0; w < nw_par; ++w) {
-      const Wall& wl = walls_[w];
-      const P& wlaw = std::get<P>(wl.contact);
-      Vec3* wsh = wall_shear_[w].data();
-      const std::vector<int>& cand = wall_cand_[w];
-      WallPartial wp;
-      auto first = std::lower_bound(cand.begin(), cand.end(), lo);
-      auto last = std::lower_bound(first, cand.end(), hi);
-      for (auto it = first; it != last; ++it) {
-        const int i = *it;
-        const double sdist = (X[i] - wl.point).dot(wl.normal);
-        const double ri = R[i];
-        if (sdist >= ri) {
-          wsh[i].setZero();
-          continue;
-        }
-        const Vec3 nrm = -wl.normal;  // from the grain (A) to the wall (B)
-        const double overlap = ri - sdist;
-        const Vec3 vrel = wl.velocity - Vv[i] - (ri * W[i]).cross(nrm);
-        const ContactForce cf = Model::eval(PairGeometry{nrm, overlap, ri, vrel, Mm[i]}, wsh[i], dt, wlaw);
-        const Vec3& F = cf.force_on_b;
-        Fo[i] -= F;
-        To[i] += ri * (-nrm.cross(F));
-        wp.force += F;
-        ++wp.contacts;
-        wp.stiffness += Model::tangent_stiffness(wlaw, overlap, ri);
-        if (want) {
-          const double fm = F.norm();
-          wp.sum_abs += fm;
-          wp.max_abs = std::max(wp.max_abs, fm);
-        }
-      }
-      wall_partial_[std::size_t(tid) * nw_par + w] = wp;
-    }
-
-    // Cross-range contributions to this thread's particles, in a fixed order (source thread,
-    // then list order): deterministic at a given thread count.
-#pragma omp barrier
-    for (int t = 0; t < nt; ++t)
-      for (const auto& d : deferred_[std::size_t(t)])
-        if (d.j >= lo && d.j < hi) {
-          Fo[d.j] += d.f;
-          To[d.j] += d.t;
-        }
-    if (two_d)
-      for (int i = lo; i < hi; ++i) {
-        Fo[i].z() = 0;
-        To[i].x() = To[i].y() = 0;
-      }
-    // Second half kick of step() with the implicit half of the drag:
-    // v(n+1) = (v(n+1/2) + dt/2 F/m) / (1 + α dt/2), here while the forces are hot in cache.
-    if (second_kick) {
-      Vec3* V2 = p_.v.data();
-      Vec3* W2 = p_.w.data();
-      const double* II2 = p_.inv_I.data();
-      const double half = 0.5 * dt, inv_post = 1.0 / (1.0 + alpha_ * half);
-      const double inv_post_w = 1.0 / (1.0 + spin_alpha() * half);
-      const double cl = config_.material.local_damping;
-      if (cl > 0)
-        for (int i = lo; i < hi; ++i) {
-          V2[i] = (V2[i] + (half * IMm[i]) * locally_damped(Fo[i], V2[i], cl)) * inv_post;
-          W2[i] = (W2[i] + (half * II2[i]) * locally_damped(To[i], W2[i], cl)) * inv_post_w;
-        }
-      else
-        for (int i = lo; i < hi; ++i) {
-          V2[i] = (V2[i] + (half * IMm[i]) * Fo[i]) * inv_post;
-          W2[i] = (W2[i] + (half * II2[i]) * To[i]) * inv_post_w;
-        }
-    }
-    // Unbalanced-force statistics of this thread's rows (their forces are final here).
-    if (want) {
-      for (int i = lo; i < hi; ++i) {
-        const Vec3& f = Fo[i];
-        // A grain that touches nothing carries exactly its weight (no contact term was added).
-        // (In 2D the z component was zeroed; the weight has none.)
-        if (f == Mm[i] * g && To[i].squaredNorm() == 0) ++a.floating;
-        const double fu = f.norm();
-        a.sum_u += fu;
-        a.max_u = std::max(a.max_u, fu);
-      }
-    }
+    wall_pass<Model>(tid, lo, hi, want);
+    close_rows(nt, lo, hi, second_kick, want, a);
     acc_[std::size_t(tid)] = a;
   }
 }
@@ -1185,7 +1227,7 @@ double System::elastic_energy_J() const {
       for (int k = nlist_.offsets[i]; k < nlist_.offsets[i + 1]; ++k) {
         const std::size_t j = std::size_t(nlist_.partners[std::size_t(k)]);
         const double ov = p_.r[i] + p_.r[j] - pair_vector(i, k).norm();
-        if (ov > 0 && nlist_.touching[std::size_t(k)])
+        if (ov > 0 && nlist_.touching[std::size_t(k)] != pair_kind::Apart)
           e += Law::energy(pl, ov, p_.r[i] * p_.r[j] / (p_.r[i] + p_.r[j]), nlist_.shear[std::size_t(k)]);
       }
     for (std::size_t w = 0; w < walls_.size(); ++w)

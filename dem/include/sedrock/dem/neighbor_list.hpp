@@ -25,16 +25,24 @@ struct Periodicity {
   }
 };
 
+/// What a listed pair is at this step (NeighborList::touching): the pair loop dispatches on it.
+namespace pair_kind {
+enum : unsigned char {
+  Apart = 0,          ///< not touching: its history is void (a new contact starts from zero)
+  Contact = 1,        ///< touching, under the contact law; its history in NeighborList::shear
+  Bonded = 2,         ///< an intact bond (index in bond_of), evaluated whatever the distance; history in the BondList
+  CementContact = 3,  ///< a broken or pending cement bond's contact beyond its force-free overlap; history in the BondList
+};
+}  // namespace pair_kind
+
 class NeighborList {
  public:
   double skin = 0;                 ///< extra distance beyond contact kept in the list
   std::vector<int> offsets;        ///< size N+1
   std::vector<int> partners;       ///< j for each pair
   std::vector<Vec3> shear;         ///< tangential history per pair, in the i -> j frame
-  /// 1 while the pair touches: `shear` is valid only then (a new contact starts from zero). A byte
-  /// per pair keeps the loop over apart pairs from streaming through the history array.
-  /// 2: an intact bond (index in `bond_of`; its history lives in the BondList); 3: a broken force-free
-  /// bond, an ordinary contact on the overlap beyond its reference (history in the BondList too).
+  /// Each pair's kind (pair_kind): `shear` is valid only for a Contact. A byte per pair keeps the
+  /// loop over apart pairs from streaming through the history array.
   std::vector<unsigned char> touching;
   std::vector<int> bond_of;        ///< per pair: bond index if bonded, else -1 (empty without bonds)
   /// Per pair, with periodic axes: the partner's image code (Periodicity::shift); empty otherwise.

@@ -242,6 +242,24 @@ class System {
   /// The force pass of thread `tid` of `nt`, called inside a parallel region of nt threads.
   template <class Model, bool Periodic>
   void force_pass(int tid, int nt, bool second_kick, bool want_stats);
+  /// What a pair evaluation hands back to the pair loop: the force on j, the normal and the lever
+  /// arms to the contact point, the overlap (for the statistics).
+  struct PairResult {
+    Vec3 force, nrm;
+    double ai, aj, overlap;
+  };
+  /// An intact bond's pair (pair_kind::Bonded) of row i, list slot k: the bond law (with a cement
+  /// bond's contact under `Model`), its break recorded into `broke`.
+  template <class Model>
+  PairResult bonded_pair(int i, int j, int k, const Vec3& d, double d2, const typename Model::Params& law,
+                         const ContactParams& bond_law, std::vector<BondBreakEvent>& broke);
+  /// The grain-wall contacts of rows [lo, hi) under `Model`, into wall_partial_ of thread `tid`.
+  template <class Model>
+  void wall_pass(int tid, int lo, int hi, bool want);
+  struct ForcePartial;
+  /// The end of a thread's force pass: the barrier, the deferred cross-range forces, the 2D
+  /// projection, the second half kick and the unbalanced-force statistics of rows [lo, hi).
+  void close_rows(int nt, int lo, int hi, bool second_kick, bool want, ForcePartial& a);
   /// After the region: bond breaks, wall forces and statistics, combined in thread order.
   void finish_force_pass(int nt, bool want_stats);
   bool stats_wanted() const;
