@@ -123,8 +123,17 @@ struct HertzMindlinLaw {
     return 0;
   }
   /// Tsuji's α that gives the restitution e exactly (bisection on restitution_of_damping to 1e-9
-  /// in e); 0 for e = 1.
+  /// in e); 0 for e = 1. The solve takes about 25 ms; the last answer is kept per thread, so that
+  /// the pair and wall constants, the LAMMPS export's lines and the import's wall forces of one
+  /// run solve it once.
   static double damping_for_restitution(double e) {
+    thread_local double last_e = std::numeric_limits<double>::quiet_NaN(), last_alpha = 0;
+    if (e == last_e) return last_alpha;
+    last_alpha = solve_damping_for_restitution(e);
+    last_e = e;
+    return last_alpha;
+  }
+  static double solve_damping_for_restitution(double e) {
     if (e >= 1) return 0.0;
     double lo = 0, hi = 1;
     while (restitution_of_damping(hi) > e) hi *= 2;
