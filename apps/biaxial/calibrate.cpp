@@ -30,7 +30,7 @@ int body(int argc, char** argv) {
   cli.allow_extras();
   cli.add_option("--target-e", t.target_e_pa, "target Young's modulus (Pa)")->required()->check(CLI::PositiveNumber);
   cli.add_option("--target-peak", t.target_peak_pa, "target peak axial stress sigma1 (Pa)")->required()->check(CLI::PositiveNumber);
-  cli.add_option("--out", out, "output folder (one sub-folder per evaluation)")->required();
+  app::add_out_option(cli, out, true);  // one sub-folder per evaluation
   cli.add_option("--kn0", t.kn0_N_m, "starting grain kn (N/m; default: the config's)")->check(CLI::PositiveNumber);
   cli.add_option("--strength-scale0", t.strength_scale0, "starting strength scale (1 = the config's strengths)")->check(CLI::PositiveNumber);
   cli.add_option("--tolerance", t.tolerance, "stop when E and the peak are within this fraction of the targets")

@@ -1,11 +1,15 @@
-// The numeric checks every app's command line gets (cli_options.hpp).
+// The options several apps share, and the numeric checks every app's command line gets
+// (cli_options.hpp).
 #include "cli_options.hpp"
 
 #include <cerrno>
 #include <cmath>
+#include <filesystem>
 #include <cstdlib>
 #include <limits>
 #include <string>
+
+#include "sedrock/dem/errors.hpp"
 
 namespace sedrock::app {
 namespace {
@@ -71,6 +75,52 @@ std::optional<int> parse_command_line(CLI::App& cli, int argc, char** argv) {
     return cli.exit(e);
   }
   return std::nullopt;
+}
+
+CLI::Option* add_out_option(CLI::App& cli, std::string& out, bool required) {
+  CLI::Option* o = cli.add_option("--out", out, "output folder (the run's own: docs/file-formats.md)");
+  if (required) o->required();
+  return o;
+}
+
+CLI::Option* add_config_option(CLI::App& cli, std::string& path, const std::string& default_text) {
+  return cli
+      .add_option("--config", path,
+                  "TOML config (keys: docs/config-reference.md; unknown keys are errors; an option given wins over its key)" +
+                      (default_text.empty() ? std::string() : "; without it: " + default_text))
+      ->check(CLI::ExistingFile);
+}
+
+CLI::Option* add_force_option(CLI::App& cli, bool& force) {
+  return cli.add_flag("--force", force,
+                      "run although a numerical-safety check fails (a time step above the contact law's stable step; a "
+                      "compression test's loading under 20 wave transits); never skips an input check");
+}
+
+std::string ResumeRequest::path(const std::string& out) const {
+  if (!given) return {};
+  if (!checkpoint.empty()) return checkpoint;
+  const std::string own = (out.empty() ? std::string(".") : out) + "/checkpoint.bin";
+  if (!std::filesystem::is_regular_file(own))
+    throw dem::InputError("'--resume': no checkpoint '" + own + "' in --out (name one: --resume CHECKPOINT)");
+  return own;
+}
+
+CLI::Option* add_resume_option(CLI::App& cli, ResumeRequest& resume, ResumeForm form) {
+  if (form == ResumeForm::OwnFolder)
+    return cli.add_flag_callback(
+        "--resume", [&resume] { resume.given = true; }, "continue the interrupted run in --out from its checkpoint");
+  CLI::Option* o = cli.add_option_function<std::string>(
+      "--resume",
+      [&resume](const std::string& path) {
+        resume.given = true;
+        resume.checkpoint = path;
+      },
+      "continue from a checkpoint: the one named, else --out's own checkpoint.bin");
+  o->expected(0, 1);
+  o->check(CLI::Validator(
+      [](std::string& path) { return path.empty() ? std::string() : CLI::ExistingFile(path); }, "[CHECKPOINT]"));
+  return o;
 }
 
 }  // namespace sedrock::app

@@ -29,8 +29,7 @@ DiagenesisCommandLine parse_diagenesis_command_line(int argc, char** argv) {
   int threads = 0, per_aggregate = 0;
   bool no_cement = false, nrrd = false;
   std::string max_memory;
-  app.add_option("--config", config, "TOML config file (unknown keys are errors); options below override it")
-      ->check(CLI::ExistingFile);
+  add_config_option(app, config);
   app.add_option("--pack", pack, "pack CSV (id,x,y,z,r in metres; '# box' line)");
   app.add_option("--region", region, "x0,x1,y0,y1,z0,z1 in metres (default: the pack box)");
   app.add_option("--voxel", voxel_m, "voxel size h in metres (default 5e-6)");
@@ -43,9 +42,9 @@ DiagenesisCommandLine parse_diagenesis_command_line(int argc, char** argv) {
   app.add_option("--max-memory", max_memory,
                  "bound on memory, e.g. 8G: a larger image is computed tile by tile (docs/voxel.md)");
   app.add_flag("--nrrd", nrrd, "also write labels.nhdr + labels.raw (NRRD; always in a tiled run)");
-  app.add_option("--seed", seed, "random seed (clay)");
-  app.add_option("--out", out, "output folder");
-  app.add_option("--threads", threads, "worker threads, 1..256 (not given: all cores)")->check(CLI::Range(1, kMaxThreads));
+  add_seed_option(app, seed, "the clay flakes");
+  add_out_option(app, out, false);
+  add_threads_option(app, threads, "every core");
   app.add_option("--clay-lining", lining, "pore-lining clay, fraction of bulk volume");
   app.add_option("--clay-filling", filling, "pore-filling clay, fraction of bulk volume");
   app.add_option("--clay-flake-length", flake_len, "flake length (m)");
@@ -115,8 +114,7 @@ FlowCommandLine parse_flow_command_line(int argc, char** argv) {
   double voxel_m = 0;
   int threads = 0, refine = 0;
   bool periodic = false;
-  app.add_option("--config", config, "TOML config ([flow] keys: docs/config-reference.md); options below override it")
-      ->check(CLI::ExistingFile);
+  add_config_option(app, config);
   app.add_option("--image", image, "label TIFF (0 pore, 1 grain, 2 cement, 3 clay; voxel size from its scale)");
   app.add_option("--pack", pack, "pack CSV (id,x,y,z,r in metres), rasterized at --voxel");
   app.add_option("--voxel", voxel_m, "voxel edge in metres (required with --pack; overrides the TIFF's)");
@@ -126,8 +124,8 @@ FlowCommandLine parse_flow_command_line(int argc, char** argv) {
   app.add_option("--refine", refine, "split every voxel into N^3 voxels before solving (1..8; default 1)")
       ->check(CLI::Range(1, 8));
   app.add_flag("--periodic", periodic, "treat the box as a periodic cell on every axis (no reservoirs)");
-  app.add_option("--threads", threads, "threads, 1..256 (default: every core)")->check(CLI::Range(1, kMaxThreads));
-  app.add_option("--out", out, "output folder");
+  add_threads_option(app, threads, "every core");
+  add_out_option(app, out, false);
   app.add_option("--export-openfoam", openfoam, "also write an OpenFOAM case of the same voxels into this folder");
   FlowCommandLine r;
   if (const auto rc = parse_command_line(app, argc, argv)) {
@@ -173,11 +171,10 @@ FlowCommandLine parse_flow_command_line(int argc, char** argv) {
 bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   CLI::App cli{"sedrock-biaxial: bonded-grain compression test at constant lateral stress (paper Sec. IV)"};
   BiaxialFlags f;
-  cli.add_option("--config", spec.config_path, "TOML config (the paper's case: configs/paper/fig13-17-biaxial.toml)")
-      ->check(CLI::ExistingFile);
-  cli.add_option("--out", spec.out, "output folder")->required();
-  cli.add_option("--seed", f.seed, "random seed (grains, placement, bond strengths)")->check(CLI::NonNegativeNumber);
-  cli.add_option("--threads", f.threads, "threads (1..256)")->check(CLI::Range(1, 256));
+  add_config_option(cli, spec.config_path, "the paper's case (configs/paper/fig13-17-biaxial.toml)");
+  add_out_option(cli, spec.out, true);
+  add_seed_option(cli, f.seed, "the grains, their placement and the bond strengths");
+  add_threads_option(cli, f.threads, "'solver.threads', else 1");
   cli.add_option("--scale", f.scale, "specimen width and height x S, grains x S^d (same grain sizes)")
       ->check(CLI::Range(0.05, 4.0));
   cli.add_option("--rate", f.rate, "axial strain rate (1/s)")->check(CLI::PositiveNumber);
@@ -192,13 +189,15 @@ bool read_run_spec(int argc, char** argv, RunSpec& spec, int& exit_code) {
   cli.add_option("--genesis", spec.genesis_path,
                  "test the bonded specimen an earlier run saved (its genesis.bin), e.g. at another rate or P3")
       ->check(CLI::ExistingFile);
-  cli.add_flag("--resume", spec.resume, "continue the run in --out from its checkpoint.bin");
+  ResumeRequest resume;
+  add_resume_option(cli, resume, ResumeForm::OwnFolder);
   add_checkpoint_options(cli, f.checkpoint_every, f.checkpoint_wall);
-  cli.add_flag("--force", spec.force, "run although the quasi-static check fails");
+  add_force_option(cli, spec.force);
   if (const auto rc = parse_command_line(cli, argc, argv)) {
     exit_code = *rc;
     return false;
   }
+  spec.resume = resume.given;
   for (const CLI::Option* opt : cli.get_options())
     if (opt->count() > 0) f.given.insert(opt->get_name());
   if (spec.out.empty()) throw dem::InputError("'--out' must not be empty");

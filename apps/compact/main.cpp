@@ -4,7 +4,7 @@
 // "shift" instead maps z proportionally (Bryant / Bakke-Øren), for comparison.
 //
 //   sedrock-compact --pack FILE [--config FILE] [--out DIR] [--reduction F] [--rate 1/s]
-//                   [--method wall|shift] [--axes z|x,y|x,y,z] [--threads N] [--resume CKPT] [--force]
+//                   [--method wall|shift] [--axes z|x,y|x,y,z] [--threads N] [--resume [CKPT]] [--force]
 #include <CLI/CLI.hpp>
 
 #include "run_app.hpp"
@@ -20,20 +20,21 @@ namespace {
 
 int body(int argc, char** argv) {
   CLI::App cli{"sedrock-compact: compaction of a grain pack"};
-  std::string pack_path, config_path, out = "out/compact", resume;
+  std::string pack_path, config_path, out = "out/compact";
+  app::ResumeRequest resume;
   app::CompactOverrides o;
   cli.add_option("--pack", pack_path, "settled pack (pack.csv; or 'compact.pack' in the config)")->check(CLI::ExistingFile);
-  cli.add_option("--config", config_path, "TOML config file (keys: docs/config-reference.md)")->check(CLI::ExistingFile);
-  cli.add_option("--out", out, "output folder");
+  app::add_config_option(cli, config_path, "the paper's Fig. 5 case");
+  app::add_out_option(cli, out, false);
   cli.add_option("--reduction", o.reduction, "bulk volume reduction 1 - V/V0, a fraction in (0, 1)")
       ->check(CLI::Range(1e-9, 1.0 - 1e-9));
   cli.add_option("--rate", o.strain_rate_per_s, "wall strain rate (1/s)")->check(CLI::PositiveNumber);
   cli.add_option("--method", o.method, "wall (dynamic, default) or shift (proportional vertical shift)");
   cli.add_option("--axes", o.axes, "compaction axes, e.g. z or x,y,z");
-  cli.add_option("--threads", o.threads, "threads (1..256)")->check(CLI::Range(1, app::kMaxThreads));
-  cli.add_option("--resume", resume, "continue a wall compaction from a checkpoint")->check(CLI::ExistingFile);
+  app::add_threads_option(cli, o.threads, "'solver.threads', else 1");
+  app::add_resume_option(cli, resume, app::ResumeForm::CheckpointOrOwn);
   app::add_checkpoint_options(cli, o.checkpoint_every, o.checkpoint_every_wall_s);
-  cli.add_flag("--force", o.force, "run with a time step above sqrt(m_min/Kn)");
+  app::add_force_option(cli, o.force);
   if (const auto rc = app::parse_command_line(cli, argc, argv)) {
     return *rc;
   }
@@ -45,7 +46,7 @@ int body(int argc, char** argv) {
   if (pack_path.empty()) throw dem::InputError("'compact.pack' is required (--pack FILE or 'compact.pack' in the config)");
   const app::CompactPlan plan = app::read_compact_plan(cfg, o);
   cfg.reject_unknown();
-  app::run_compact(plan, pack_path, out, resume);
+  app::run_compact(plan, pack_path, out, resume.path(out));
   return 0;
 }
 

@@ -27,7 +27,7 @@ int body(int argc, char** argv) {
   cli.add_option("--cracks", o.cracks_path, "crack record (cracks.csv); or the config key 'cracks'");
   cli.add_option("--stress-strain", o.ss_path, "loading curve (stress_strain.csv): stress axis, peak, σ̄ fits");
   cli.add_option("--bonds", o.bonds, "bonds at the start of loading (overrides '# n_bonds')");
-  cli.add_option("--out", o.out, "output folder");
+  app::add_out_option(cli, o.out, false);
   cli.add_option("--strains", o.strains, "states as axial strains (fractions), comma-separated");
   cli.add_flag("--all", o.all, "one state: the whole record");
   cli.add_option("--box-min", o.box_min, "smallest box (m); default the mean crack length");
@@ -38,8 +38,7 @@ int body(int argc, char** argv) {
   cli.add_option("--count", o.count, "segments (default: boxes the cracks meet) or centres (boxes holding a centre)");
   cli.add_flag("--keep-saturated", o.keep_saturated, "also fit sizes at which more than half of the boxes are occupied");
   std::string config_path;
-  cli.add_option("--config", config_path, "TOML config: the options above as keys (docs/config-reference.md); the command line wins")
-      ->check(CLI::ExistingFile);
+  app::add_config_option(cli, config_path);
   if (const auto rc = app::parse_command_line(cli, argc, argv)) {
     return *rc;
   }

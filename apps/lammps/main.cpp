@@ -27,20 +27,20 @@ int body(int argc, char** argv) {
   std::string config_path, stage, pack_path, out, dump, walls, log;
   app::SedimentOverrides so;
   auto* ex = cli.add_subcommand("export", "write a sedrock config's sedimentation or compaction as a LAMMPS job");
-  ex->add_option("--config", config_path, "TOML config file (keys: docs/config-reference.md)")->check(CLI::ExistingFile);
+  app::add_config_option(*ex, config_path, "the paper's case");
   ex->add_option("--stage", stage, "sediment or compact")->required()->check(CLI::IsMember({"sediment", "compact"}));
   ex->add_option("--pack", pack_path, "compact: the settled pack it starts from (or 'compact.pack')")->check(CLI::ExistingFile);
   ex->add_option("--grains", so.grains, "sediment: number of grains; the footprint scales, the height stays")
       ->check(CLI::Range(2L, 100'000'000L));
-  ex->add_option("--seed", so.seed, "sediment: random seed (overrides 'seed')")->check(CLI::NonNegativeNumber);
+  app::add_seed_option(*ex, so.seed, "the grain sizes and their placement (sediment)");
   ex->add_flag("--periodic-sides", so.periodic_sides, "sediment: periodic x and y (sets 'pack.periodic_sides')");
-  ex->add_option("--out", out, "the job's folder")->required();
+  app::add_out_option(*ex, out, true);
   auto* im = cli.add_subcommand("import", "read a LAMMPS job's final.dump into a sedrock pack and summary");
   im->add_option("--dump", dump, "the job's final.dump")->required()->check(CLI::ExistingFile);
   im->add_option("--config", config_path, "the config the job was exported from")->check(CLI::ExistingFile);
   im->add_option("--walls", walls, "the job's record of its walls (default: final.walls beside the dump)");
   im->add_option("--log", log, "the job's LAMMPS log for its ranks and loop time (default: log.lammps beside the dump)");
-  im->add_option("--out", out, "output folder")->required();
+  app::add_out_option(*im, out, true);
   if (const auto rc = app::parse_command_line(cli, argc, argv)) return *rc;
   app::Config cfg = config_path.empty() ? app::Config{} : app::Config::load(config_path);
   if (ex->parsed()) {

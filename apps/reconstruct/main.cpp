@@ -40,24 +40,24 @@ namespace {
 int body(int argc, char** argv) {
   CLI::App cli{"sedrock-reconstruct: grain sizes to a cemented rock image in one run (sediment, compact, cement, clay)"};
   app::ChainRequest rec;
-  cli.add_option("--out", rec.out, "output folder (one sub-folder per stage)")->required();
-  cli.add_option("--config", rec.config_path, "TOML config (keys: docs/config-reference.md); default: the paper's case")
-      ->check(CLI::ExistingFile);
-  cli.add_flag("--resume", rec.resume, "continue the run in --out from its last complete stage");
+  app::add_out_option(cli, rec.out, true);
+  app::add_config_option(cli, rec.config_path, "the paper's Fontainebleau case");
+  app::ResumeRequest resume;
+  app::add_resume_option(cli, resume, app::ResumeForm::OwnFolder);
   cli.add_flag("--dry-run", rec.dry_run, "read and check the config and options, print the stages, write nothing");
   cli.add_option("--grains", rec.grains, "number of grains (the footprint scales, the height stays)")
       ->check(CLI::Range(2L, 100'000'000L));
-  cli.add_option("--seed", rec.seed, "random seed (overrides 'seed')")->check(CLI::NonNegativeNumber);
-  cli.add_option("--threads", rec.threads, "threads, 1..256 (default: 'solver.threads', else every core)")
-      ->check(CLI::Range(1, app::kMaxThreads));
+  app::add_seed_option(cli, rec.seed, "every stage (grains, placement, clay, bond strengths)");
+  app::add_threads_option(cli, rec.threads, "'solver.threads', else every core");
   app::add_checkpoint_options(cli, rec.checkpoint_every, rec.checkpoint_every_wall_s);
-  cli.add_flag("--force", rec.force, "run with a time step above sqrt(m_min/Kn)");
+  app::add_force_option(cli, rec.force);
   cli.add_option("--test", rec.test, "the rock's own compression test after diagenesis (default: 'test', else none)")
       ->check(CLI::IsMember({"none", "triaxial"}));
   cli.add_flag("--flow", rec.flow, "the final image's permeability and formation factor (stage 6-flow; keys [flow])");
   if (const auto rc = app::parse_command_line(cli, argc, argv)) {
     return *rc;
   }
+  rec.resume = resume.given;
   for (const CLI::Option* opt : cli.get_options())
     if (opt->count() > 0) rec.given.insert(opt->get_name());
   app::run_chain(rec);

@@ -3,7 +3,7 @@
 // snapshots and summary.json (porosity in the paper's region and in the golden layer).
 //
 //   sedrock-sediment [--config FILE] [--out DIR] [--seed N] [--grains N] [--threads N]
-//                    [--resume CHECKPOINT] [--checkpoint-every STEPS] [--checkpoint-every-wall-s S]
+//                    [--resume [CHECKPOINT]] [--checkpoint-every STEPS] [--checkpoint-every-wall-s S]
 //                    [--force]
 // Defaults are the paper's Fig. 4 case; every config key: docs/config-reference.md.
 #include <CLI/CLI.hpp>
@@ -20,17 +20,18 @@ namespace {
 
 int body(int argc, char** argv) {
   CLI::App cli{"sedrock-sediment: gravity sedimentation of a grain pack"};
-  std::string config_path, out = "out/sediment", resume;
+  std::string config_path, out = "out/sediment";
+  app::ResumeRequest resume;
   app::SedimentOverrides o;
-  cli.add_option("--config", config_path, "TOML config file (keys: docs/config-reference.md)")->check(CLI::ExistingFile);
-  cli.add_option("--out", out, "output folder");
-  cli.add_option("--seed", o.seed, "random seed (overrides 'seed')")->check(CLI::NonNegativeNumber);
+  app::add_config_option(cli, config_path, "the paper's Fig. 4 case");
+  app::add_out_option(cli, out, false);
+  app::add_seed_option(cli, o.seed, "the grain sizes and their placement");
   cli.add_option("--grains", o.grains, "number of grains; the footprint scales, the pack height stays")
       ->check(CLI::Range(2L, 100'000'000L));
-  cli.add_option("--threads", o.threads, "threads, 1..256 (overrides 'solver.threads')")->check(CLI::Range(1, app::kMaxThreads));
-  cli.add_option("--resume", resume, "continue from a checkpoint written by an earlier run")->check(CLI::ExistingFile);
+  app::add_threads_option(cli, o.threads, "'solver.threads', else 1");
+  app::add_resume_option(cli, resume, app::ResumeForm::CheckpointOrOwn);
   app::add_checkpoint_options(cli, o.checkpoint_every, o.checkpoint_every_wall_s);
-  cli.add_flag("--force", o.force, "run with a time step above sqrt(m_min/Kn)");
+  app::add_force_option(cli, o.force);
   cli.add_flag("--periodic-sides", o.periodic_sides, "periodic x and y (no side walls; sets 'pack.periodic_sides')");
   if (const auto rc = app::parse_command_line(cli, argc, argv)) {
     return *rc;
@@ -38,7 +39,7 @@ int body(int argc, char** argv) {
   app::Config cfg = config_path.empty() ? app::Config{} : app::Config::load(config_path);
   const app::SedimentPlan plan = app::read_sediment_plan(cfg, o);
   cfg.reject_unknown();
-  app::run_sediment(plan, out, resume);
+  app::run_sediment(plan, out, resume.path(out));
   return 0;
 }
 

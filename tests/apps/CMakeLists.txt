@@ -5,6 +5,16 @@ sedrock_add_test(NAME test_apps_plot LABEL unit SOURCES test_plot.cpp LIBS sedro
 sedrock_add_test(NAME test_apps_pack_measures LABEL unit SOURCES test_pack_measures.cpp LIBS sedrock::stages)
 sedrock_add_test(NAME test_apps_cli_numbers LABEL unit SOURCES test_cli_numbers.cpp LIBS sedrock_appcommon)
 sedrock_add_test(NAME test_apps_biaxial_spec LABEL unit SOURCES test_biaxial_spec.cpp LIBS sedrock_appcommon)
+# The options the apps share: one declaration, one meaning (parsed directly, and every app's --help).
+sedrock_add_test(NAME test_apps_shared_options LABEL unit SOURCES test_shared_options.cpp LIBS sedrock_appcommon)
+target_compile_definitions(test_apps_shared_options PRIVATE
+  SEDROCK_SEDIMENT_EXE="$<TARGET_FILE:sedrock-sediment>" SEDROCK_COMPACT_EXE="$<TARGET_FILE:sedrock-compact>"
+  SEDROCK_BIAXIAL_EXE="$<TARGET_FILE:sedrock-biaxial>" SEDROCK_RECONSTRUCT_EXE="$<TARGET_FILE:sedrock-reconstruct>"
+  SEDROCK_DIAGENESIS_EXE="$<TARGET_FILE:sedrock-diagenesis>" SEDROCK_FLOW_EXE="$<TARGET_FILE:sedrock-flow>"
+  SEDROCK_CRACKS_EXE="$<TARGET_FILE:sedrock-cracks>" SEDROCK_LAMMPS_EXE="$<TARGET_FILE:sedrock-lammps>"
+  SEDROCK_APPS_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+add_dependencies(test_apps_shared_options sedrock-sediment sedrock-compact sedrock-biaxial sedrock-reconstruct
+  sedrock-diagenesis sedrock-flow sedrock-cracks sedrock-lammps)
 add_executable(make_synthetic_cracks make_synthetic_cracks.cpp)
 target_link_libraries(make_synthetic_cracks PRIVATE sedrock::dem)
 find_package(nlohmann_json REQUIRED)

@@ -48,10 +48,7 @@ TEST(KillResume, SigkillAfterACheckpointResumesToTheSameOutputs) {
   bool first = true;
   for (int d : delays_ms) {
     std::vector<std::string> args = {kSediment, "--config", cfg, "--threads", "2", "--out", out};
-    if (!first) {
-      args.push_back("--resume");
-      args.push_back(ckpt);
-    }
+    if (!first) args.push_back("--resume");  // bare: the checkpoint in --out (apps/common/cli_options.hpp)
     // Wait for a checkpoint newer than the start of this process, then kill it.
     const auto t_start = fs::file_time_type::clock::now();
     const pid_t pid = spawn(args, log);
@@ -73,7 +70,7 @@ TEST(KillResume, SigkillAfterACheckpointResumesToTheSameOutputs) {
     first = false;
   }
   EXPECT_EQ(kills, 3);
-  ASSERT_EQ(wait_exit(spawn({kSediment, "--config", cfg, "--threads", "2", "--out", out, "--resume", ckpt}, log)), 0)
+  ASSERT_EQ(wait_exit(spawn({kSediment, "--config", cfg, "--threads", "2", "--out", out, "--resume"}, log)), 0)
       << slurp(log);
   EXPECT_EQ(slurp(out + "/pack.csv"), ref_pack);
   EXPECT_EQ(slurp(out + "/final.vtp"), ref_vtp);
