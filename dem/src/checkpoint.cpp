@@ -196,8 +196,8 @@ struct CheckpointIO {
     if (io.format >= 3) each(io, nl.image);
     each(io, nl.ref_x);
     io.f(nl.builds);
-    io.count(s.walls_);
-    for (auto& w : s.walls_) {
+    io.count(s.walls_.planes);
+    for (auto& w : s.walls_.planes) {
       io.f(w.point); io.f(w.normal); io.f(w.velocity);
       int mode = static_cast<int>(w.mode);
       io.f(mode);
@@ -211,18 +211,18 @@ struct CheckpointIO {
       io.f(w.contacts);
       if (io.format >= 6) io.f(w.stiffness_sum);
     }
-    io.count(s.wall_shear_);
-    for (auto& ws : s.wall_shear_) each(io, ws);
-    std::vector<unsigned char> wf(s.wall_friction_set_.begin(), s.wall_friction_set_.end());
+    io.count(s.walls_.shear);
+    for (auto& ws : s.walls_.shear) each(io, ws);
+    std::vector<unsigned char> wf(s.walls_.friction_set.begin(), s.walls_.friction_set.end());
     each(io, wf);
-    s.wall_friction_set_.assign(wf.begin(), wf.end());
-    each(io, s.wall_ref_point_);
-    each(io, s.row_contacts_);  // decides the thread split, hence the summation order
+    s.walls_.friction_set.assign(wf.begin(), wf.end());
+    each(io, s.walls_.reference_point);
+    each(io, s.split_.row_contacts);  // decides the thread split, hence the summation order
     if (io.format >= 3) {
-      each(io, s.thread_bounds_);
-      io.f(s.thread_bounds_build_);
+      each(io, s.split_.bounds);
+      io.f(s.split_.drawn_at_build);
     }
-    s.wall_cand_.clear();       // derived: rebuilt on the next step (a superset gives identical forces)
+    s.walls_.candidates.clear();       // derived: rebuilt on the next step (a superset gives identical forces)
     auto& b = s.bonds_;
     each(io, b.tag_a); each(io, b.tag_b);
     io.count(b.constants);
@@ -321,10 +321,10 @@ void System::validate_after_load(const std::string& path) const {
       }
   }
   if (!nl.ref_x.empty() && nl.ref_x.size() != n) bad("neighbour reference positions");
-  if (wall_shear_.size() != walls_.size()) bad("wall histories");
-  for (const auto& ws : wall_shear_)
+  if (walls_.shear.size() != walls_.size()) bad("wall histories");
+  for (const auto& ws : walls_.shear)
     if (ws.size() != n) bad("wall histories");
-  for (const auto& w : walls_) {
+  for (const auto& w : walls_.planes) {
     if (int(w.mode) < 0 || int(w.mode) > 2) bad("wall mode");
     if (!w.point.allFinite() || !w.velocity.allFinite() || !(std::abs(w.normal.norm() - 1) < 1e-9)) bad("wall geometry");
     for (int a : w.area_walls)
@@ -333,13 +333,13 @@ void System::validate_after_load(const std::string& path) const {
       if ((w.area_walls[std::size_t(q)] < 0) != (w.area_walls[std::size_t(q) + 1] < 0)) bad("wall area reference");
     if (!std::isfinite(w.area_factor) || !std::isfinite(w.area)) bad("wall area");
   }
-  if (!row_contacts_.empty() && row_contacts_.size() != n) bad("thread cost model");
-  if (!thread_bounds_.empty()) {
-    if (thread_bounds_.size() < 2 || thread_bounds_.size() > 257 || thread_bounds_.front() != 0 ||
-        std::size_t(thread_bounds_.back()) != n)
+  if (!split_.row_contacts.empty() && split_.row_contacts.size() != n) bad("thread cost model");
+  if (!split_.bounds.empty()) {
+    if (split_.bounds.size() < 2 || split_.bounds.size() > 257 || split_.bounds.front() != 0 ||
+        std::size_t(split_.bounds.back()) != n)
       bad("thread split");
-    for (std::size_t t = 1; t < thread_bounds_.size(); ++t)
-      if (thread_bounds_[t] < thread_bounds_[t - 1]) bad("thread split");
+    for (std::size_t t = 1; t < split_.bounds.size(); ++t)
+      if (split_.bounds[t] < split_.bounds[t - 1]) bad("thread split");
   }
   const std::size_t nb = bonds_.size();
   if (bonds_.tag_b.size() != nb || bonds_.constants.size() != nb || bonds_.shear.size() != nb ||

@@ -144,9 +144,7 @@ void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
                               : m.density_kg_m3 * 4.0 / 3.0 * M_PI * std::pow(sp.r_min_m, 3);
   // [contact]: the law of unbonded contacts (the bonds keep the linear springs above).
   sc.contact = read_contact(c);
-  // 0.2 sqrt(m_min/kn) as the peers' bench, and within 0.2 of the contact law's own limit.
-  const double law_dt = dem::contact_law_critical_dt_s(m, sc.contact, sp.r_min_m, mmin);
-  sc.dt_s = c.number("solver.dt_s", std::min(0.2 * std::sqrt(mmin / m.kn_N_m), 0.2 * law_dt));
+  sc.dt_s = c.number("solver.dt_s", dem::compression_time_step_s(m, sc.contact, sp.r_min_m, mmin, m.kn_N_m));
   require_positive(sc.dt_s, "solver.dt_s");
   sc.skin_m = c.number("solver.skin_m", 0.2 * sp.r_max_m);
   require_nonneg(sc.skin_m, "solver.skin_m");

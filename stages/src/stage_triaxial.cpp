@@ -244,8 +244,7 @@ Json run_triaxial(const TriaxialPlan& plan, const dem::Pack& compacted, const vo
   // smaller radius), so a pair is at most (1 + factor (Rmax/R̄)²) kn stiff.
   const double k_max = m.kn_N_m * (1 + plan.bond_stiffness_factor * (r_max / r_bar) * (r_max / r_bar));
   sc.contact = plan.contact;  // the law of unbonded contacts ([triaxial.contact]); bonds stay linear
-  sc.dt_s = std::min(0.2 * std::sqrt(m_min / k_max),
-                     0.2 * dem::contact_law_critical_dt_s(m, sc.contact, r_min, m_min));
+  sc.dt_s = dem::compression_time_step_s(m, sc.contact, r_min, m_min, k_max);
   sc.skin_m = 0.2 * r_max;
   sc.threads = plan.threads;
   sc.allow_large_dt = plan.force;

@@ -274,7 +274,9 @@ TEST(Verification, HertzRestitutionMatchesItsInput) {
     for (double v : {0.02, 0.2, 2.0}) {
       const Measured got = sphere_on_wall(glass, r, v, e_in, 2000);
       EXPECT_NEAR(got.v_after / v, e_in, 2e-3 * e_in) << "e = " << e_in << ", v = " << v;
-      if (v == 0.2) EXPECT_NEAR(got.v_after / v, ref.e_n, 2e-3 * e_in) << "e = " << e_in;
+      if (v == 0.2) {
+        EXPECT_NEAR(got.v_after / v, ref.e_n, 2e-3 * e_in) << "e = " << e_in;
+      }
     }
   }
 }

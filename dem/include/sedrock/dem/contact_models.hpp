@@ -10,7 +10,7 @@
 //   - the stiffness it reports: `critical_dt_s()` with `critical_dt_rule` (the stable step),
 //     `tangent_stiffness()` and `servo_stiffness()` (the PFC servo's gain);
 //   - its elastic `energy()`, its `name` and its checkpoint `fields()`.
-// The pair loop (system.cpp) computes the pair's geometry once (PairGeometry) and calls the law's
+// The pair loop (system_force_pass.hpp) computes the pair's geometry once (PairGeometry) and calls the law's
 // eval() through a template instantiated for every registered law; nothing else in the engine
 // names a law. To add one: write laws/<law>.hpp, include it below and append it to ContactLaws.
 //

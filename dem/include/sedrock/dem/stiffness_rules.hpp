@@ -1,8 +1,11 @@
-// The rule the compression tests share for turning the paper's 2D grain stiffnesses into the
-// contacts of a run: one function, so that sedrock-biaxial and the triaxial stage cannot drift.
-// (The stable step of any contact law is contact_law_critical_dt_s() in contact_models.hpp.)
+// The rules the compression tests share: the paper's 2D grain stiffnesses as the contacts of a run,
+// and the run's time step. One function each, so that sedrock-biaxial and the triaxial stage cannot
+// drift. (The stable step of any contact law alone is contact_law_critical_dt_s(), contact_models.hpp.)
 #pragma once
+#include <algorithm>
 #include <cmath>
+
+#include "sedrock/dem/contact_models.hpp"
 
 namespace sedrock::dem {
 
@@ -27,6 +30,15 @@ inline ContactSprings contact_springs_from_2d_grains(int dimension, double grain
     s.kt_N_m = s.kn_N_m * grain_kt_N_m / grain_kn_N_m;
   }
   return s;
+}
+
+/// @brief The compression tests' time step (s): 0.2 of the stiffest bonded pair's limit
+/// sqrt(m_min / k_max_N_m) (the bonds stay linear under every law; the peers' benchmarks use the
+/// same 0.2) and at most 0.2 of the contact law's own stable step for the smallest grain
+/// (radius `r_min_m`, mass `m_min_kg`).
+inline double compression_time_step_s(const MaterialSI& m, const LawSettings& contact, double r_min_m, double m_min_kg,
+                                      double k_max_N_m) {
+  return std::min(0.2 * std::sqrt(m_min_kg / k_max_N_m), 0.2 * contact_law_critical_dt_s(m, contact, r_min_m, m_min_kg));
 }
 
 }  // namespace sedrock::dem

@@ -1,5 +1,9 @@
 // The DEM system: particles, walls, one pair loop, the integrator of Eq. 13-14, statistics and
 // checkpoints. Public values are SI; the state is held in the paper's dimensionless units.
+// System is the façade the protocols drive; its state lives in parts (Particles, WallSet,
+// BondList, NeighborList, ThreadSplit) and its code in one file per seam: system.cpp (grains,
+// scales, settings, measures), system_walls.cpp, system_bonds.cpp, system_step.cpp (list, force
+// evaluation, integrator), system_force_pass.hpp (the pair loop), checkpoint.cpp.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -15,7 +19,9 @@
 #include "sedrock/dem/pack.hpp"
 #include "sedrock/dem/particles.hpp"
 #include "sedrock/dem/scales.hpp"
+#include "sedrock/dem/thread_split.hpp"
 #include "sedrock/dem/wall.hpp"
+#include "sedrock/dem/wall_set.hpp"
 
 namespace sedrock::dem {
 
@@ -78,8 +84,8 @@ class System {
   void initialize();
 
   // ---- walls (SI) ----
-  Wall& wall(int i) { return walls_[std::size_t(i)]; }
-  const Wall& wall(int i) const { return walls_[std::size_t(i)]; }
+  Wall& wall(int i) { return walls_.planes[std::size_t(i)]; }
+  const Wall& wall(int i) const { return walls_.planes[std::size_t(i)]; }
   int wall_count() const { return int(walls_.size()); }
   void set_wall_velocity(int i, const Vec3& v_m_s);
   void set_wall_servo(int i, double target_stress_pa, double gain_m_per_s_pa, double max_speed_m_s);
@@ -91,8 +97,8 @@ class System {
   void set_wall_area(int i, double area_m2);
   void set_wall_friction(int i, double friction);
   Vec3 wall_point_m(int i) const;
-  Vec3 wall_velocity_m_s(int i) const { return walls_.at(std::size_t(i)).velocity * V_; }
-  double wall_area_m2(int i) const { return walls_.at(std::size_t(i)).area * L_ * L_; }
+  Vec3 wall_velocity_m_s(int i) const { return walls_.planes.at(std::size_t(i)).velocity * V_; }
+  double wall_area_m2(int i) const { return walls_.planes.at(std::size_t(i)).area * L_ * L_; }
   double wall_stress_pa(int i) const;
   double wall_normal_force_N(int i) const;
 
@@ -235,8 +241,6 @@ class System {
   void step_with();
   /// Threads of the pair loop: config threads, at most one per 64 grains.
   int thread_count() const;
-  /// The rows of each thread (thread_bounds_), redrawn at each list build.
-  void update_thread_bounds(int nt);
   /// Per-thread buffers of a force pass, and the split.
   void prepare_force_pass(int nt);
   /// The force pass of thread `tid` of `nt`, called inside a parallel region of nt threads.
@@ -253,6 +257,11 @@ class System {
   template <class Model>
   PairResult bonded_pair(int i, int j, int k, const Vec3& d, double d2, const typename Model::Params& law,
                          const ContactParams& bond_law, std::vector<BondBreakEvent>& broke);
+  /// A cement contact's pair (pair_kind::CementContact) of row i, list slot k, under `Model`: false
+  /// when it does not press (nothing to apply), else its result in `out`.
+  template <class Model>
+  bool cement_contact_pair(int i, int j, int k, const Vec3& d, double d2, const typename Model::Params& law,
+                           PairResult& out);
   /// The grain-wall contacts of rows [lo, hi) under `Model`, into wall_partial_ of thread `tid`.
   template <class Model>
   void wall_pass(int tid, int lo, int hi, bool want);
@@ -263,18 +272,14 @@ class System {
   /// After the region: bond breaks, wall forces and statistics, combined in thread order.
   void finish_force_pass(int nt, bool want_stats);
   bool stats_wanted() const;
-  void update_walls_before_drift();
   /// Rebuild the Verlet list (parallel pair search), the wall candidates and the references.
   void rebuild_list();
-  bool walls_moved_too_far() const;
-  void build_wall_candidates(bool reset_reference);
   /// The periodic axes in solver units (from config_), set at initialize() and after loading.
   void set_periodicity();
   /// Listed pair k of row i: x_j (through its periodic image) - x_i, solver units.
   Vec3 pair_vector(std::size_t i, int k) const;
   /// `d` reduced to its minimum image along the periodic axes.
   Vec3 min_image(Vec3 d) const;
-  void update_wall_areas();
   void validate_after_load(const std::string& path) const;
 
   SystemConfig config_;
@@ -291,14 +296,8 @@ class System {
   Particles p_;
   NeighborList nlist_;
   Periodicity per_;                                // periodic axes, solver units (none by default)
-  std::vector<Wall> walls_;
-  std::vector<std::vector<Vec3>> wall_shear_;      // [wall][particle]
-  std::vector<bool> wall_friction_set_;            // wall friction given explicitly
-  std::vector<std::vector<int>> wall_cand_;        // [wall] grains within r + skin at the last build
-  std::vector<Vec3> wall_ref_point_;               // wall points at the last build
-  std::vector<int> row_contacts_;                  // contacts per list row: the thread split's cost model
-  std::vector<int> thread_bounds_;                 // first row of each thread, and N (size threads + 1)
-  long thread_bounds_build_ = -1;                  // the list build the split was drawn at
+  WallSet walls_;                                  // the walls, their histories and candidates
+  ThreadSplit split_;                              // the rows of each thread of the pair loop
   long step_ = 0;
   double time_ = 0;
   StepStats stats_;

@@ -1,0 +1,274 @@
+// The force pass of System (system.hpp): the pair loop over the Verlet list, a bonded pair, the
+// grain-wall contacts. Member templates of one contact law (`Model`, contact_models.hpp) and of
+// periodicity, included by system_step.cpp alone, which instantiates them per law.
+#pragma once
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "sedrock/dem/system.hpp"
+
+namespace sedrock::dem {
+
+template <class Model>
+[[gnu::noinline]] System::PairResult System::bonded_pair(int i, int j, int k, const Vec3& d, double d2, const typename Model::Params& law,
+                                       const ContactParams& bond_law, std::vector<BondBreakEvent>& broke) {
+  // An intact bond (pair_kind::Bonded), whatever the distance: the bond law, a cement bond's
+  // contact beside it, and the break if it breaks (the pair's kind and history change with it).
+  const double dt = dt_;
+  const Vec3* Vv = p_.v.data();
+  const Vec3* W = p_.w.data();
+  const double* R = p_.r.data();
+  const double* IMm = p_.inv_m.data();
+  const int* TG = p_.tag.data();
+  Vec3* sh = nlist_.shear.data();
+  unsigned char* touch = nlist_.touching.data();
+  const Vec3 xi = p_.x[std::size_t(i)];
+  const double ri = R[i], rs = ri + R[j];
+  const int b = nlist_.bond_of[std::size_t(k)];
+      const double dist = std::sqrt(d2);
+    const Vec3 nrm = d * (1.0 / dist);
+    const double overlap = rs - dist;
+    // Lever arms to the contact point midway through the overlap (or gap): a rigid
+    // rotation of the pair then gives no relative velocity.
+    const double ai = ri - 0.5 * overlap, aj = R[j] - 0.5 * overlap;
+    const Vec3 vrel = Vv[j] - Vv[i] - (ai * W[i] + aj * W[j]).cross(nrm);
+    const double meff = bond_law.gamma_n != 0 || Model::needs_mass(law) ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
+    const double sgn = TG[i] < TG[j] ? 1.0 : -1.0;  // the bond's frame runs from the lower tag
+    const BondConstants& bc = bonds_.constants[std::size_t(b)];
+    Vec3 sb = sgn * bonds_.shear[std::size_t(b)];
+    BondForce bf;
+    Vec3 contact_f = Vec3::Zero(), sc = Vec3::Zero();
+    double ov_contact = 0;
+    if (bc.kn > 0) {
+      // A cement bond: the pair's frictional contact beyond its force-free overlap, and the
+      // bond's parallel springs beside it.
+      ov_contact = overlap - bc.contact_ref;
+      if (ov_contact > 0) {
+        sc = sgn * bonds_.contact_shear[std::size_t(b)];
+        contact_f = Model::eval(PairGeometry{nrm, ov_contact, ri * R[j] / rs, vrel, meff}, sc, dt, law).force_on_b;
+      }
+      bonds_.contact_shear[std::size_t(b)] = sgn * sc;
+      bf = cement_bond(nrm, overlap, vrel, sb, dt, bond_law, bc, bonds_unbreakable_);
+      bf.force_on_b += contact_f;
+    } else {
+      bf = contact_bond(nrm, overlap, vrel, sb, meff, dt, bond_law, bc, bonds_unbreakable_);
+    }
+    bonds_.shear[std::size_t(b)] = sgn * sb;
+    if (bf.broke != BondBreak::None) {
+      bonds_.state[std::size_t(b)] = static_cast<unsigned char>(
+          bf.broke == BondBreak::Tension ? BondState::BrokenTension : BondState::BrokenShear);
+      bonds_.break_step[std::size_t(b)] = step_ + 1;
+      if (bc.contact_ref > 0) {
+        touch[k] = pair_kind::CementContact;  // keeps its listing and force-free overlap
+      } else if (bc.kn > 0) {
+        touch[k] = ov_contact > 0 ? pair_kind::Contact : pair_kind::Apart;  // goes on as an ordinary contact
+        sh[k] = ov_contact > 0 ? sc : Vec3::Zero();
+      } else {
+        // The pair goes on as an ordinary contact, from the capped shear after a shear break.
+        const bool touching_now = bf.broke == BondBreak::Shear && overlap > 0;
+        touch[k] = touching_now ? pair_kind::Contact : pair_kind::Apart;
+        sh[k] = touching_now ? sb : Vec3::Zero();
+      }
+      broke.push_back(BondBreakEvent{b, step_ + 1, xi + ai * nrm, sgn * nrm, bf.broke});
+    }
+  return PairResult{bf.force_on_b, nrm, ai, aj, overlap};
+}
+
+template <class Model>
+[[gnu::noinline]] bool System::cement_contact_pair(int i, int j, int k, const Vec3& d, double d2,
+                                                   const typename Model::Params& law, PairResult& out) {
+  // A broken (or pending) cement bond's contact (pair_kind::CementContact): an ordinary contact on
+  // the overlap beyond its force-free one, its history in the bond's contact slot (frame from the
+  // lower tag). False while the pair does not press beyond that overlap (its history forgotten).
+  const Vec3* Vv = p_.v.data();
+  const Vec3* W = p_.w.data();
+  const double* R = p_.r.data();
+  const double* IMm = p_.inv_m.data();
+  const int* TG = p_.tag.data();
+  const double ri = R[i], rs = ri + R[j];
+  const int b = nlist_.bond_of[std::size_t(k)];
+  const double dist = std::sqrt(d2);
+  const double overlap = rs - dist - bonds_.constants[std::size_t(b)].contact_ref;
+  if (overlap <= 0) {
+    bonds_.contact_shear[std::size_t(b)].setZero();
+    return false;
+  }
+  const Vec3 nrm = d * (1.0 / dist);
+  const double ai = ri - 0.5 * (rs - dist), aj = R[j] - 0.5 * (rs - dist);
+  const Vec3 vrel = Vv[j] - Vv[i] - (ai * W[i] + aj * W[j]).cross(nrm);
+  const double meff = Model::needs_mass(law) ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
+  const double sgn = TG[i] < TG[j] ? 1.0 : -1.0;
+  Vec3 sb = sgn * bonds_.contact_shear[std::size_t(b)];
+  const ContactForce cf = Model::eval(PairGeometry{nrm, overlap, ri * R[j] / rs, vrel, meff}, sb, dt_, law);
+  bonds_.contact_shear[std::size_t(b)] = sgn * sb;
+  out = PairResult{cf.force_on_b, nrm, ai, aj, overlap};
+  return true;
+}
+
+template <class Model>
+void System::wall_pass(int tid, int lo, int hi, bool want) {
+  // Each grain of this thread's rows against each plane, under the contact law's wall constants.
+  using P = typename Model::Params;
+  const double dt = dt_;
+  const std::size_t nw_par = walls_.size();
+  const Vec3* X = p_.x.data();
+  const Vec3* Vv = p_.v.data();
+  const Vec3* W = p_.w.data();
+  const double* R = p_.r.data();
+  const double* Mm = p_.m.data();
+  Vec3* Fo = p_.f.data();
+  Vec3* To = p_.t.data();
+  for (std::size_t w = 0; w < nw_par; ++w) {
+    const Wall& wl = walls_.planes[w];
+    const P& wlaw = std::get<P>(wl.contact);
+    Vec3* wsh = walls_.shear[w].data();
+    const std::vector<int>& cand = walls_.candidates[w];
+    WallPartial wp;
+    auto first = std::lower_bound(cand.begin(), cand.end(), lo);
+    auto last = std::lower_bound(first, cand.end(), hi);
+    for (auto it = first; it != last; ++it) {
+      const int i = *it;
+      const double sdist = (X[i] - wl.point).dot(wl.normal);
+      const double ri = R[i];
+      if (sdist >= ri) {
+        wsh[i].setZero();
+        continue;
+      }
+      const Vec3 nrm = -wl.normal;  // from the grain (A) to the wall (B)
+      const double overlap = ri - sdist;
+      const Vec3 vrel = wl.velocity - Vv[i] - (ri * W[i]).cross(nrm);
+      const ContactForce cf = Model::eval(PairGeometry{nrm, overlap, ri, vrel, Mm[i]}, wsh[i], dt, wlaw);
+      const Vec3& F = cf.force_on_b;
+      Fo[i] -= F;
+      To[i] += ri * (-nrm.cross(F));
+      wp.force += F;
+      ++wp.contacts;
+      wp.stiffness += Model::tangent_stiffness(wlaw, overlap, ri);
+      if (want) {
+        const double fm = F.norm();
+        wp.sum_abs += fm;
+        wp.max_abs = std::max(wp.max_abs, fm);
+      }
+    }
+    wall_partial_[std::size_t(tid) * nw_par + w] = wp;
+  }
+}
+
+template <class Model, bool Periodic>
+void System::force_pass(int tid, int nt, bool second_kick, bool want) {
+  // Called by every thread of a parallel region (the barriers below bind to it).
+  const double dt = dt_;
+  using P = typename Model::Params;
+  const P law = std::get<P>(law_);           // the contact law's constants
+  const ContactParams bond_law = bond_law_;  // the contact bonds' springs and dashpots
+  int* row_contacts = split_.row_contacts.data();
+  {
+    const int lo = split_.bounds[std::size_t(tid)], hi = split_.bounds[std::size_t(tid) + 1];
+    {
+      Vec3* __restrict f0 = p_.f.data();
+      Vec3* __restrict t0 = p_.t.data();
+      for (int i = lo; i < hi; ++i) {
+        f0[i].setZero();
+        t0[i].setZero();
+      }
+    }
+    auto& defer = deferred_[std::size_t(tid)];
+    defer.clear();
+    auto& broke = break_partial_[std::size_t(tid)];
+    broke.clear();
+    ForcePartial a;
+    // No barrier here: a thread writes the forces of its own rows only (a pair whose other grain
+    // belongs to another thread is deferred), so no thread can see another's zeroing half done.
+    const Vec3 g = g_;
+    const Vec3* X = p_.x.data();
+    const Vec3* Vv = p_.v.data();
+    const Vec3* W = p_.w.data();
+    const double* R = p_.r.data();
+    const double* Mm = p_.m.data();
+    Vec3* Fo = p_.f.data();
+    Vec3* To = p_.t.data();
+    const int* off = nlist_.offsets.data();
+    const int* part = nlist_.partners.data();
+    Vec3* sh = nlist_.shear.data();
+    unsigned char* touch = nlist_.touching.data();
+    const double* IMm = p_.inv_m.data();
+    // Periodic runs: the partner's image shift per pair (compiled out of walled runs).
+    [[maybe_unused]] const unsigned char* IMG = nlist_.image.data();
+    [[maybe_unused]] std::array<Vec3, 27> S{};
+    if constexpr (Periodic)
+      for (int c = 0; c < 27; ++c) S[std::size_t(c)] = per_.shift(c);
+    for (int i = lo; i < hi; ++i) {
+      const Vec3 xi = X[i];
+      const double ri = R[i];
+      Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+      int contacts_i = 0;
+      // A pair's force F on j, with lever arms ai, aj to its contact point, accumulated on both
+      // grains (j's deferred when another thread owns it), and counted in the step statistics.
+      auto apply_pair = [&](int j, const Vec3& F, const Vec3& nrm, double ai, double aj, double overlap) {
+        const Vec3 tq = -nrm.cross(F);  // torque per lever arm: on i (ai n) x (-F); on j (-aj n) x F
+        fi -= F;
+        ti += ai * tq;
+        if (j >= lo && j < hi) {
+          Fo[j] += F;
+          To[j] += aj * tq;
+        } else {
+          defer.push_back(Deferred{j, F, aj * tq});
+        }
+        ++contacts_i;
+        if (want) {
+          const double fm = F.norm();
+          a.sum_c += fm;
+          a.max_c = std::max(a.max_c, fm);
+          a.max_ov = std::max(a.max_ov, overlap);
+          ++a.nc;
+        }
+      };
+      for (int k = off[i]; k < off[i + 1]; ++k) {
+        const int j = part[k];
+        Vec3 d = X[j] - xi;
+        if constexpr (Periodic) d += S[IMG[k]];
+        const double rs = ri + R[j];
+        const double d2 = d.squaredNorm();
+        if (touch[k] == pair_kind::Bonded) {  // evaluated whatever the distance (it may be in tension)
+          const PairResult pr = bonded_pair<Model>(i, j, k, d, d2, law, bond_law, broke);
+          apply_pair(j, pr.force, pr.nrm, pr.ai, pr.aj, pr.overlap);
+          continue;
+        }
+        if (touch[k] == pair_kind::CementContact) {
+          PairResult pr;
+          if (cement_contact_pair<Model>(i, j, k, d, d2, law, pr)) apply_pair(j, pr.force, pr.nrm, pr.ai, pr.aj, pr.overlap);
+          continue;
+        }
+        if (d2 >= rs * rs) {
+          // Apart: forget the history. Test before writing: most listed pairs never touch,
+          // and a store per pair per step would dirty the whole history array.
+          if (touch[k] != pair_kind::Apart) touch[k] = pair_kind::Apart;  // no store for the many that stay apart
+          continue;
+        }
+        if (touch[k] == pair_kind::Apart) {  // a new contact: no tangential history yet
+          sh[k].setZero();
+          touch[k] = pair_kind::Contact;
+        }
+        const double dist = std::sqrt(d2);
+        const Vec3 nrm = d * (1.0 / dist);
+        const double overlap = rs - dist;
+        const Vec3 vrel = Vv[j] - Vv[i] - (ri * W[i] + R[j] * W[j]).cross(nrm);
+        const double meff = Model::needs_mass(law) ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
+        const ContactForce cf = Model::eval(PairGeometry{nrm, overlap, ri * R[j] / rs, vrel, meff}, sh[k], dt, law);
+        apply_pair(j, cf.force_on_b, nrm, ri, R[j], overlap);
+      }
+      Fo[i] += fi + Mm[i] * g;  // body force (Eq. 13: C m̄ ĝ) added here, in parallel
+      row_contacts[i] = contacts_i;
+      To[i] += ti;
+    }
+
+    wall_pass<Model>(tid, lo, hi, want);
+    close_rows(nt, lo, hi, second_kick, want, a);
+    acc_[std::size_t(tid)] = a;
+  }
+}
+
+}  // namespace sedrock::dem
