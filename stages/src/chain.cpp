@@ -283,9 +283,47 @@ void banner(int k, int n, const std::string& what, bool skipped) {
 
 }  // namespace
 
-namespace sedrock::app {
+namespace {
 
-Json run_chain(const ChainRequest& r) {
+/// One sedrock-reconstruct run: its record (run.json), its plan, its stage folders, and what the
+/// stages hand on; run_chain() calls the stages in order.
+struct ChainRun {
+  const app::ChainRequest& r;
+  RunRecord rec;
+  ChainPlan chain;
+  bool with_clay = false;
+  int n_stages = 0;
+  std::string d1, d2, d3, d4, d5, d6;  ///< the stage folders (kStages)
+  dem::Pack settled, compacted;
+  app::Region region{};
+  double voxel_m = 0, phi_sediment = 0, phi_compact = 0;
+  app::DiagenesisOptions cement;  ///< stage 3's options (stage 4 starts from its image)
+  Json s3, s5, s6;                ///< the summaries of stages 3, 5, 6
+
+  ChainRun(const app::ChainRequest& request, RunRecord record)
+      : r(request), rec(std::move(record)), chain(read_chain(rec)) {  // every stage's keys checked before anything runs
+    with_clay = chain.clay_total > 0;
+    n_stages = 3 + int(with_clay) + int(chain.triaxial) + int(chain.flow);
+    d1 = r.out + "/" + kStages[0], d2 = r.out + "/" + kStages[1], d3 = r.out + "/" + kStages[2];
+    d4 = r.out + "/" + kStages[3], d5 = r.out + "/" + kStages[4], d6 = r.out + "/" + kStages[5];
+  }
+  /// --dry-run: what the stages would do.
+  void print_plan() const;
+  /// 1-2: sedimentation and compaction (each skipped when complete), their sections and porosities.
+  void dem_stages();
+  /// The stages must agree: cement only fills pore space, and clay needs room after it.
+  void check_stages_agree() const;
+  /// 3-4: the cement of Eq. 16 and the clay.
+  void image_stages();
+  void triaxial_stage();
+  void flow_stage();
+  /// The chain's summary, from the stages' own summaries on disk.
+  Json summary_json(double seconds) const;
+};
+
+/// The run's record: the request's config and options, or with --resume the ones in run.json
+/// (options given again are refused).
+RunRecord chain_record(const app::ChainRequest& r, const std::string& record_path) {
   RunRecord rec;
   rec.grains = r.grains;
   rec.seed = r.seed;
@@ -295,8 +333,6 @@ Json run_chain(const ChainRequest& r) {
   rec.force = r.force;
   rec.test = r.test;
   rec.flow = r.flow;
-  app::Stopwatch clock;
-  const std::string record_path = r.out + "/run.json";
   if (r.resume) {
     for (const char* flag : {"--config", "--grains", "--seed", "--threads", "--checkpoint-every",
                              "--checkpoint-every-wall-s", "--force", "--test", "--flow"})
@@ -313,46 +349,39 @@ Json run_chain(const ChainRequest& r) {
     rec.config_file = r.config_path;
     rec.config_text = !r.config_text.empty() ? r.config_text : r.config_path.empty() ? kDefaultConfig : slurp(r.config_path);
   }
-  ChainPlan chain = read_chain(rec);  // every stage's keys checked before anything runs
-  if (!r.resume) check_chain_estimates(chain);
-  if (r.dry_run) {
-    app::check_output_path(r.out);  // an --out under a file is found now, not after the first stage
-    const auto& st = chain.sediment.setup;
-    std::cout << "sedrock-reconstruct: config " << (rec.config_file.empty() ? "(built-in default)" : rec.config_file)
-              << " is valid\n  1-sediment: " << st.n_grains << " grains, seed " << st.seed << ", box "
-              << st.box.extent(0) * 1e3 << " x " << st.box.extent(1) * 1e3 << " mm"
-              << (st.periodic_sides ? " (periodic sides)" : "") << "\n  2-compact: " << chain.compact.method
-              << ", reduction " << chain.compact.plan.target_reduction << "\n  3-cement: xi " << chain.diagenesis.cement.xi
-              << ", zeta " << chain.diagenesis.cement.zeta << ", "
-              << (chain.diagenesis.target_porosity ? "kappa solved for a final porosity of " +
-                                                         std::to_string(*chain.diagenesis.target_porosity)
-                                                   : "kappa " + std::to_string(chain.diagenesis.cement.kappa))
-              << ", region " << chain.region_rule << ", voxel " << chain.diagenesis.voxel_m * 1e6 << " um\n";
-    if (chain.clay_total > 0) std::cout << "  4-clay: " << chain.clay_total << " of the bulk volume\n";
-    if (chain.triaxial)
-      std::cout << "  5-triaxial: P3 " << chain.test.test.confining_stress_pa << " Pa, rate "
-                << chain.test.test.strain_rate_per_s << " 1/s, cement bonds from the stage-3 image\n";
-    if (chain.flow)
-      std::cout << "  6-flow: permeability and formation factor of the final image along "
-                << (chain.flow_options.axes.size() == 3 ? std::string("x, y, z") : std::string(1, "xyz"[chain.flow_options.axes[0]]))
-                << (chain.flow_options.periodic ? " (periodic cell)" : " (between reservoirs)") << "\n";
-    return Json::object();
-  }
-  app::make_output_dir(r.out, r.resume);
-  if (!r.resume) dem::write_file_atomic(record_path, rec.to_json().dump(2) + "\n");
-  const bool with_clay = chain.clay_total > 0;
-  const int n_stages = 3 + int(with_clay) + int(chain.triaxial) + int(chain.flow);
-  const std::string d1 = r.out + "/" + kStages[0], d2 = r.out + "/" + kStages[1], d3 = r.out + "/" + kStages[2],
-                    d4 = r.out + "/" + kStages[3], d5 = r.out + "/" + kStages[4], d6 = r.out + "/" + kStages[5];
+  return rec;
+}
 
-  // 1. Sedimentation.
+void ChainRun::print_plan() const {
+  const auto& st = chain.sediment.setup;
+  std::cout << "sedrock-reconstruct: config " << (rec.config_file.empty() ? "(built-in default)" : rec.config_file)
+            << " is valid\n  1-sediment: " << st.n_grains << " grains, seed " << st.seed << ", box "
+            << st.box.extent(0) * 1e3 << " x " << st.box.extent(1) * 1e3 << " mm"
+            << (st.periodic_sides ? " (periodic sides)" : "") << "\n  2-compact: " << chain.compact.method
+            << ", reduction " << chain.compact.plan.target_reduction << "\n  3-cement: xi " << chain.diagenesis.cement.xi
+            << ", zeta " << chain.diagenesis.cement.zeta << ", "
+            << (chain.diagenesis.target_porosity ? "kappa solved for a final porosity of " +
+                                                       std::to_string(*chain.diagenesis.target_porosity)
+                                                 : "kappa " + std::to_string(chain.diagenesis.cement.kappa))
+            << ", region " << chain.region_rule << ", voxel " << chain.diagenesis.voxel_m * 1e6 << " um\n";
+  if (chain.clay_total > 0) std::cout << "  4-clay: " << chain.clay_total << " of the bulk volume\n";
+  if (chain.triaxial)
+    std::cout << "  5-triaxial: P3 " << chain.test.test.confining_stress_pa << " Pa, rate "
+              << chain.test.test.strain_rate_per_s << " 1/s, cement bonds from the stage-3 image\n";
+  if (chain.flow)
+    std::cout << "  6-flow: permeability and formation factor of the final image along "
+              << (chain.flow_options.axes.size() == 3 ? std::string("x, y, z") : std::string(1, "xyz"[chain.flow_options.axes[0]]))
+              << (chain.flow_options.periodic ? " (periodic cell)" : " (between reservoirs)") << "\n";
+}
+
+void ChainRun::dem_stages() {
   banner(1, n_stages, "sedimentation", complete(d1));
   if (!complete(d1)) {
     const std::string ck = d1 + "/checkpoint.bin";
     app::run_sediment(chain.sediment, d1, r.resume && fs::is_regular_file(ck) ? ck : "");
   }
   require_output(d1, "pack.csv");
-  const dem::Pack settled = dem::read_pack_csv(d1 + "/pack.csv");
+  settled = dem::read_pack_csv(d1 + "/pack.csv");
   // 2. Compaction.
   banner(2, n_stages, "compaction", complete(d2));
   if (!complete(d2)) {
@@ -360,11 +389,11 @@ Json run_chain(const ChainRequest& r) {
     app::run_compact(chain.compact, d1 + "/pack.csv", d2, r.resume && fs::is_regular_file(ck) ? ck : "");
   }
   require_output(d2, "pack.csv");
-  const dem::Pack compacted = dem::read_pack_csv(d2 + "/pack.csv");
-  const app::Region region = diagenesis_region(chain, compacted);
-  const double voxel_m = chain.diagenesis.voxel_m;
-  const double phi_sediment = region_porosity(d1, settled, region, voxel_m);
-  const double phi_compact = region_porosity(d2, compacted, region, voxel_m);
+  compacted = dem::read_pack_csv(d2 + "/pack.csv");
+  region = diagenesis_region(chain, compacted);
+  voxel_m = chain.diagenesis.voxel_m;
+  phi_sediment = region_porosity(d1, settled, region, voxel_m);
+  phi_compact = region_porosity(d2, compacted, region, voxel_m);
   if (!fs::is_regular_file(d1 + "/section_xz.png")) {
     const app::Region whole{settled.box.lo[0], settled.box.hi[0], settled.box.lo[1], settled.box.hi[1],
                             settled.box.lo[2], dem::pack_top(settled)};
@@ -375,7 +404,9 @@ Json run_chain(const ChainRequest& r) {
                             compacted.box.lo[2], compacted.box.hi[2]};
     app::write_section_png(compacted, whole, 1, 10e-6, d2 + "/section_xz.png");
   }
-  // The stages must agree: cement only fills pore space, and clay needs room after it.
+}
+
+void ChainRun::check_stages_agree() const {
   const app::DiagenesisOptions& d = chain.diagenesis;
   if (d.target_porosity && *d.target_porosity + chain.clay_total >= phi_compact)
     throw dem::InputError("'diagenesis.target_porosity' " + std::to_string(*d.target_porosity) +
@@ -386,9 +417,13 @@ Json run_chain(const ChainRequest& r) {
     throw dem::InputError("'diagenesis.clay': lining plus filling fractions " + std::to_string(chain.clay_total) +
                           " do not fit in the compacted porosity " + std::to_string(phi_compact) + " of the region");
 
+}
+
+void ChainRun::image_stages() {
+  const app::DiagenesisOptions& d = chain.diagenesis;
   // 3. Cement (κ given, or solved so that cement then clay end at the target).
   banner(3, n_stages, "cementation (Eq. 16)", complete(d3));
-  app::DiagenesisOptions cement = d;
+  cement = d;
   cement.pack = d2 + "/pack.csv";
   cement.out = d3;
   cement.region_m = std::array<double, 6>{region[0], region[1], region[2], region[3], region[4], region[5]};
@@ -412,9 +447,10 @@ Json run_chain(const ChainRequest& r) {
     if (!complete(d4)) app::run_diagenesis(clay);
   }
 
-  const Json s3 = read_json(d3 + "/summary.json");
+}
+
+void ChainRun::triaxial_stage() {
   // 5. The rock's own compression test, its bonds from stage 3's cement (clay carries no load).
-  Json s5;
   if (chain.triaxial) {
     banner(n_stages, n_stages, "triaxial test of the cemented rock", complete(d5));
     if (!complete(d5)) {
@@ -426,9 +462,11 @@ Json run_chain(const ChainRequest& r) {
     }
     s5 = read_json(d5 + "/summary.json");
   }
+}
+
+void ChainRun::flow_stage() {
   // 6. Transport: the final image between reservoirs along each axis; a lateral axis is periodic
   // where the compacted pack is periodic and the region spans its whole period.
-  Json s6;
   if (chain.flow) {
     banner(n_stages, n_stages, "permeability and formation factor", complete(d6));
     const std::string image = (with_clay ? d4 : d3) + "/labels.tif";
@@ -445,6 +483,10 @@ Json run_chain(const ChainRequest& r) {
     s6 = read_json(d6 + "/summary.json");
   }
 
+}
+
+Json ChainRun::summary_json(double seconds) const {
+  const app::DiagenesisOptions& d = chain.diagenesis;
   // The chain's summary, assembled from the stages' own summaries on disk.
   const Json s1 = read_json(d1 + "/summary.json"), s2 = read_json(d2 + "/summary.json");
   const Json last = with_clay ? read_json(d4 + "/summary.json") : s3;
@@ -491,7 +533,7 @@ Json run_chain(const ChainRequest& r) {
   summary["clay_fraction"] = last.at("clay_fraction");
   summary["stages"] = stages;
   summary["wall_seconds_stages"] = total;
-  summary["wall_seconds_this_process"] = clock.seconds();
+  summary["wall_seconds_this_process"] = seconds;
   summary["final_image"] = std::string(with_clay ? kStages[3] : kStages[2]) + "/labels.tif";
   summary["test"] = chain.triaxial ? "triaxial" : "none";
   summary["flow"] = chain.flow;
@@ -510,11 +552,37 @@ Json run_chain(const ChainRequest& r) {
       if (s5.contains(k)) t[k] = s5.at(k);
     summary["triaxial"] = t;
   }
+  return summary;
+}
+
+}  // namespace
+
+namespace sedrock::app {
+
+Json run_chain(const ChainRequest& r) {
+  app::Stopwatch clock;
+  const std::string record_path = r.out + "/run.json";
+  ChainRun run(r, chain_record(r, record_path));
+  if (!r.resume) check_chain_estimates(run.chain);
+  if (r.dry_run) {
+    app::check_output_path(r.out);  // an --out under a file is found now, not after the first stage
+    run.print_plan();
+    return Json::object();
+  }
+  app::make_output_dir(r.out, r.resume);
+  if (!r.resume) dem::write_file_atomic(record_path, run.rec.to_json().dump(2) + "\n");
+  run.dem_stages();
+  run.check_stages_agree();
+  run.image_stages();
+  run.s3 = read_json(run.d3 + "/summary.json");
+  if (run.chain.triaxial) run.triaxial_stage();
+  if (run.chain.flow) run.flow_stage();
+  const Json summary = run.summary_json(clock.seconds());
   app::write_summary(r.out, summary);
-  std::cerr << "[reconstruct] porosity: sediment " << phi_sediment << ", compact " << phi_compact << ", cement "
-            << s3.at("porosity_after").get<double>();
-  if (with_clay) std::cerr << ", clay " << last.at("porosity_after").get<double>();
-  std::cerr << " (final), kappa " << s3.at("kappa").get<double>() << "; outputs in " << r.out << "\n";
+  std::cerr << "[reconstruct] porosity: sediment " << run.phi_sediment << ", compact " << run.phi_compact << ", cement "
+            << run.s3.at("porosity_after").get<double>();
+  if (run.with_clay) std::cerr << ", clay " << summary.at("porosity_clay").get<double>();
+  std::cerr << " (final), kappa " << run.s3.at("kappa").get<double>() << "; outputs in " << r.out << "\n";
   return summary;
 }
 

@@ -115,9 +115,10 @@ void read_cracks_config(app::Config& c, const std::set<std::string>& given, Crac
   c.reject_unknown();
 }
 
-Json run_cracks(const CracksOptions& opt) {
-  if (opt.cracks_path.empty()) throw dem::InputError("'--cracks' (config key 'cracks') is required: the crack record");
-  app::Stopwatch clock;
+namespace {
+
+/// The box counting's options from the command line, checked (and the options that exclude each other).
+BoxOptions box_options_of(const CracksOptions& opt) {
   BoxOptions bo;
   if (opt.count == "segments") bo.count = CountMode::Segments;
   else if (opt.count == "centres" || opt.count == "centers") bo.count = CountMode::Centres;
@@ -134,22 +135,76 @@ Json run_cracks(const CracksOptions& opt) {
   if (opt.strains_given && opt.strains.find_first_not_of(" \t,") == std::string::npos)
     throw dem::InputError("'--strains' is empty: give a comma-separated list of axial strains (fractions)");
   if (opt.all && !opt.strains.empty()) throw dem::InputError("'--all' and '--strains' exclude each other");
+  return bo;
+}
 
-  // Inputs.
-  const dem::CrackRecord rec = dem::read_cracks_csv(opt.cracks_path);
+/// One run of sedrock-cracks: what it reads and computes, filled in order by run_cracks(); the
+/// writers below read it.
+struct CracksRun {
+  explicit CracksRun(const CracksOptions& o) : opt(o), bo(box_options_of(o)) {}
+  const CracksOptions& opt;
+  BoxOptions bo;
+  dem::CrackRecord rec;
+  std::vector<long> row_lines;   ///< the file line of each crack
+  Specimen sp;
+  std::vector<double> series;    ///< box sizes (m)
+  std::optional<LoadCurve> curve;
+  long bonds = -1;               ///< bonds at the start of loading (-1: unknown)
+  std::string bonds_source;
+  double end_strain = 0;
+  std::vector<StrainState> states;
+  std::vector<StateResult> results, null_results;  ///< per state: the record's cracks, the null model's
+  std::vector<double> wide;                        ///< the wide count's box sizes (issue 19)
+  std::vector<ScalingResult> wide_results, wide_null;
+  std::vector<EquationFit> fits;
+  int spearman_states = 0;
+  std::optional<double> rho, cross;
+  std::optional<BondCheck> check;
+  std::vector<std::string> figures;
+
+  /// The record, the specimen, the box series, the loading curve and the bond count, checked.
+  void read_inputs();
+  /// The states to count: --all, --strains, or the paper's strains, the same fractions of the
+  /// peak and the broken fractions.
+  void choose_states();
+  /// Box counts and D of every state, for the record and its null model; the wide count; the fits.
+  void analyse();
+  /// table.csv, local_slopes.csv, fits.csv.
+  void write_tables() const;
+  Json summary_json(double seconds) const;
+  /// The report printed at the end.
+  std::string report() const;
+
+  std::optional<double> d_wide(const std::vector<ScalingResult>& v, std::size_t i) const {
+    return i < v.size() && v[i].range ? std::optional<double>(v[i].range->fit.dimension) : std::nullopt;
+  }
+  std::optional<double> d_null(std::size_t i) const {
+    return null_results[i].fit ? std::optional<double>(null_results[i].fit->dimension) : std::nullopt;
+  }
+  /// ln(N(a_k+1)/N(a_k)) / ln(a_k/a_k+1) between neighbouring box sizes (null where a count is 0).
+  Json local_slopes(const StateResult& r) const;
+  Json state_table_json() const;
+  Json fits_json() const;
+  Json paper_comparison_json() const;
+  /// D at the paper's final damage (7.5% broken, its Fig. 22), and DP at its last strain.
+  Json d_at_paper_damage() const;
+  Json dp_at_paper_end() const;
+};
+
+void CracksRun::read_inputs() {
+  rec = dem::read_cracks_csv(opt.cracks_path);
   if (rec.cracks.empty()) throw dem::InputError("'--cracks' " + opt.cracks_path + ": the record holds no cracks");
-  const std::vector<long> row_lines = data_row_lines(opt.cracks_path);
+  row_lines = data_row_lines(opt.cracks_path);
   for (std::size_t k = 0; k < rec.cracks.size(); ++k)
     if (!(rec.cracks[k].axial_strain >= 0))
       throw dem::InputError("'--cracks' " + opt.cracks_path + (k < row_lines.size() ? " line " + std::to_string(row_lines[k]) : "") +
                             ": crack " + std::to_string(rec.cracks[k].id) + " has axial_strain " + g(rec.cracks[k].axial_strain) +
                             ", before the loading began (strains are fractions from the start of loading, compression positive)");
-  const Specimen sp = specimen_of(rec, row_lines, opt.cracks_path);
-  const std::vector<double> series = box_series(sp, rec, bo);
-  std::optional<LoadCurve> curve;
+  sp = specimen_of(rec, row_lines, opt.cracks_path);
+  series = box_series(sp, rec, bo);
   if (!opt.ss_path.empty()) curve = load_curve_of(dem::read_stress_strain_csv(opt.ss_path), opt.ss_path);
-  long bonds = rec.n_bonds;
-  std::string bonds_source = rec.n_bonds >= 0 ? "# n_bonds" : "none";
+  bonds = rec.n_bonds;
+  bonds_source = rec.n_bonds >= 0 ? "# n_bonds" : "none";
   if (opt.bonds_given) {
     if (rec.n_bonds >= 0 && rec.n_bonds != opt.bonds)
       std::cerr << "warning: '--bonds' " << opt.bonds << " overrides the record's '# n_bonds " << rec.n_bonds << "'\n";
@@ -162,10 +217,11 @@ Json run_cracks(const CracksOptions& opt) {
   if (bonds <= 0) std::cerr << "warning: no bond count ('# n_bonds' in the record or '--bonds'): DP is not computed\n";
   double last_crack = 0;
   for (const auto& c : rec.cracks) last_crack = std::max(last_crack, c.axial_strain);
-  const double end_strain = curve ? std::max(curve->end_strain, last_crack) : last_crack;
+  end_strain = curve ? std::max(curve->end_strain, last_crack) : last_crack;
 
-  // States.
-  std::vector<StrainState> states;
+}
+
+void CracksRun::choose_states() {
   if (opt.all) {
     states.push_back({end_strain, "all", -1});
   } else if (!opt.strains.empty()) {
@@ -199,16 +255,15 @@ Json run_cracks(const CracksOptions& opt) {
                             "); use '--strains' or '--all'");
   }
 
-  std::vector<StateResult> results;
+}
+
+void CracksRun::analyse() {
   for (const auto& st : states) results.push_back(analyse_state(rec, sp, series, bo, st, bonds, curve));
   // The null model: the same cracks at random places and orientations, the same boxes.
   const dem::CrackRecord null_rec = null_record(rec, sp, opt.null_seed);
-  std::vector<StateResult> null_results;
   for (const auto& st : states) null_results.push_back(analyse_state(null_rec, sp, series, bo, st, bonds, curve));
   // The wide count (issue 19): every state over 1.5 decades or more, D over the range its local
   // slopes show; the null model by the same rule.
-  std::vector<double> wide;
-  std::vector<ScalingResult> wide_results, wide_null;
   if (opt.scaling.enabled) {
     wide = scaling_series(sp, rec, opt.scaling);
     for (const auto& st : states) {
@@ -216,21 +271,25 @@ Json run_cracks(const CracksOptions& opt) {
       wide_null.push_back(analyse_scaling(null_rec, sp, wide, bo, st, curve, opt.scaling));
     }
   }
-  auto d_wide = [&](const std::vector<ScalingResult>& v, std::size_t i) -> std::optional<double> {
-    return i < v.size() && v[i].range ? std::optional<double>(v[i].range->fit.dimension) : std::nullopt;
-  };
-  auto d_null = [&](std::size_t i) -> std::optional<double> {
-    return null_results[i].fit ? std::optional<double>(null_results[i].fit->dimension) : std::nullopt;
-  };
-  const auto fits = fit_equations(results, curve);
-  int spearman_states = 0;
-  const auto rho = spearman_d_strain(results, 20, &spearman_states);
-  const auto cross = d_crosses_one(results);
-  std::optional<BondCheck> check;
+  fits = fit_equations(results, curve);
+  spearman_states = 0;
+  rho = spearman_d_strain(results, 20, &spearman_states);
+  cross = d_crosses_one(results);
   if (curve && !curve->broken_bonds.empty()) check = check_broken_bonds(rec, *curve);
 
-  // Outputs.
-  app::make_output_dir(opt.out);
+}
+
+Json CracksRun::local_slopes(const StateResult& r) const {
+  Json s = Json::array();
+  for (std::size_t k = 0; k + 1 < r.counts.size(); ++k) {
+    const double n0 = r.counts[k].count, n1 = r.counts[k + 1].count;
+    if (n0 > 0 && n1 > 0) s.push_back(std::log(n1 / n0) / std::log(series[k] / series[k + 1]));
+    else s.push_back(nullptr);
+  }
+  return s;
+}
+
+void CracksRun::write_tables() const {
   {
     std::ostringstream t;
     t << "# sedrock-cracks table: one state a row; N_at_<a>mm = boxes met at box size a (all sizes of the series;"
@@ -261,15 +320,6 @@ Json run_cracks(const CracksOptions& opt) {
     }
     dem::write_file_atomic(opt.out + "/table.csv", t.str());
   }
-  auto local_slopes = [&](const StateResult& r) {
-    Json s = Json::array();
-    for (std::size_t k = 0; k + 1 < r.counts.size(); ++k) {
-      const double n0 = r.counts[k].count, n1 = r.counts[k + 1].count;
-      if (n0 > 0 && n1 > 0) s.push_back(std::log(n1 / n0) / std::log(series[k] / series[k + 1]));
-      else s.push_back(nullptr);
-    }
-    return s;
-  };
   {
     std::ostringstream t;
     t << "# local slopes ln(N(a_k+1)/N(a_k)) / ln(a_k/a_k+1) between neighbouring box sizes (mm)\nstate,set,strain";
@@ -301,12 +351,9 @@ Json run_cracks(const CracksOptions& opt) {
     }
     dem::write_file_atomic(opt.out + "/fits.csv", t.str());
   }
-  auto figures = write_figures(opt.out, {rec, sp, results, fits, curve, bonds});
-  if (opt.scaling.enabled) {
-    write_scaling_csv(opt.out, results, wide_results, wide_null);
-    for (auto& f : write_scaling_figures(opt.out, results, wide_results, curve)) figures.push_back(f);
-  }
+}
 
+Json CracksRun::state_table_json() const {
   Json table = Json::array();
   for (std::size_t i = 0; i < results.size(); ++i) {
     const StateResult& r = results[i];
@@ -338,6 +385,10 @@ Json run_cracks(const CracksOptions& opt) {
                      {"scaling", i < wide_results.size() ? scaling_json(wide_results[i], wide_null[i]) : Json(nullptr)},
                      {"note", r.note}});
   }
+  return table;
+}
+
+Json CracksRun::fits_json() const {
   Json jf = Json::object();
   for (const auto& e : fits) {
     Json j{{"x", e.x_name}, {"n", e.x.size()}};
@@ -359,6 +410,10 @@ Json run_cracks(const CracksOptions& opt) {
     j["note"] = e.note;
     jf[e.name] = j;
   }
+  return jf;
+}
+
+Json CracksRun::paper_comparison_json() const {
   Json comparison = Json::array();
   for (int i = 0; i < 10; ++i) {
     Json row{{"paper_strain", kPaperStrains[std::size_t(i)]}, {"paper_D", kPaperD[std::size_t(i)]},
@@ -368,6 +423,10 @@ Json run_cracks(const CracksOptions& opt) {
         row[r.state.set == "paper" ? "D_at_paper_strain" : "D_at_same_fraction_of_peak"] = r.fit->dimension;
     comparison.push_back(row);
   }
+  return comparison;
+}
+
+Json CracksRun::d_at_paper_damage() const {
   // At equal damage: the paper's last state (0.714%, D = 1.38) is where about 7.5% of its bonds
   // had broken (its Fig. 22), the one broken fraction the paper gives with a D.
   Json at_paper_damage = nullptr;
@@ -381,12 +440,20 @@ Json run_cracks(const CracksOptions& opt) {
                          {"paper_D", kPaperD[9]},
                          {"paper_state", "0.714%, where about 7.5% of the paper's bonds had broken (Fig. 22)"}};
   }
+  return at_paper_damage;
+}
+
+Json CracksRun::dp_at_paper_end() const {
   Json dp714 = nullptr;
   for (const auto& r : results)
     if (r.state.set == "paper" && r.state.paper_index == 9 && r.dp) dp714 = {{"DP", *r.dp}, {"paper_DP", 0.075}};
+  return dp714;
+}
+
+Json CracksRun::summary_json(double seconds) const {
   const double width = sp.width();
   const int grids = sp.dimension == 3 ? opt.offsets * opt.offsets * opt.offsets : opt.offsets * opt.offsets;
-  Json summary{
+  return Json{
       {"app", "sedrock-cracks"},
       {"input_cracks", opt.cracks_path},
       {"input_stress_strain", opt.ss_path.empty() ? Json(nullptr) : Json(opt.ss_path)},
@@ -410,16 +477,16 @@ Json run_cracks(const CracksOptions& opt) {
                                "uniformly random orientations, counted with the same boxes"}}},
       {"peak", curve ? Json{{"strain", curve->peak_strain}, {"stress_pa", curve->peak_stress_pa}} : Json(nullptr)},
       {"end_strain", end_strain},
-      {"table", table},
-      {"fits", jf},
+      {"table", state_table_json()},
+      {"fits", fits_json()},
       {"spearman_D_strain", rho ? Json{{"rho", *rho}, {"states", spearman_states}, {"min_cracks", 20}} : Json(nullptr)},
       {"D_crosses_1",
        cross ? Json{{"strain", *cross},
                     {"relative_to_peak", curve ? (*cross <= curve->peak_strain ? "before" : "after") : "unknown"}}
              : Json(nullptr)},
-      {"paper_comparison", comparison},
-      {"DP_at_0.714pct", dp714},
-      {"D_at_paper_final_damage", at_paper_damage},
+      {"paper_comparison", paper_comparison_json()},
+      {"DP_at_0.714pct", dp_at_paper_end()},
+      {"D_at_paper_final_damage", d_at_paper_damage()},
       {"broken_fractions", opt.broken_fractions},
       {"scaling", opt.scaling.enabled
                       ? Json{{"box_sizes_m", wide},
@@ -437,13 +504,14 @@ Json run_cracks(const CracksOptions& opt) {
                                           {"first_mismatch_record", check->first_record}}
                                    : Json(nullptr)},
       {"figures", figures},
-      {"wall_seconds", clock.seconds()},
+      {"wall_seconds", seconds},
       {"seed", nullptr},  // no random draws
       {"config", {{"strains", opt.strains}, {"all", opt.all}, {"box_min_m", opt_json(bo.box_min_m)},
                   {"box_max_m", opt_json(bo.box_max_m)}, {"bonds", opt.bonds_given ? Json(opt.bonds) : Json(nullptr)}}}};
-  app::write_summary(opt.out, summary);
+}
 
-  // Report.
+std::string CracksRun::report() const {
+  const int grids = sp.dimension == 3 ? opt.offsets * opt.offsets * opt.offsets : opt.offsets * opt.offsets;
   std::ostringstream o;
   o << "sedrock-cracks: " << rec.cracks.size() << " cracks (" << sp.dimension << "D), specimen "
     << mm(sp.box.extent(0)) << " x " << mm(sp.box.extent(1)) << (sp.dimension == 3 ? " x " + mm(sp.box.extent(2)) : "")
@@ -506,9 +574,31 @@ Json run_cracks(const CracksOptions& opt) {
     o << "\n";
   }
   o << "  wrote table.csv, local_slopes.csv, fits.csv, " << (opt.scaling.enabled ? "scaling.csv, " : "") << "summary.json and " << figures.size() << " figures to " << opt.out << "\n";
-  std::cout << o.str();
-  if (check && check->mismatches)
-    std::cerr << "warning: the broken_bonds column disagrees with the crack record on " << check->mismatches << " rows\n";
+  return o.str();
+}
+
+}  // namespace
+
+Json run_cracks(const CracksOptions& opt) {
+  if (opt.cracks_path.empty()) throw dem::InputError("'--cracks' (config key 'cracks') is required: the crack record");
+  app::Stopwatch clock;
+  CracksRun run(opt);
+  run.read_inputs();
+  run.choose_states();
+  run.analyse();
+  app::make_output_dir(opt.out);
+  run.write_tables();
+  run.figures = write_figures(opt.out, {run.rec, run.sp, run.results, run.fits, run.curve, run.bonds});
+  if (opt.scaling.enabled) {
+    write_scaling_csv(opt.out, run.results, run.wide_results, run.wide_null);
+    for (auto& f : write_scaling_figures(opt.out, run.results, run.wide_results, run.curve)) run.figures.push_back(f);
+  }
+
+  const Json summary = run.summary_json(clock.seconds());
+  app::write_summary(opt.out, summary);
+  std::cout << run.report();
+  if (run.check && run.check->mismatches)
+    std::cerr << "warning: the broken_bonds column disagrees with the crack record on " << run.check->mismatches << " rows\n";
   return summary;
 }
 
