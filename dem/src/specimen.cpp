@@ -103,11 +103,13 @@ void check_specimen_plan(const SpecimenPlan& plan, const SystemConfig& config) {
                      " needed: the genesis would have to grow them far beyond r_max); use more grains or a smaller box");
 }
 
-System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, SpecimenReport& report,
-                     const RunHooks& hooks) {
-  check_specimen_plan(plan, config);
-  const int nd = plan.dimension;
+namespace {
 
+/// 1. The radii drawn and the grains placed at a reduced size (a solid fraction of
+/// `placement_solid_fraction`) in the box, frictionless and undamped but for the local damping;
+/// `shrink` is the placement's radius factor.
+System placed_system(const SpecimenPlan& plan, const SystemConfig& config, double& shrink) {
+  const int nd = plan.dimension;
   // 1. Draw the radii and place the grains at a reduced size.
   Random rng(plan.seed);
   std::vector<double> r(std::size_t(plan.n_grains));
@@ -115,7 +117,7 @@ System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, Speci
   Box box;
   for (int a = 0; a < nd; ++a) box.hi[std::size_t(a)] = plan.size_m[std::size_t(a)];
   const double frac_full = solid_fraction(r, box, nd);
-  const double shrink = std::pow(plan.placement_solid_fraction / frac_full, 1.0 / nd);
+  shrink = std::pow(plan.placement_solid_fraction / frac_full, 1.0 / nd);
   std::vector<double> r0(r.size());
   for (std::size_t i = 0; i < r.size(); ++i) r0[i] = r[i] * std::min(shrink, 1.0);
   PlacementOptions po;
@@ -138,14 +140,25 @@ System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, Speci
   for (int w = 0; w < sys.wall_count(); ++w) sys.set_wall_friction(w, 0.0);
   sys.initialize();
   sys.set_stats_interval(1000);
+  return sys;
 
-  // 2. Grow every radius until the mean wall stress reaches the seating stress: at a constant rate
-  // before the first load, then at a rate proportional to the stress error (shrinking if above).
-  const auto t0 = std::chrono::steady_clock::now();
-  const double target = plan.seating_stress_pa;
-  double factor = std::min(shrink, 1.0);
-  long s = 0;
-  auto progress = [&](double figure) {
+}
+
+/// The genesis's running state: the system, its step count and radius factor, and the protocol's
+/// steps (grow fast, seat by cycles, treat floaters).
+struct Genesis {
+  const SpecimenPlan& plan;
+  const SystemConfig& config;
+  const RunHooks& hooks;
+  System sys;
+  double factor;                 ///< the radii's factor from the drawn sizes
+  long s = 0;                    ///< steps so far
+  double r_mean = 0;             ///< the mean radius after the fast growth
+  double target;                 ///< the seating stress (Pa)
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  int nd() const { return plan.dimension; }
+
+  void progress(double figure) const {
     if (hooks.progress && hooks.progress_every > 0 && s % hooks.progress_every == 0) {
       Progress p;
       p.step = s;
@@ -154,7 +167,20 @@ System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, Speci
       p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       hooks.progress(p);
     }
-  };
+  }
+  /// Radii grow fast up to a solid fraction safely below jamming, with drag.
+  void grow_fast();
+  /// Cycles of relaxation and uniform radius change until the mean wall stress is within the
+  /// tolerance of the target (true) or `jam_max_cycles` are spent (false).
+  bool seat(int& cycles);
+  /// Throws SimulationError when 'max_steps' ran out.
+  void check_steps() const;
+  /// 3. Floaters grown to touch, wedged grains trimmed; returns the rounds done.
+  int treat_floaters();
+};
+
+void Genesis::grow_fast() {
+  const int nd = this->nd();
   // Radii grow fast (`growth_per_step`) up to a solid fraction safely below jamming, with a viscous
   // drag on every grain so that the kinetic energy the growth feeds in is taken out (local damping
   // alone does not slow a grain in free flight, and a "hot" pack presses on the walls without being
@@ -176,56 +202,57 @@ System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, Speci
     progress(mean_wall_stress(sys));
   }
   sys.set_time_step(config.dt_s * std::min(1.0, std::pow(factor, 0.5 * nd)));
-  const double r_mean = 0.5 * (plan.r_min_m + plan.r_max_m) * factor;
-  // Cycles of relaxation and uniform radius change until the mean wall stress is within the
-  // tolerance of the target (true) or `jam_max_cycles` are spent (false).
-  auto seat = [&](int& cycles) {
-    double growth = plan.jam_growth;
-    bool was_above = false;
-    for (cycles = 0; cycles < plan.jam_max_cycles && s < plan.max_steps; ++cycles) {
-      // Relax: until the unbalanced-force ratio is below `relax_ratio` (checked every 100 steps).
-      sys.set_stats_interval(100);
-      for (long k = 0; k < plan.relax_max_steps && s < plan.max_steps; ++k, ++s) {
-        sys.step();
-        progress(mean_wall_stress(sys));
-        if (k % 100 != 99) continue;
-        if (sys.stats().contacts > 0 && sys.stats().mean_ratio() < plan.relax_ratio) break;
-        // An unjammed pack (no wall stress to speak of) flows on without reaching a small ratio:
-        // nothing to wait for.
-        if (k >= 2000 && mean_wall_stress(sys) < 1e-3 * target) break;
-      }
-      const double sigma = mean_wall_stress(sys);
-      if (std::abs(sigma - target) <= plan.seating_tolerance * target) return true;
-      const double mean_ov = mean_overlap_m(sys);
-      if (std::getenv("SEDROCK_DEBUG_GENESIS"))
-        std::fprintf(stderr, "seat %d step %ld sigma %.4g mean_ov %.4g factor %.9f ratio %.3g growth %.3g\n", cycles, s,
-                     sigma, mean_ov, factor, sys.stats().mean_ratio(), growth);
-      // Unjammed (no stress to speak of): grow by `growth`, a quarter of the last after every
-      // overshoot. Jammed: a uniform radius change dr changes every overlap by 2 dr and the stress
-      // follows the mean overlap, so dr = mean_ov (target/sigma - 1)/2, but never a shrink of more
-      // than a quarter of the mean overlap per cycle (contact forces are spread widely, and a larger
-      // shrink opens most contacts and unjams the pack).
-      double dr;
-      if (sigma < 0.05 * target || mean_ov <= 0) {
-        if (was_above) growth *= 0.25;
-        dr = growth * r_mean;
-      } else {
-        dr = std::clamp(0.5 * mean_ov * (target / sigma - 1), -0.25 * mean_ov, growth * r_mean);
-      }
-      was_above = sigma > target;
-      sys.scale_radii(1 + dr / r_mean);
-      factor *= 1 + dr / r_mean;
+  r_mean = 0.5 * (plan.r_min_m + plan.r_max_m) * factor;
+}
+
+bool Genesis::seat(int& cycles) {
+  double growth = plan.jam_growth;
+  bool was_above = false;
+  for (cycles = 0; cycles < plan.jam_max_cycles && s < plan.max_steps; ++cycles) {
+    // Relax: until the unbalanced-force ratio is below `relax_ratio` (checked every 100 steps).
+    sys.set_stats_interval(100);
+    for (long k = 0; k < plan.relax_max_steps && s < plan.max_steps; ++k, ++s) {
+      sys.step();
+      progress(mean_wall_stress(sys));
+      if (k % 100 != 99) continue;
+      if (sys.stats().contacts > 0 && sys.stats().mean_ratio() < plan.relax_ratio) break;
+      // An unjammed pack (no wall stress to speak of) flows on without reaching a small ratio:
+      // nothing to wait for.
+      if (k >= 2000 && mean_wall_stress(sys) < 1e-3 * target) break;
     }
-    return false;
-  };
-  auto check_steps = [&] {
-    if (s >= plan.max_steps)
-      throw SimulationError("specimen genesis did not reach the seating stress " + std::to_string(target) +
-                            " Pa within 'max_steps' = " + std::to_string(plan.max_steps) + " (mean wall stress " +
-                            std::to_string(mean_wall_stress(sys)) + " Pa)");
-  };
-  report.seating_reached = seat(report.jam_cycles);
-  check_steps();
+    const double sigma = mean_wall_stress(sys);
+    if (std::abs(sigma - target) <= plan.seating_tolerance * target) return true;
+    const double mean_ov = mean_overlap_m(sys);
+    if (std::getenv("SEDROCK_DEBUG_GENESIS"))
+      std::fprintf(stderr, "seat %d step %ld sigma %.4g mean_ov %.4g factor %.9f ratio %.3g growth %.3g\n", cycles, s,
+                   sigma, mean_ov, factor, sys.stats().mean_ratio(), growth);
+    // Unjammed (no stress to speak of): grow by `growth`, a quarter of the last after every
+    // overshoot. Jammed: a uniform radius change dr changes every overlap by 2 dr and the stress
+    // follows the mean overlap, so dr = mean_ov (target/sigma - 1)/2, but never a shrink of more
+    // than a quarter of the mean overlap per cycle (contact forces are spread widely, and a larger
+    // shrink opens most contacts and unjams the pack).
+    double dr;
+    if (sigma < 0.05 * target || mean_ov <= 0) {
+      if (was_above) growth *= 0.25;
+      dr = growth * r_mean;
+    } else {
+      dr = std::clamp(0.5 * mean_ov * (target / sigma - 1), -0.25 * mean_ov, growth * r_mean);
+    }
+    was_above = sigma > target;
+    sys.scale_radii(1 + dr / r_mean);
+    factor *= 1 + dr / r_mean;
+  }
+  return false;
+}
+
+void Genesis::check_steps() const {
+  if (s >= plan.max_steps)
+    throw SimulationError("specimen genesis did not reach the seating stress " + std::to_string(target) +
+                          " Pa within 'max_steps' = " + std::to_string(plan.max_steps) + " (mean wall stress " +
+                          std::to_string(mean_wall_stress(sys)) + " Pa)");
+}
+
+int Genesis::treat_floaters() {
   // 3. Floaters: a grain with fewer than min_contacts contacts (walls included) grows just enough
   // to touch its min_contacts-th nearest neighbour (surface to surface) with the pack's mean
   // overlap, if that takes no more than `floater_growth` of its radius. Growing into a cage it
@@ -233,7 +260,6 @@ System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, Speci
   // force), so every grain once a floater is then trimmed: shrunk until its min_contacts-th contact
   // has the mean overlap. Rounds of both, each followed by `relax_steps`, until nothing changes or
   // `floater_rounds` are done; the walls stay where they are.
-  report.floaters_initial = count_floaters(sys, plan.min_contacts);
   std::vector<char> treated(sys.size(), 0);
   int rounds = 0;
   for (; rounds < plan.floater_rounds; ++rounds) {
@@ -263,10 +289,32 @@ System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, Speci
     if (changed == 0) break;
     for (long k = 0; k < plan.relax_steps; ++k, ++s) sys.step();
   }
+  return rounds;
+}
+
+}  // namespace
+
+System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, SpecimenReport& report,
+                     const RunHooks& hooks) {
+  check_specimen_plan(plan, config);
+  const int nd = plan.dimension;
+  double shrink = 1;
+  System placed = placed_system(plan, config, shrink);
+  // 2. Grow every radius until the mean wall stress reaches the seating stress: at a constant rate
+  // before the first load, then at a rate proportional to the stress error (shrinking if above).
+  Genesis g{plan, config, hooks, std::move(placed), std::min(shrink, 1.0), 0, 0, plan.seating_stress_pa};
+  g.grow_fast();
+  report.seating_reached = g.seat(report.jam_cycles);
+  g.check_steps();
+  report.floaters_initial = count_floaters(g.sys, plan.min_contacts);
+  const int rounds = g.treat_floaters();
   // The floaters raise the stress a little; the uniform cycles bring it back.
-  report.floaters_after_growth = count_floaters(sys, plan.min_contacts);
-  report.seating_reached = seat(report.reseat_cycles);
-  check_steps();
+  report.floaters_after_growth = count_floaters(g.sys, plan.min_contacts);
+  report.seating_reached = g.seat(report.reseat_cycles);
+  g.check_steps();
+  System& sys = g.sys;
+  const long s = g.s;
+  const double factor = g.factor;
   sys.set_damping(plan.genesis_local_damping, 0.0);
   report.floaters_final = count_floaters(sys, plan.min_contacts);
   for (int w = 0; w < sys.wall_count(); ++w) sys.set_wall_velocity(w, Vec3::Zero());
@@ -290,7 +338,7 @@ System make_specimen(const SpecimenPlan& plan, const SystemConfig& config, Speci
     sys.set_velocity(int(i), Vec3::Zero());
     sys.set_angular_velocity(int(i), Vec3::Zero());
   }
-  return sys;
+  return std::move(g.sys);
 }
 
 System specimen_from_pack(const Pack& pack, const SystemConfig& config, double max_overlap_fraction) {

@@ -13,17 +13,25 @@
 
 namespace sedrock::app {
 
-void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
+namespace {
+
+// The sections of sedrock-biaxial's config, read in this order (the first bad key is reported).
+
+/// The dimension, the seed and the scale (with their flags).
+void read_run_basics(Config& c, const BiaxialFlags& f, RunSpec& spec) {
   const auto& given = f.given;
   { const int cfg_dim = int(c.integer("dimension", 2)); spec.dimension = given_or(given, "--dim", f.dim, cfg_dim); }
   if (spec.dimension != 2 && spec.dimension != 3) throw dem::InputError("'dimension' must be 2 or 3");
-  const int nd = spec.dimension;
   const long cfg_seed = c.integer("seed", 1);
   if (!given.count("--seed") && cfg_seed < 0) throw dem::InputError("'seed' must be >= 0, got " + std::to_string(cfg_seed));
   spec.seed = std::uint64_t(given_or<long long>(given, "--seed", f.seed, cfg_seed));
   { const double cfg = c.number("specimen.scale", 1.0); spec.scale = given_or(given, "--scale", f.scale, cfg); }
   require_positive(spec.scale, "specimen.scale");
 
+}
+
+void read_specimen_section(Config& c, RunSpec& spec) {
+  const int nd = spec.dimension;
   // [specimen] — the paper's 40 mm × 60 mm box of 12,130 disks (3D: a 4 × 4 × 6 mm box by default).
   auto& sp = spec.specimen;
   sp.dimension = nd;
@@ -77,6 +85,11 @@ void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
   require_positive(sp.floater_growth, "specimen.floater_growth");
   if (sp.max_steps < 1) throw dem::InputError("'specimen.max_steps' must be >= 1");
 
+}
+
+void read_material_section(Config& c, const BiaxialFlags& f, RunSpec& spec) {
+  const int nd = spec.dimension;
+  const auto& sp = spec.specimen;
   // [material] — grain ("ball") stiffnesses; a contact is the two in series.
   auto& m = spec.system.material;
   m.density_kg_m3 = c.number("material.density_kg_m3", 2646.0);
@@ -101,6 +114,9 @@ void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
   if (!(spec.local_damping >= 0 && spec.local_damping < 1)) throw dem::InputError("'material.local_damping' must lie in [0, 1)");
   require_nonneg(spec.alpha_bar, "material.alpha_bar");
 
+}
+
+void read_bonds_section(Config& c, RunSpec& spec) {
   // [bonds] — the paper's Gaussian strengths.
   auto& st = spec.strengths;
   st.normal_mean_pa = c.number("bonds.normal_strength_mean_pa", 110e6);
@@ -113,6 +129,11 @@ void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
   require_nonneg(st.shear_sd_pa, "bonds.shear_strength_sd_pa");
   spec.redraw_strengths = c.boolean("bonds.redraw", false);
 
+}
+
+void read_test_section(Config& c, const BiaxialFlags& f, RunSpec& spec) {
+  const auto& given = f.given;
+  auto& sp = spec.specimen;
   // [test]
   auto& t = spec.test;
   { const double cfg = c.number("test.confining_stress_pa", 28e6); t.confining_stress_pa = given_or(given, "--confining-stress", f.p3, cfg); }
@@ -136,6 +157,14 @@ void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
   sp.seating_stress_pa = c.number("specimen.seating_stress_pa", 0.01 * t.confining_stress_pa);
   require_positive(sp.seating_stress_pa, "specimen.seating_stress_pa");
 
+}
+
+void read_solver_section(Config& c, const BiaxialFlags& f, RunSpec& spec) {
+  const auto& given = f.given;
+  const int nd = spec.dimension;
+  const auto& sp = spec.specimen;
+  const auto& m = spec.system.material;
+  const auto& t = spec.test;
   // [solver]
   auto& sc = spec.system;
   sc.dimension = nd;
@@ -167,13 +196,29 @@ void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
   if (spec.bonding_gap_m >= sc.skin_m && sc.skin_m > 0)
     throw dem::InputError("'specimen.bonding_gap_m' must be smaller than 'solver.skin_m'");
 
+}
+
+void read_output_section(Config& c, const BiaxialFlags& f, RunSpec& spec) {
+  const auto& given = f.given;
   spec.checkpoint_every = given_or(given, "--checkpoint-every", f.checkpoint_every, c.integer("output.checkpoint_every", 200000));
   spec.checkpoint_every_wall_s = given_or(given, "--checkpoint-every-wall-s", f.checkpoint_wall, c.number("output.checkpoint_every_wall_s", 0.0));
   check_checkpoint_wall_s(spec.checkpoint_every_wall_s);
   spec.progress_every = c.integer("output.progress_every", 20000);
   if (spec.checkpoint_every < 0 || spec.progress_every < 0)
     throw dem::InputError("'output.checkpoint_every' and 'output.progress_every' must be >= 0");
-  sp.seed = spec.seed;
+}
+
+}  // namespace
+
+void read_run_spec_config(Config& c, const BiaxialFlags& f, RunSpec& spec) {
+  read_run_basics(c, f, spec);
+  read_specimen_section(c, spec);
+  read_material_section(c, f, spec);
+  read_bonds_section(c, spec);
+  read_test_section(c, f, spec);
+  read_solver_section(c, f, spec);
+  read_output_section(c, f, spec);
+  spec.specimen.seed = spec.seed;
   c.reject_unknown();
 }
 

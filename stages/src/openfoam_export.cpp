@@ -30,21 +30,18 @@ void write(const fs::path& p, const std::string& text) {
   dem::write_file_atomic(p.string(), text);
 }
 
-/// One case: the sample along `axis` between reservoirs of `layers` voxel layers.
-Json write_case(const voxel::LabelVolume& v, int axis, int layers, const fs::path& dir, double nu_m2_s,
-                double dp_kinematic) {
-  voxel::TransportBoundaries sealed;  // lateral faces as walls: what the case can express
-  sealed.reservoir_layers = layers;
-  const voxel::PoreGraph g = voxel::build_pore_graph(v, axis, sealed, layers);
-  if (!g.percolates)
-    throw voxel::InputError(std::string("export-openfoam: no connected pore path along ") + kAxis[axis] +
-                            ": simpleFoam would have no flow to solve");
-  const double h_um = v.lattice.voxel_m * 1e6;
-  const auto& d = g.dims;  // the sample plus the reservoirs
-  // Lower corner of the domain in µm: the sample's origin, moved back by the inlet reservoir.
-  std::array<double, 3> lo{v.lattice.origin_m[0] * 1e6, v.lattice.origin_m[1] * 1e6, v.lattice.origin_m[2] * 1e6};
-  lo[axis] -= layers * h_um;
-  std::array<double, 3> hi{lo[0] + d[0] * h_um, lo[1] + d[1] * h_um, lo[2] + d[2] * h_um};
+/// The case's corners in µm (the sample plus its reservoirs) and its cells per axis.
+struct CaseBox {
+  std::array<double, 3> lo, hi;
+  std::array<std::int64_t, 3> d;
+  double h_um;
+};
+
+/// system/blockMeshDict: one hex block at voxel resolution; inlet, outlet and walls patches.
+void write_block_mesh(const fs::path& dir, const CaseBox& b, int axis) {
+  const auto& lo = b.lo;
+  const auto& hi = b.hi;
+  const auto& d = b.d;
   std::ostringstream bm;
   bm.precision(12);
   bm << header("dictionary", "blockMeshDict") << "convertToMeters 1e-6;  // vertices in micrometres\n\nvertices\n(\n";
@@ -66,16 +63,13 @@ Json write_case(const voxel::LabelVolume& v, int axis, int layers, const fs::pat
     if (a != axis) bm << faces[a][0] << " " << faces[a][1] << " ";
   bm << ");\n    }\n);\n\nmergePatchPairs ();\n";
   write(dir / "system/blockMeshDict", bm.str());
-  // The fluid cells: blockMesh numbers the cells of one block x fastest.
-  std::ostringstream set;
-  set << header("cellSet", "fluid", "constant/polyMesh/sets") << g.node_count() << "\n(\n";
-  for (std::int64_t n = 0; n < g.node_count(); ++n) {
-    const auto& c = g.coords[n];
-    set << (std::int64_t(c[2]) * d[1] + c[1]) * d[0] + c[0] << "\n";
-  }
-  set << ")\n";
-  write(dir / "sedrock/fluid", set.str());
-  // The reservoir layers next to the sample's faces, for the mean pressures.
+}
+
+/// system/topoSetDict: the reservoir layers next to the sample's faces, for the mean pressures.
+void write_topo_set(const fs::path& dir, const CaseBox& b, int axis, int layers) {
+  const auto& lo = b.lo;
+  const auto& hi = b.hi;
+  const double h_um = b.h_um;
   std::array<double, 3> in_lo = lo, in_hi = hi, out_lo = lo, out_hi = hi;
   in_lo[axis] = lo[axis] + (layers - 1) * h_um;
   in_hi[axis] = lo[axis] + layers * h_um;
@@ -97,6 +91,10 @@ Json write_case(const voxel::LabelVolume& v, int axis, int layers, const fs::pat
   }
   ts << ");\n";
   write(dir / "system/topoSetDict", ts.str());
+}
+
+/// system/controlDict, with the outlet and inlet fluxes and the layers' mean pressures logged.
+void write_control_dict(const fs::path& dir) {
   std::ostringstream cd;
   cd << header("dictionary", "controlDict")
      << "application     simpleFoam;\nstartFrom       latestTime;\nstartTime       0;\nstopAt          endTime;\n"
@@ -113,6 +111,10 @@ Json write_case(const voxel::LabelVolume& v, int axis, int layers, const fs::pat
        << "        writeFields false;\n        writeControl timeStep;\n        writeInterval 1;\n        log false;\n    }\n";
   cd << "}\n";
   write(dir / "system/controlDict", cd.str());
+}
+
+/// system/fvSchemes, fvSolution and decomposeParDict.
+void write_solver_dicts(const fs::path& dir, int axis) {
   write(dir / "system/fvSchemes",
         header("dictionary", "fvSchemes") +
             "ddtSchemes { default steadyState; }\ngradSchemes { default Gauss linear; }\n"
@@ -134,6 +136,10 @@ Json write_case(const voxel::LabelVolume& v, int axis, int layers, const fs::pat
   write(dir / "system/decomposeParDict",
         header("dictionary", "decomposeParDict") + "numberOfSubdomains 2;\nmethod simple;\nsimpleCoeffs\n{\n    n " +
             slabs + ";\n    delta 0.001;\n}\n");
+}
+
+/// constant/ (Newtonian, laminar) and the initial fields p and U.
+void write_fields(const fs::path& dir, double nu_m2_s, double dp_kinematic) {
   std::ostringstream tp;
   tp.precision(12);
   tp << header("dictionary", "transportProperties") << "transportModel Newtonian;\nnu " << nu_m2_s << ";\n";
@@ -149,6 +155,11 @@ Json write_case(const voxel::LabelVolume& v, int axis, int layers, const fs::pat
         header("volVectorField", "U", "0") +
             "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (0 0 0);\n\nboundaryField\n{\n"
             "    inlet { type zeroGradient; }\n    outlet { type zeroGradient; }\n    walls { type noSlip; }\n}\n");
+}
+
+/// permeability.py: k from simpleFoam's last iteration.
+void write_permeability_script(const fs::path& dir, const voxel::PoreGraph& g, const voxel::LabelVolume& v, double nu_m2_s,
+                               double dp_kinematic) {
   // The sample's length and cross-section, for k.
   const double length_m = g.sample_length * v.lattice.voxel_m;
   const double area_m2 = double(v.lattice.count()) / double(g.sample_length) * v.lattice.voxel_m * v.lattice.voxel_m;
@@ -181,6 +192,10 @@ Json write_case(const voxel::LabelVolume& v, int axis, int layers, const fs::pat
         "json.dump(result, open(os.path.join(here, 'permeability.json'), 'w'), indent=2)\n"
         "print(json.dumps(result, indent=2))\n";
   write(dir / "permeability.py", py.str());
+}
+
+/// Allrun [NP]: mesh, subset to the fluid cells, decompose, solve, measure.
+void write_allrun(const fs::path& dir, int axis) {
   const std::string allrun =
       "#!/bin/sh\n"
       "# Mesh and solve this case with Debian's OpenFOAM: ./Allrun [NP] (NP ranks: decomposePar + mpirun).\n"
@@ -204,6 +219,40 @@ Json write_case(const voxel::LabelVolume& v, int axis, int layers, const fs::pat
   write(dir / "Allrun", allrun);
   fs::permissions(dir / "Allrun", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add);
+}
+
+/// One case: the sample along `axis` between reservoirs of `layers` voxel layers.
+Json write_case(const voxel::LabelVolume& v, int axis, int layers, const fs::path& dir, double nu_m2_s,
+                double dp_kinematic) {
+  voxel::TransportBoundaries sealed;  // lateral faces as walls: what the case can express
+  sealed.reservoir_layers = layers;
+  const voxel::PoreGraph g = voxel::build_pore_graph(v, axis, sealed, layers);
+  if (!g.percolates)
+    throw voxel::InputError(std::string("export-openfoam: no connected pore path along ") + kAxis[axis] +
+                            ": simpleFoam would have no flow to solve");
+  const double h_um = v.lattice.voxel_m * 1e6;
+  const auto& d = g.dims;  // the sample plus the reservoirs
+  // Lower corner of the domain in µm: the sample's origin, moved back by the inlet reservoir.
+  std::array<double, 3> lo{v.lattice.origin_m[0] * 1e6, v.lattice.origin_m[1] * 1e6, v.lattice.origin_m[2] * 1e6};
+  lo[axis] -= layers * h_um;
+  std::array<double, 3> hi{lo[0] + d[0] * h_um, lo[1] + d[1] * h_um, lo[2] + d[2] * h_um};
+  const CaseBox box_um{lo, hi, {d[0], d[1], d[2]}, h_um};
+  write_block_mesh(dir, box_um, axis);
+  // The fluid cells: blockMesh numbers the cells of one block x fastest.
+  std::ostringstream set;
+  set << header("cellSet", "fluid", "constant/polyMesh/sets") << g.node_count() << "\n(\n";
+  for (std::int64_t n = 0; n < g.node_count(); ++n) {
+    const auto& c = g.coords[n];
+    set << (std::int64_t(c[2]) * d[1] + c[1]) * d[0] + c[0] << "\n";
+  }
+  set << ")\n";
+  write(dir / "sedrock/fluid", set.str());
+  write_topo_set(dir, box_um, axis, layers);
+  write_control_dict(dir);
+  write_solver_dicts(dir, axis);
+  write_fields(dir, nu_m2_s, dp_kinematic);
+  write_permeability_script(dir, g, v, nu_m2_s, dp_kinematic);
+  write_allrun(dir, axis);
   std::int64_t sample_cells = 0;
   for (std::int64_t n = 0; n < g.node_count(); ++n) sample_cells += (g.sample_coordinate(n) >= 0 && g.sample_coordinate(n) < g.sample_length);
   return Json{{"folder", dir.string()},

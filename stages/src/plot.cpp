@@ -606,6 +606,134 @@ void draw_marker(Canvas& cv, Marker m, double x, double y, double r, Colour c) {
 
 }  // namespace
 
+namespace {
+
+/// A plot's pixel frame: the font scale, the text and tick sizes, and the data rectangle.
+struct Frame {
+  double s = 1;
+  int si = 1, th = 0, tick_len = 0, pad = 0, left = 0, right = 0, top = 0, bottom = 0;
+};
+
+/// The reference lines and their labels (a later vertical label moves down past an earlier one).
+void draw_reference_lines(Canvas& cv, const std::vector<ReferenceLine>& refs, const Axis& xa, const Axis& ya, const Frame& f) {
+  const double s = f.s;
+  const int th = f.th, pad = f.pad, left = f.left, right = f.right, top = f.top, bottom = f.bottom;
+  auto tw = [&](const std::string& t) { return static_cast<int>(std::ceil(Canvas::text_width(t, s))); };
+  std::vector<std::array<int, 3>> vlabels;  // x0, x1, y of the vertical lines' labels drawn so far
+  for (const auto& r : refs) {
+    if (!(r.vertical ? xa : ya).valid(r.value)) continue;
+    if (r.vertical) {
+      const double p = xa.to_px(r.value);
+      cv.line(p, top, p, bottom, r.colour, 1.5);
+      if (!r.label.empty()) {
+        // Right of the line, or left of it where it would run past the frame's right edge. Two
+        // lines close together: the later label goes one line lower instead of over the first.
+        const int w = tw(r.label);
+        int x0 = static_cast<int>(p) + pad;
+        if (x0 + w > right - pad) x0 = std::max(left + pad, static_cast<int>(p) - pad - w);
+        const int x1 = x0 + w;
+        int y = top + pad;
+        for (bool moved = true; moved;) {
+          moved = false;
+          for (const auto& v : vlabels)
+            if (v[2] == y && x0 < v[1] + pad && v[0] < x1 + pad) {
+              y += th + pad;
+              moved = true;
+            }
+        }
+        vlabels.push_back({x0, x1, y});
+        cv.text(x0, y, r.label, r.colour, s);
+      }
+    } else {
+      const double p = ya.to_px(r.value);
+      cv.line(left, p, right, p, r.colour, 1.5);
+      if (!r.label.empty())
+        cv.text(right - pad, static_cast<int>(p) - pad, r.label, r.colour, s, HAlign::Right, VAlign::Bottom);
+    }
+  }
+}
+
+/// The series' lines and markers; returns the pixels they cover (for the legend's placement).
+std::vector<std::array<double, 2>> draw_series(Canvas& cv, const std::vector<Series>& series, const Axis& xa, const Axis& ya) {
+  std::vector<std::array<double, 2>> all_points;  // for the legend placement
+  for (const auto& se : series) {
+    std::vector<std::array<double, 2>> run;
+    auto flush = [&] {
+      if (se.draw_line && run.size() > 1) cv.polyline(run, se.colour, se.line_width);
+      run.clear();
+    };
+    for (std::size_t i = 0; i < se.x.size(); ++i) {
+      if (!xa.valid(se.x[i]) || !ya.valid(se.y[i])) {
+        flush();  // a gap in the line
+        continue;
+      }
+      const std::array<double, 2> p{xa.to_px(se.x[i]), ya.to_px(se.y[i])};
+      if (!run.empty() && se.draw_line)
+        for (int k = 1; k < 8; ++k)
+          all_points.push_back({run.back()[0] + k / 8.0 * (p[0] - run.back()[0]),
+                                run.back()[1] + k / 8.0 * (p[1] - run.back()[1])});
+      run.push_back(p);
+      all_points.push_back(p);
+    }
+    flush();
+    if (se.marker != Marker::None)
+      for (std::size_t i = 0; i < se.x.size(); ++i)
+        if (xa.valid(se.x[i]) && ya.valid(se.y[i]))
+          draw_marker(cv, se.marker, xa.to_px(se.x[i]), ya.to_px(se.y[i]), se.marker_size, se.colour);
+  }
+  return all_points;
+}
+
+/// The legend in the corner that hides the fewest data points.
+void draw_plot_legend(Canvas& cv, const std::vector<Series>& series, const std::vector<std::array<double, 2>>& all_points,
+                      const Frame& f) {
+  const double s = f.s;
+  const int si = f.si, th = f.th, pad = f.pad, left = f.left, right = f.right, top = f.top, bottom = f.bottom;
+  auto tw = [&](const std::string& t) { return static_cast<int>(std::ceil(Canvas::text_width(t, s))); };
+  std::vector<const Series*> entries;
+  int lw = 0;
+  for (const auto& se : series)
+    if (!se.label.empty()) {
+      entries.push_back(&se);
+      lw = std::max(lw, tw(se.label));
+    }
+  if (!entries.empty()) {
+    const int sample = 12 * si, row = th + 2 * si;
+    const int bw = pad + sample + pad + lw + pad, bh = pad + static_cast<int>(entries.size()) * row - 2 * si + pad;
+    const int inset = 2 * pad;
+    const std::array<std::array<int, 2>, 4> corners = {{{right - inset - bw, top + inset},
+                                                         {left + inset, top + inset},
+                                                         {right - inset - bw, bottom - inset - bh},
+                                                         {left + inset, bottom - inset - bh}}};
+    std::size_t best = 0, best_hidden = std::numeric_limits<std::size_t>::max();
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+      std::size_t hidden = 0;
+      for (const auto& p : all_points)
+        if (p[0] >= corners[k][0] && p[0] <= corners[k][0] + bw && p[1] >= corners[k][1] &&
+            p[1] <= corners[k][1] + bh)
+          ++hidden;
+      if (hidden < best_hidden) {
+        best_hidden = hidden;
+        best = k;
+      }
+    }
+    const int bx = corners[best][0], by = corners[best][1];
+    cv.fill_rect(bx, by, bx + bw, by + bh, colours::white);
+    cv.rect(bx, by, bx + bw, by + bh, colours::grey, 1);
+    cv.set_antialias(true);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const Series& se = *entries[i];
+      const int cy = by + pad + static_cast<int>(i) * row + th / 2 - si;  // the middle of the glyphs' body
+      if (se.draw_line) cv.line(bx + pad, cy, bx + pad + sample, cy, se.colour, se.line_width);
+      if (se.marker != Marker::None) draw_marker(cv, se.marker, bx + pad + sample / 2.0, cy, se.marker_size, se.colour);
+      cv.text(bx + pad + sample + pad, by + pad + static_cast<int>(i) * row, se.label, colours::black, s);
+    }
+    cv.set_antialias(false);
+  }
+}
+
+}  // namespace
+
 Canvas Plot::render() const {
   Canvas cv(width_, height_);
   const double s = width_ >= 500 && height_ >= 350 ? 2 : 1;  // font scale
@@ -678,107 +806,11 @@ Canvas Plot::render() const {
   // Data inside the frame.
   cv.set_clip(left + 1, top + 1, right - 1, bottom - 1);
   cv.set_antialias(true);
-  std::vector<std::array<int, 3>> vlabels;  // x0, x1, y of the vertical lines' labels drawn so far
-  for (const auto& r : refs_) {
-    if (!(r.vertical ? xa : ya).valid(r.value)) continue;
-    if (r.vertical) {
-      const double p = xa.to_px(r.value);
-      cv.line(p, top, p, bottom, r.colour, 1.5);
-      if (!r.label.empty()) {
-        // Right of the line, or left of it where it would run past the frame's right edge. Two
-        // lines close together: the later label goes one line lower instead of over the first.
-        const int w = tw(r.label);
-        int x0 = static_cast<int>(p) + pad;
-        if (x0 + w > right - pad) x0 = std::max(left + pad, static_cast<int>(p) - pad - w);
-        const int x1 = x0 + w;
-        int y = top + pad;
-        for (bool moved = true; moved;) {
-          moved = false;
-          for (const auto& v : vlabels)
-            if (v[2] == y && x0 < v[1] + pad && v[0] < x1 + pad) {
-              y += th + pad;
-              moved = true;
-            }
-        }
-        vlabels.push_back({x0, x1, y});
-        cv.text(x0, y, r.label, r.colour, s);
-      }
-    } else {
-      const double p = ya.to_px(r.value);
-      cv.line(left, p, right, p, r.colour, 1.5);
-      if (!r.label.empty())
-        cv.text(right - pad, static_cast<int>(p) - pad, r.label, r.colour, s, HAlign::Right, VAlign::Bottom);
-    }
-  }
-  std::vector<std::array<double, 2>> all_points;  // for the legend placement
-  for (const auto& se : series_) {
-    std::vector<std::array<double, 2>> run;
-    auto flush = [&] {
-      if (se.draw_line && run.size() > 1) cv.polyline(run, se.colour, se.line_width);
-      run.clear();
-    };
-    for (std::size_t i = 0; i < se.x.size(); ++i) {
-      if (!xa.valid(se.x[i]) || !ya.valid(se.y[i])) {
-        flush();  // a gap in the line
-        continue;
-      }
-      const std::array<double, 2> p{xa.to_px(se.x[i]), ya.to_px(se.y[i])};
-      if (!run.empty() && se.draw_line)
-        for (int k = 1; k < 8; ++k)
-          all_points.push_back({run.back()[0] + k / 8.0 * (p[0] - run.back()[0]),
-                                run.back()[1] + k / 8.0 * (p[1] - run.back()[1])});
-      run.push_back(p);
-      all_points.push_back(p);
-    }
-    flush();
-    if (se.marker != Marker::None)
-      for (std::size_t i = 0; i < se.x.size(); ++i)
-        if (xa.valid(se.x[i]) && ya.valid(se.y[i]))
-          draw_marker(cv, se.marker, xa.to_px(se.x[i]), ya.to_px(se.y[i]), se.marker_size, se.colour);
-  }
+  const Frame f{s, si, th, tick_len, pad, left, right, top, bottom};
+  draw_reference_lines(cv, refs_, xa, ya, f);
+  const std::vector<std::array<double, 2>> all_points = draw_series(cv, series_, xa, ya);
   cv.set_antialias(false);
-
-  // Legend in the corner that hides the fewest data points.
-  std::vector<const Series*> entries;
-  int lw = 0;
-  for (const auto& se : series_)
-    if (!se.label.empty()) {
-      entries.push_back(&se);
-      lw = std::max(lw, tw(se.label));
-    }
-  if (!entries.empty()) {
-    const int sample = 12 * si, row = th + 2 * si;
-    const int bw = pad + sample + pad + lw + pad, bh = pad + static_cast<int>(entries.size()) * row - 2 * si + pad;
-    const int inset = 2 * pad;
-    const std::array<std::array<int, 2>, 4> corners = {{{right - inset - bw, top + inset},
-                                                         {left + inset, top + inset},
-                                                         {right - inset - bw, bottom - inset - bh},
-                                                         {left + inset, bottom - inset - bh}}};
-    std::size_t best = 0, best_hidden = std::numeric_limits<std::size_t>::max();
-    for (std::size_t k = 0; k < corners.size(); ++k) {
-      std::size_t hidden = 0;
-      for (const auto& p : all_points)
-        if (p[0] >= corners[k][0] && p[0] <= corners[k][0] + bw && p[1] >= corners[k][1] &&
-            p[1] <= corners[k][1] + bh)
-          ++hidden;
-      if (hidden < best_hidden) {
-        best_hidden = hidden;
-        best = k;
-      }
-    }
-    const int bx = corners[best][0], by = corners[best][1];
-    cv.fill_rect(bx, by, bx + bw, by + bh, colours::white);
-    cv.rect(bx, by, bx + bw, by + bh, colours::grey, 1);
-    cv.set_antialias(true);
-    for (std::size_t i = 0; i < entries.size(); ++i) {
-      const Series& se = *entries[i];
-      const int cy = by + pad + static_cast<int>(i) * row + th / 2 - si;  // the middle of the glyphs' body
-      if (se.draw_line) cv.line(bx + pad, cy, bx + pad + sample, cy, se.colour, se.line_width);
-      if (se.marker != Marker::None) draw_marker(cv, se.marker, bx + pad + sample / 2.0, cy, se.marker_size, se.colour);
-      cv.text(bx + pad + sample + pad, by + pad + static_cast<int>(i) * row, se.label, colours::black, s);
-    }
-    cv.set_antialias(false);
-  }
+  draw_plot_legend(cv, series_, all_points, f);
   cv.reset_clip();
   return cv;
 }

@@ -146,31 +146,12 @@ std::int64_t tile_capacity_voxels(const DiagenesisOptions& o, const voxel::Voxel
   return static_cast<std::int64_t>(std::min(voxels, 9.0e18));
 }
 
-Json run_diagenesis(const DiagenesisOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  std::unique_ptr<tbb::global_control> threads;
-  if (o.threads > 0) {
-    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
-  }
-  const DiagenesisInputs in = prepare_diagenesis(o);
-  const dem::Pack& pack = in.pack;
-  const std::vector<voxel::Sphere>& spheres = in.spheres;
-  const voxel::VoxelLattice& lattice = in.lattice;
-  // Outputs go to a folder taken (created, locked, checked) before the long work starts.
-  make_output_dir(o.out);
+namespace {
 
-  std::cerr << "diagenesis: " << pack.grains.size() << " grains (" << spheres.size() - pack.grains.size()
-            << " periodic images), " << lattice.dims[0] << "x" << lattice.dims[1] << "x"
-            << lattice.dims[2] << " voxels of " << lattice.voxel_m * 1e6 << " um\n";
-  // The power cells, once for the whole image (a tiled run shares them among its tiles).
-  std::optional<voxel::CementGeometry> geometry;
-  if (o.cement_enabled) geometry.emplace(spheres, power_cell_domain(pack), lattice.covered_box(), in.mean_radius_m);
-  if (o.max_memory_bytes > 0) {
-    const std::int64_t capacity = tile_capacity_voxels(o, lattice);
-    if (capacity < lattice.count()) return run_diagenesis_tiled(o, in, geometry, capacity, t0);
-  } else if (lattice.count() > voxel::kMaxVoxels) {
-    throw voxel::InputError("region: more than 2^31 voxels; bound the memory (--max-memory) to compute it by tiles");
-  }
+/// The image to start from: the spheres rasterized, or the image an earlier stage left (which must
+/// be this region at this voxel size).
+voxel::LabelGrid start_grid(const DiagenesisOptions& o, const std::vector<voxel::Sphere>& spheres,
+                            const voxel::VoxelLattice& lattice) {
   voxel::LabelGrid grid = o.start_image.empty() ? voxel::rasterize_spheres(spheres, lattice)
                                                 : voxel::LabelGrid::read_vdb(o.start_image);
   if (!o.start_image.empty()) {
@@ -181,11 +162,13 @@ Json run_diagenesis(const DiagenesisOptions& o) {
     if (!same)
       throw voxel::InputError("start image '" + o.start_image + "' is not the region and voxel size of this stage");
   }
-  const auto before = grid.label_counts();
-  const double n = static_cast<double>(lattice.count());
-  DiagenesisMeasures m;
-  m.porosity_before = static_cast<double>(before[0]) / n;
-  voxel::CementParams cement = o.cement;
+  return grid;
+}
+
+/// Eq. 16's cement (κ solved for the target porosity when one is asked), then the clay.
+void grow_cement_and_clay(const DiagenesisOptions& o, const std::optional<voxel::CementGeometry>& geometry,
+                          const std::vector<voxel::Sphere>& spheres, voxel::LabelGrid& grid, voxel::CementParams& cement,
+                          voxel::ClayStats& clay_stats) {
   const double clay_total = o.clay.lining_fraction + o.clay.filling_fraction;
   if (geometry) {
     if (o.target_porosity) {
@@ -202,12 +185,13 @@ Json run_diagenesis(const DiagenesisOptions& o) {
   } else if (o.target_porosity) {
     throw voxel::InputError("target_porosity: needs cementation (remove --no-cement)");
   }
-  voxel::ClayStats clay_stats;
   voxel::ClayParams clay = o.clay;
   clay.seed = o.seed;
   if (clay_total > 0) clay_stats = voxel::apply_clay(grid, spheres, clay);
+}
 
-  const voxel::LabelVolume vol = grid.to_volume();
+/// The measures of the final image: porosity, phase fractions, connectivity, profiles, surface.
+void measure_image(const voxel::LabelVolume& vol, DiagenesisMeasures& m) {
   m.porosity_after = voxel::porosity(vol);
   m.grain_fraction = voxel::label_fraction(vol, voxel::Label::grain);
   m.cement_fraction = voxel::label_fraction(vol, voxel::Label::cement);
@@ -217,8 +201,11 @@ Json run_diagenesis(const DiagenesisOptions& o) {
     m.profiles[static_cast<std::size_t>(a)] = voxel::porosity_profile(vol, a);
   }
   m.specific_surface_per_m = voxel::specific_surface_per_m(vol);
-  Json summary = diagenesis_summary(o, in, m, cement, geometry ? geometry->hidden_count() : 0, clay_stats);
+}
 
+/// labels.tif / .vdb / .nhdr, the sections and profiles.csv; returns the files written.
+Json write_images(const DiagenesisOptions& o, const voxel::VoxelLattice& lattice, const voxel::LabelGrid& grid,
+                  const voxel::LabelVolume& vol, const DiagenesisMeasures& m) {
   Json files = Json::array();
   const fs::path out(o.out);
   if (o.write_tiff) {
@@ -246,30 +233,78 @@ Json run_diagenesis(const DiagenesisOptions& o) {
   }
   dem::write_file_atomic((out / "profiles.csv").string(), diagenesis_profiles_csv(lattice, m.profiles));
   files.push_back("profiles.csv");
-  if (o.write_s2) {
-    // The padded FFT holds about 16 bytes for each of (n + 64)^3 voxels.
-    double s2_bytes = 16.0;
-    for (int a = 0; a < 3; ++a) s2_bytes *= static_cast<double>(lattice.dims[a] + 64);
-    const bool s2_fits = o.max_memory_bytes == 0 || s2_bytes <= static_cast<double>(o.max_memory_bytes) - process_rss_bytes();
-    if (!s2_fits) {
-      summary["s2_skipped"] = "its padded FFT would exceed --max-memory";
-    } else if (lattice.count() <= 300LL * 300 * 300) {
-      const std::int64_t smallest = std::min({lattice.dims[0], lattice.dims[1], lattice.dims[2]});
-      const std::int64_t max_lag = std::min<std::int64_t>(64, smallest / 2);
-      const auto s2 = voxel::two_point_correlation(vol, voxel::Label::pore, max_lag);
-      dem::write_file_atomic((out / "s2.csv").string(), csv_s2(s2));
-      Json r_m = Json::array(), values = Json::array();
-      for (std::size_t i = 0; i < s2.s2.size(); ++i) {
-        r_m.push_back(s2.r_voxels[i] * s2.voxel_m);
-        values.push_back(s2.s2[i]);
-      }
-      summary["s2"] = {{"r_m", r_m}, {"s2", values}};
-      files.push_back("s2.csv");
-      summary["s2_max_lag_m"] = static_cast<double>(max_lag) * lattice.voxel_m;
-    } else {
-      summary["s2_skipped"] = "image larger than 300^3 voxels (padded FFT memory)";
+  return files;
+}
+
+/// The two-point correlation S2 of the pore phase into s2.csv and the summary (skipped, and said,
+/// when its padded FFT would not fit).
+void write_s2(const DiagenesisOptions& o, const voxel::VoxelLattice& lattice, const voxel::LabelVolume& vol, Json& summary,
+              Json& files) {
+  const fs::path out(o.out);
+  // The padded FFT holds about 16 bytes for each of (n + 64)^3 voxels.
+  double s2_bytes = 16.0;
+  for (int a = 0; a < 3; ++a) s2_bytes *= static_cast<double>(lattice.dims[a] + 64);
+  const bool s2_fits = o.max_memory_bytes == 0 || s2_bytes <= static_cast<double>(o.max_memory_bytes) - process_rss_bytes();
+  if (!s2_fits) {
+    summary["s2_skipped"] = "its padded FFT would exceed --max-memory";
+  } else if (lattice.count() <= 300LL * 300 * 300) {
+    const std::int64_t smallest = std::min({lattice.dims[0], lattice.dims[1], lattice.dims[2]});
+    const std::int64_t max_lag = std::min<std::int64_t>(64, smallest / 2);
+    const auto s2 = voxel::two_point_correlation(vol, voxel::Label::pore, max_lag);
+    dem::write_file_atomic((out / "s2.csv").string(), csv_s2(s2));
+    Json r_m = Json::array(), values = Json::array();
+    for (std::size_t i = 0; i < s2.s2.size(); ++i) {
+      r_m.push_back(s2.r_voxels[i] * s2.voxel_m);
+      values.push_back(s2.s2[i]);
     }
+    summary["s2"] = {{"r_m", r_m}, {"s2", values}};
+    files.push_back("s2.csv");
+    summary["s2_max_lag_m"] = static_cast<double>(max_lag) * lattice.voxel_m;
+  } else {
+    summary["s2_skipped"] = "image larger than 300^3 voxels (padded FFT memory)";
   }
+}
+
+}  // namespace
+
+Json run_diagenesis(const DiagenesisOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::unique_ptr<tbb::global_control> threads;
+  if (o.threads > 0) {
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
+  }
+  const DiagenesisInputs in = prepare_diagenesis(o);
+  const dem::Pack& pack = in.pack;
+  const std::vector<voxel::Sphere>& spheres = in.spheres;
+  const voxel::VoxelLattice& lattice = in.lattice;
+  // Outputs go to a folder taken (created, locked, checked) before the long work starts.
+  make_output_dir(o.out);
+
+  std::cerr << "diagenesis: " << pack.grains.size() << " grains (" << spheres.size() - pack.grains.size()
+            << " periodic images), " << lattice.dims[0] << "x" << lattice.dims[1] << "x"
+            << lattice.dims[2] << " voxels of " << lattice.voxel_m * 1e6 << " um\n";
+  // The power cells, once for the whole image (a tiled run shares them among its tiles).
+  std::optional<voxel::CementGeometry> geometry;
+  if (o.cement_enabled) geometry.emplace(spheres, power_cell_domain(pack), lattice.covered_box(), in.mean_radius_m);
+  if (o.max_memory_bytes > 0) {
+    const std::int64_t capacity = tile_capacity_voxels(o, lattice);
+    if (capacity < lattice.count()) return run_diagenesis_tiled(o, in, geometry, capacity, t0);
+  } else if (lattice.count() > voxel::kMaxVoxels) {
+    throw voxel::InputError("region: more than 2^31 voxels; bound the memory (--max-memory) to compute it by tiles");
+  }
+  voxel::LabelGrid grid = start_grid(o, spheres, lattice);
+  const auto before = grid.label_counts();
+  const double n = static_cast<double>(lattice.count());
+  DiagenesisMeasures m;
+  m.porosity_before = static_cast<double>(before[0]) / n;
+  voxel::CementParams cement = o.cement;
+  voxel::ClayStats clay_stats;
+  grow_cement_and_clay(o, geometry, spheres, grid, cement, clay_stats);
+  const voxel::LabelVolume vol = grid.to_volume();
+  measure_image(vol, m);
+  Json summary = diagenesis_summary(o, in, m, cement, geometry ? geometry->hidden_count() : 0, clay_stats);
+  Json files = write_images(o, lattice, grid, vol, m);
+  if (o.write_s2) write_s2(o, lattice, vol, summary, files);
   summary["files"] = files;
   summary["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_summary(o.out, summary);  // adds the version

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -273,6 +274,165 @@ void check_flow_memory(const FlowOptions& o, const std::array<std::int64_t, 3>& 
                advice);
 }
 
+namespace {
+
+/// The per-axis results of a run (objects keyed "x", "y", "z" for the axes run) and its files.
+struct FlowResults {
+  Json k_m2 = axis_object(), k_d = axis_object(), ff = axis_object(), archie = axis_object(), conn = axis_object();
+  Json conv_f = axis_object(), conv_c = axis_object(), it_f = axis_object(), it_c = axis_object(), res_f = axis_object(),
+       res_c = axis_object(), re = axis_object(), q_json = axis_object(), umax = axis_object(), nodes = axis_object(),
+       desc_f = axis_object(), desc_c = axis_object(), messages = axis_object(), tortuosity = axis_object();
+  Json files = Json::array();
+};
+
+/// The Stokes solve along `axis`: k, its convergence history, the velocity field and the speed
+/// picture; `elapsed` gives the run's seconds so far (for the progress line).
+void flow_along(const FlowOptions& o, const voxel::LabelVolume& v, const voxel::TransportBoundaries& bounds, int axis,
+                const std::function<double()>& elapsed, FlowResults& res) {
+  const double h = v.lattice.voxel_m;
+  const fs::path out(o.out);
+  const std::string ax = kAxis[axis];
+  voxel::StokesOptions so = o.stokes;
+  so.threads = o.threads;
+  so.keep_velocity = o.write_velocity || o.write_png;
+  double last_print = -1e9;
+  double first_residual = 0;
+  std::ostringstream history;  // convergence_{axis}.csv: every check
+  history.precision(10);
+  history << "# sedrock-flow: k at every convergence check along " << ax << "\nstep,elapsed_s,k_m2,residual\n";
+  so.progress = [&](long step, double k, double residual) {
+    if (first_residual == 0) first_residual = residual;
+    const double t = elapsed();
+    history << step << "," << t << "," << k * h * h << "," << residual << "\n";
+    if (t - last_print >= 10.0) {
+      last_print = t;
+      // Time left from the residual's decay so far (geometric in the steps).
+      double eta = -1;
+      if (residual > so.tolerance && residual < first_residual && step > so.check_every)
+        eta = t * std::log(residual / so.tolerance) / std::log(first_residual / residual);
+      print_progress("flow " + ax, step, "residual", residual, so.tolerance, t, eta);
+      (void)k;
+    }
+    return true;
+  };
+  const voxel::StokesResult r = voxel::solve_stokes(v, axis, bounds, so);
+  if (r.percolates) {
+    dem::write_file_atomic((out / ("convergence_" + ax + ".csv")).string(), history.str());
+    res.files.push_back("convergence_" + ax + ".csv");
+  }
+  res.desc_f[ax] = voxel::describe_boundaries(bounds, axis, true);
+  const double k = r.permeability_voxel2 * h * h;
+  res.k_m2[ax] = k;
+  res.k_d[ax] = k / kDarcyM2;
+  res.conv_f[ax] = r.converged;
+  res.it_f[ax] = r.steps;
+  res.res_f[ax] = r.residual;
+  res.nodes[ax] = r.nodes;
+  if (!r.message.empty()) res.messages[ax] = r.message;
+  // The velocity field at the stated gradient: q = k G / μ (superficial), Re = ρ q √k / μ.
+  const double q = k * o.pressure_gradient_pa_per_m / o.viscosity_pa_s;
+  res.q_json[ax] = q;
+  res.umax[ax] = r.superficial_velocity > 0 ? q * r.max_speed / r.superficial_velocity : 0.0;
+  res.re[ax] = o.density_kg_m3 * q * std::sqrt(k) / o.viscosity_pa_s;
+  std::cerr << "flow " << ax << ": k = " << k << " m^2 (" << k / kDarcyM2 * 1e3 << " mD), " << r.steps << " steps"
+            << (r.converged ? "" : " -- NOT CONVERGED") << (r.message.empty() ? "" : " (" + r.message + ")") << "\n";
+  if (!r.velocity.empty()) {
+    if (o.write_velocity) {
+      std::vector<float> u(r.velocity.size());
+      for (std::size_t i = 0; i < u.size(); ++i) u[i] = static_cast<float>(r.velocity[i] * q);
+      voxel::write_vti((out / ("velocity_" + ax + ".vti")).string(), v, u, "velocity_m_per_s");
+      res.files.push_back("velocity_" + ax + ".vti");
+    }
+    if (o.write_png) {
+      write_speed_png(v, r.velocity, q, axis, (out / ("speed_" + ax + ".png")).string());
+      res.files.push_back("speed_" + ax + ".png");
+    }
+  }
+}
+
+/// The conduction solve along `axis`: the formation factor, Archie's exponent and the tortuosity.
+void conduction_along(const FlowOptions& o, const voxel::LabelVolume& v, const voxel::TransportBoundaries& bounds, int axis,
+                      double phi, FlowResults& res) {
+  const std::string ax = kAxis[axis];
+  voxel::ConductionOptions co = o.conduction;
+  co.threads = o.threads;
+  const voxel::ConductionResult c = voxel::solve_conduction(v, axis, bounds, co);
+  res.desc_c[ax] = voxel::describe_boundaries(bounds, axis, false);
+  res.ff[ax] = std::isfinite(c.formation_factor) ? Json(c.formation_factor) : Json(nullptr);
+  res.archie[ax] = std::isfinite(c.formation_factor) && phi > 0 && phi < 1 ? Json(-std::log(c.formation_factor) / std::log(phi))
+                                                                          : Json(nullptr);
+  res.tortuosity[ax] = std::isfinite(c.formation_factor) ? Json(c.formation_factor * phi) : Json(nullptr);
+  res.conv_c[ax] = c.converged;
+  res.it_c[ax] = c.iterations;
+  res.res_c[ax] = c.residual;
+  if (!c.message.empty()) res.messages[ax + "_conduction"] = c.message;
+  std::cerr << "flow " << ax << ": F = " << c.formation_factor << ", " << c.iterations << " CG iterations"
+            << (c.converged ? "" : " -- NOT CONVERGED") << "\n";
+}
+
+/// sedrock-flow's summary.json (keys: docs/transport.md).
+Json flow_summary(const FlowOptions& o, const Sample& sample, double phi, int solve_layers, const FlowResults& res,
+                  const Json& foam, double seconds) {
+  const voxel::LabelVolume& v = sample.volume;
+  const double h = v.lattice.voxel_m;
+  Json summary;
+  summary["app"] = "sedrock-flow";
+  summary["permeability_m2"] = res.k_m2;
+  summary["permeability_darcy"] = res.k_d;
+  summary["formation_factor"] = o.conduction_enabled ? res.ff : Json(nullptr);
+  summary["archie_exponent"] = o.conduction_enabled ? res.archie : Json(nullptr);
+  summary["tortuosity_factor"] = o.conduction_enabled ? res.tortuosity : Json(nullptr);
+  summary["porosity"] = phi;
+  summary["connected_porosity"] = res.conn;
+  summary["connectivity"] = "6-connected pore voxels touching both faces normal to the axis, fraction of bulk";
+  summary["converged"] = {{"flow", res.conv_f}, {"conduction", res.conv_c}};
+  summary["iterations"] = {{"flow", res.it_f}, {"conduction", res.it_c}};
+  summary["iterations_unit"] = {{"flow", "lattice Boltzmann steps"}, {"conduction", "conjugate-gradient iterations"}};
+  summary["residual"] = {{"flow", res.res_f}, {"conduction", res.res_c}};
+  summary["residual_meaning"] = {{"flow", "relative change of k over the last check interval"},
+                                 {"conduction", "relative residual of the linear system"}};
+  summary["messages"] = res.messages;
+  std::ostringstream method;
+  method << "flow: TRT lattice Boltzmann, D3Q19, linear (Stokes) equilibrium, half-way bounce-back on voxel faces, "
+            "body force; tau+ = "
+         << o.stokes.tau << ", magic = " << o.stokes.magic
+         << "; conduction: finite volumes on pore voxels, Jacobi-preconditioned conjugate gradients";
+  summary["method"] = method.str();
+  summary["solid"] = "grain, cement and clay are solid: impermeable and insulating (clay microporosity and surface "
+                     "conduction are not modelled)";
+  Json lateral = axis_object();
+  for (int a = 0; a < 3; ++a) lateral[kAxis[a]] = o.periodic || sample.periodic[a] ? "periodic" : "sealed (no-slip, insulating)";
+  summary["boundaries"] = {{"mode", o.periodic ? "periodic" : "reservoirs"},
+                           {"reservoir_layers", o.periodic ? Json(nullptr) : Json(o.reservoir_layers)},
+                           {"reservoir_thickness_m",
+                            o.periodic ? Json(nullptr) : Json(solve_layers * v.lattice.voxel_m)},
+                           {"faces", lateral},
+                           {"flow", res.desc_f},
+                           {"conduction", res.desc_c}};
+  summary["fluid"] = {{"viscosity_pa_s", o.viscosity_pa_s},
+                      {"density_kg_m3", o.density_kg_m3},
+                      {"pressure_gradient_pa_per_m", o.pressure_gradient_pa_per_m}};
+  summary["superficial_velocity_m_per_s"] = res.q_json;
+  summary["max_speed_m_per_s"] = res.umax;
+  summary["reynolds_number"] = res.re;
+  summary["reynolds_number_definition"] = "density * superficial velocity * sqrt(k) / viscosity";
+  summary["fluid_nodes"] = res.nodes;
+  summary["voxel_size_m"] = h;
+  summary["dims"] = {v.lattice.dims[0], v.lattice.dims[1], v.lattice.dims[2]};
+  const auto covered = voxel::region_from_box(v.lattice.covered_box());
+  summary["region_m"] = Json(std::vector<double>(covered.begin(), covered.end()));
+  summary[o.image.empty() ? "pack" : "image"] = sample.source;
+  summary["threads"] = o.threads;
+  summary["config"] = o.config_source;
+  summary["refine"] = o.refine;
+  summary["openfoam"] = foam;
+  summary["files"] = res.files;
+  summary["wall_seconds"] = seconds;
+  return summary;
+}
+
+}  // namespace
+
 Json run_flow(const FlowOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
@@ -292,147 +452,19 @@ Json run_flow(const FlowOptions& o) {
   bounds.lateral_periodic = sample.periodic;
   bounds.reservoir_layers = o.periodic ? o.reservoir_layers : solve_layers;  // unused when periodic
 
-  Json k_m2 = axis_object(), k_d = axis_object(), ff = axis_object(), archie = axis_object(), conn = axis_object();
-  Json conv_f = axis_object(), conv_c = axis_object(), it_f = axis_object(), it_c = axis_object(), res_f = axis_object(),
-       res_c = axis_object(), re = axis_object(), q_json = axis_object(), umax = axis_object(), nodes = axis_object(),
-       desc_f = axis_object(), desc_c = axis_object(), messages = axis_object(), tortuosity = axis_object();
-  Json files = Json::array();
-  for (int axis = 0; axis < 3; ++axis) conn[kAxis[axis]] = voxel::connected_porosity(v, axis);
-  const fs::path out(o.out);
+  FlowResults res;
+  for (int axis = 0; axis < 3; ++axis) res.conn[kAxis[axis]] = voxel::connected_porosity(v, axis);
   for (int axis : o.axes) {
-    const std::string ax = kAxis[axis];
-    voxel::StokesOptions so = o.stokes;
-    so.threads = o.threads;
-    so.keep_velocity = o.write_velocity || o.write_png;
-    double last_print = -1e9;
-    double first_residual = 0;
-    std::ostringstream history;  // convergence_{axis}.csv: every check
-    history.precision(10);
-    history << "# sedrock-flow: k at every convergence check along " << ax << "\nstep,elapsed_s,k_m2,residual\n";
-    so.progress = [&](long step, double k, double residual) {
-      if (first_residual == 0) first_residual = residual;
-      const double t = elapsed();
-      history << step << "," << t << "," << k * h * h << "," << residual << "\n";
-      if (t - last_print >= 10.0) {
-        last_print = t;
-        // Time left from the residual's decay so far (geometric in the steps).
-        double eta = -1;
-        if (residual > so.tolerance && residual < first_residual && step > so.check_every)
-          eta = t * std::log(residual / so.tolerance) / std::log(first_residual / residual);
-        print_progress("flow " + ax, step, "residual", residual, so.tolerance, t, eta);
-        (void)k;
-      }
-      return true;
-    };
-    const voxel::StokesResult r = voxel::solve_stokes(v, axis, bounds, so);
-    if (r.percolates) {
-      dem::write_file_atomic((out / ("convergence_" + ax + ".csv")).string(), history.str());
-      files.push_back("convergence_" + ax + ".csv");
-    }
-    desc_f[ax] = voxel::describe_boundaries(bounds, axis, true);
-    const double k = r.permeability_voxel2 * h * h;
-    k_m2[ax] = k;
-    k_d[ax] = k / kDarcyM2;
-    conv_f[ax] = r.converged;
-    it_f[ax] = r.steps;
-    res_f[ax] = r.residual;
-    nodes[ax] = r.nodes;
-    if (!r.message.empty()) messages[ax] = r.message;
-    // The velocity field at the stated gradient: q = k G / μ (superficial), Re = ρ q √k / μ.
-    const double q = k * o.pressure_gradient_pa_per_m / o.viscosity_pa_s;
-    q_json[ax] = q;
-    umax[ax] = r.superficial_velocity > 0 ? q * r.max_speed / r.superficial_velocity : 0.0;
-    re[ax] = o.density_kg_m3 * q * std::sqrt(k) / o.viscosity_pa_s;
-    std::cerr << "flow " << ax << ": k = " << k << " m^2 (" << k / kDarcyM2 * 1e3 << " mD), " << r.steps << " steps"
-              << (r.converged ? "" : " -- NOT CONVERGED") << (r.message.empty() ? "" : " (" + r.message + ")") << "\n";
-    if (!r.velocity.empty()) {
-      if (o.write_velocity) {
-        std::vector<float> u(r.velocity.size());
-        for (std::size_t i = 0; i < u.size(); ++i) u[i] = static_cast<float>(r.velocity[i] * q);
-        voxel::write_vti((out / ("velocity_" + ax + ".vti")).string(), v, u, "velocity_m_per_s");
-        files.push_back("velocity_" + ax + ".vti");
-      }
-      if (o.write_png) {
-        write_speed_png(v, r.velocity, q, axis, (out / ("speed_" + ax + ".png")).string());
-        files.push_back("speed_" + ax + ".png");
-      }
-    }
-    if (o.conduction_enabled) {
-      voxel::ConductionOptions co = o.conduction;
-      co.threads = o.threads;
-      const voxel::ConductionResult c = voxel::solve_conduction(v, axis, bounds, co);
-      desc_c[ax] = voxel::describe_boundaries(bounds, axis, false);
-      ff[ax] = std::isfinite(c.formation_factor) ? Json(c.formation_factor) : Json(nullptr);
-      archie[ax] = std::isfinite(c.formation_factor) && phi > 0 && phi < 1 ? Json(-std::log(c.formation_factor) / std::log(phi))
-                                                                              : Json(nullptr);
-      tortuosity[ax] = std::isfinite(c.formation_factor) ? Json(c.formation_factor * phi) : Json(nullptr);
-      conv_c[ax] = c.converged;
-      it_c[ax] = c.iterations;
-      res_c[ax] = c.residual;
-      if (!c.message.empty()) messages[ax + "_conduction"] = c.message;
-      std::cerr << "flow " << ax << ": F = " << c.formation_factor << ", " << c.iterations << " CG iterations"
-                << (c.converged ? "" : " -- NOT CONVERGED") << "\n";
-    }
+    flow_along(o, v, bounds, axis, elapsed, res);
+    if (o.conduction_enabled) conduction_along(o, v, bounds, axis, phi, res);
   }
   Json foam = nullptr;
   if (!o.export_openfoam.empty()) {
-    foam = export_openfoam_case(v, o, bounds, k_m2);
+    foam = export_openfoam_case(v, o, bounds, res.k_m2);
     std::cerr << "flow: OpenFOAM case in " << o.export_openfoam << " (run its Allrun [NP])\n";
   }
 
-  Json summary;
-  summary["app"] = "sedrock-flow";
-  summary["permeability_m2"] = k_m2;
-  summary["permeability_darcy"] = k_d;
-  summary["formation_factor"] = o.conduction_enabled ? ff : Json(nullptr);
-  summary["archie_exponent"] = o.conduction_enabled ? archie : Json(nullptr);
-  summary["tortuosity_factor"] = o.conduction_enabled ? tortuosity : Json(nullptr);
-  summary["porosity"] = phi;
-  summary["connected_porosity"] = conn;
-  summary["connectivity"] = "6-connected pore voxels touching both faces normal to the axis, fraction of bulk";
-  summary["converged"] = {{"flow", conv_f}, {"conduction", conv_c}};
-  summary["iterations"] = {{"flow", it_f}, {"conduction", it_c}};
-  summary["iterations_unit"] = {{"flow", "lattice Boltzmann steps"}, {"conduction", "conjugate-gradient iterations"}};
-  summary["residual"] = {{"flow", res_f}, {"conduction", res_c}};
-  summary["residual_meaning"] = {{"flow", "relative change of k over the last check interval"},
-                                 {"conduction", "relative residual of the linear system"}};
-  summary["messages"] = messages;
-  std::ostringstream method;
-  method << "flow: TRT lattice Boltzmann, D3Q19, linear (Stokes) equilibrium, half-way bounce-back on voxel faces, "
-            "body force; tau+ = "
-         << o.stokes.tau << ", magic = " << o.stokes.magic
-         << "; conduction: finite volumes on pore voxels, Jacobi-preconditioned conjugate gradients";
-  summary["method"] = method.str();
-  summary["solid"] = "grain, cement and clay are solid: impermeable and insulating (clay microporosity and surface "
-                     "conduction are not modelled)";
-  Json lateral = axis_object();
-  for (int a = 0; a < 3; ++a) lateral[kAxis[a]] = o.periodic || sample.periodic[a] ? "periodic" : "sealed (no-slip, insulating)";
-  summary["boundaries"] = {{"mode", o.periodic ? "periodic" : "reservoirs"},
-                           {"reservoir_layers", o.periodic ? Json(nullptr) : Json(o.reservoir_layers)},
-                           {"reservoir_thickness_m",
-                            o.periodic ? Json(nullptr) : Json(solve_layers * v.lattice.voxel_m)},
-                           {"faces", lateral},
-                           {"flow", desc_f},
-                           {"conduction", desc_c}};
-  summary["fluid"] = {{"viscosity_pa_s", o.viscosity_pa_s},
-                      {"density_kg_m3", o.density_kg_m3},
-                      {"pressure_gradient_pa_per_m", o.pressure_gradient_pa_per_m}};
-  summary["superficial_velocity_m_per_s"] = q_json;
-  summary["max_speed_m_per_s"] = umax;
-  summary["reynolds_number"] = re;
-  summary["reynolds_number_definition"] = "density * superficial velocity * sqrt(k) / viscosity";
-  summary["fluid_nodes"] = nodes;
-  summary["voxel_size_m"] = h;
-  summary["dims"] = {v.lattice.dims[0], v.lattice.dims[1], v.lattice.dims[2]};
-  const auto covered = voxel::region_from_box(v.lattice.covered_box());
-  summary["region_m"] = Json(std::vector<double>(covered.begin(), covered.end()));
-  summary[o.image.empty() ? "pack" : "image"] = sample.source;
-  summary["threads"] = o.threads;
-  summary["config"] = o.config_source;
-  summary["refine"] = o.refine;
-  summary["openfoam"] = foam;
-  summary["files"] = files;
-  summary["wall_seconds"] = elapsed();
+  const Json summary = flow_summary(o, sample, phi, solve_layers, res, foam, elapsed());
   write_summary(o.out, summary);
   return summary;
 }

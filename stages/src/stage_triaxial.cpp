@@ -193,19 +193,28 @@ TriaxialPlan read_triaxial_plan(Config& c, int threads, std::uint64_t seed, long
   return p;
 }
 
-Json run_triaxial(const TriaxialPlan& plan, const dem::Pack& compacted, const voxel::CementParams& cement,
-                  const std::string& out) {
-  if (compacted.dimension != 3) throw dem::InputError("triaxial: needs the 3D compacted pack");
-  make_output_dir(out, fs::is_regular_file(out + "/checkpoint.bin"));  // resumed: keep what it holds
-  const dem::Box sub = triaxial_sub_volume(plan, compacted);
+namespace {
+
+/// The specimen: the grains centred in the sub-volume (periodic images included), the walls'
+/// box touching its outermost grains, and its radii.
+struct SpecimenCut {
+  dem::Pack pack;
+  dem::Box box;
+  double r_min = 1e300, r_max = 0, r_bar = 0;
+  std::size_t n = 0;
+};
+
+SpecimenCut cut_specimen(const dem::Pack& compacted, const dem::Box& sub) {
   const dem::Pack imaged = dem::with_periodic_images(compacted);
-  // The specimen: grains centred in the sub-volume; walls touching its outermost grains.
-  dem::Pack spec_pack;
+  SpecimenCut c;
+  dem::Pack& spec_pack = c.pack;
   spec_pack.dimension = 3;
   spec_pack.has_box = true;
   spec_pack.seed = compacted.seed;
-  double r_min = 1e300, r_max = 0, r_sum = 0;
-  dem::Box box;
+  double& r_min = c.r_min;
+  double& r_max = c.r_max;
+  double r_sum = 0;
+  dem::Box& box = c.box;
   for (std::size_t a = 0; a < 3; ++a) {
     box.lo[a] = 1e300;
     box.hi[a] = -1e300;
@@ -224,12 +233,18 @@ Json run_triaxial(const TriaxialPlan& plan, const dem::Pack& compacted, const vo
       box.hi[a] = std::max(box.hi[a], x[a] + g.r);
     }
   }
-  const std::size_t n = spec_pack.grains.size();
+  const std::size_t n = c.n = spec_pack.grains.size();
   if (n < 20) throw dem::InputError("'triaxial.size_m': the sub-volume holds only " + std::to_string(n) + " grains");
   spec_pack.box = box;
-  const double r_bar = r_sum / double(n);
+  c.r_bar = r_sum / double(n);
 
-  // Sphere contacts at the real 3D stiffness (sedrock-biaxial --dim 3's rule).
+  return c;
+}
+
+/// The test's system: sphere contacts at the real 3D stiffness (sedrock-biaxial --dim 3's rule),
+/// the step of the stiffest bonded pair.
+dem::SystemConfig triaxial_system_config(const TriaxialPlan& plan, const SpecimenCut& cut) {
+  const double r_min = cut.r_min, r_max = cut.r_max, r_bar = cut.r_bar;
   dem::SystemConfig sc;
   sc.dimension = 3;
   sc.gravity_m_s2 = dem::Vec3::Zero();
@@ -249,123 +264,178 @@ Json run_triaxial(const TriaxialPlan& plan, const dem::Pack& compacted, const vo
   sc.threads = plan.threads;
   sc.allow_large_dt = plan.force;
 
-  const std::string genesis = out + "/genesis.bin";
-  if (!fs::is_regular_file(genesis) && !fs::is_regular_file(out + "/checkpoint.bin")) {
-    app::Stopwatch clock;
-    std::unique_ptr<tbb::global_control> tbb_threads;
-    if (plan.threads > 0)
-      tbb_threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, plan.threads);
-    // The cemented image of the specimen: stage 3's Eq. 16 (its ξ, ζ, κ) over the specimen's box.
-    const auto spheres = spheres_of(compacted);
-    const voxel::VoxelLattice lattice = voxel::make_lattice(voxel::Box3{box.lo, box.hi}, plan.voxel_m);
-    std::cerr << "[triaxial] " << n << " grains in " << box.extent(0) * 1e3 << " x " << box.extent(1) * 1e3 << " x "
-              << box.extent(2) * 1e3 << " mm; cement image " << lattice.dims[0] << "x" << lattice.dims[1] << "x"
-              << lattice.dims[2] << " voxels\n";
-    voxel::LabelGrid grid = voxel::rasterize_spheres(spheres, lattice);
-    std::vector<voxel::Sphere> originals;
-    for (const auto& g : compacted.grains) originals.push_back({{g.x, g.y, g.z}, g.r});
-    const voxel::CementGeometry geometry(spheres, power_cell_domain(compacted), lattice.covered_box(),
-                                         voxel::mean_radius_m(originals));
-    voxel::apply_cement(grid, geometry, cement);
-    const voxel::LabelVolume vol = grid.to_volume();
-    const double image_porosity = voxel::porosity(vol);
-    voxel::write_tiff(out + "/specimen_labels.tif", vol);
-    app::write_middle_section(out + "/specimen_section_xz.png", vol, 1, "triaxial specimen, cemented");
+  return sc;
+}
 
-    dem::System sys = dem::specimen_from_pack(spec_pack, sc, 1.0);
-    // Bonds: each pair that overlaps, or whose neck the cement closes across a gap.
-    const voxel::SphereIndex index(spheres, 2 * r_max);
-    struct Candidate {
-      int i, j;
-      double gap_m, area_m2, cement_m2, grain_m2;
-    };
-    std::vector<Candidate> bonds;
-    long overlapping = 0, overlap_no_cement = 0, across_gap = 0, gap_pairs = 0;
-    double overlap_sum = 0;
-    for (const auto& [i, j] : sys.pairs_within_gap(plan.max_bridge_gap_m)) {
-      const dem::Vec3 xa = sys.position_m(i), xb = sys.position_m(j);
-      const double ra = sys.radius_m(i), rb = sys.radius_m(j);
-      const double d = (xb - xa).norm(), ov = ra + rb - d;
-      const voxel::Sphere a{{xa.x(), xa.y(), xa.z()}, ra}, b{{xb.x(), xb.y(), xb.z()}, rb};
-      const double t = std::clamp((d * d + ra * ra - rb * rb) / (2 * d), 0.0, d);
-      const dem::Vec3 p0 = xa + t * (xb - xa) / d;
-      const voxel::Neck neck = voxel::measure_neck(vol, a, b, near_spheres(index, spheres, r_max, p0, std::min(ra, rb), xa, xb));
-      double area = neck.area_m2;
-      if (ov > 0) {
-        ++overlapping;
-        overlap_sum += ov;
-        area = std::max(area, M_PI * std::max(0.0, ra * ra - t * t));  // at least the overlap disk
-        if (neck.cement_area_m2 <= 0) ++overlap_no_cement;
-      } else {
-        ++gap_pairs;
-        if (!(neck.bridged && neck.area_m2 > 0)) continue;
-        ++across_gap;
-      }
-      bonds.push_back({i, j, -ov, area, neck.cement_area_m2, neck.grain_area_m2});
+/// The cemented image of the specimen: stage 3's Eq. 16 (its ξ, ζ, κ) over the specimen's box,
+/// written as specimen_labels.tif and a section.
+voxel::LabelVolume cemented_specimen_image(const TriaxialPlan& plan, const dem::Pack& compacted,
+                                           const voxel::CementParams& cement, const std::vector<voxel::Sphere>& spheres,
+                                           const SpecimenCut& cut, const std::string& out) {
+  const dem::Box& box = cut.box;
+  const std::size_t n = cut.n;
+  const voxel::VoxelLattice lattice = voxel::make_lattice(voxel::Box3{box.lo, box.hi}, plan.voxel_m);
+  std::cerr << "[triaxial] " << n << " grains in " << box.extent(0) * 1e3 << " x " << box.extent(1) * 1e3 << " x "
+            << box.extent(2) * 1e3 << " mm; cement image " << lattice.dims[0] << "x" << lattice.dims[1] << "x"
+            << lattice.dims[2] << " voxels\n";
+  voxel::LabelGrid grid = voxel::rasterize_spheres(spheres, lattice);
+  std::vector<voxel::Sphere> originals;
+  for (const auto& g : compacted.grains) originals.push_back({{g.x, g.y, g.z}, g.r});
+  const voxel::CementGeometry geometry(spheres, power_cell_domain(compacted), lattice.covered_box(),
+                                       voxel::mean_radius_m(originals));
+  voxel::apply_cement(grid, geometry, cement);
+  voxel::LabelVolume vol = grid.to_volume();
+  voxel::write_tiff(out + "/specimen_labels.tif", vol);
+  app::write_middle_section(out + "/specimen_section_xz.png", vol, 1, "triaxial specimen, cemented");
+
+  return vol;
+}
+
+/// A pair to bond: grains i, j (indices), the gap (< 0: an overlap), the neck's areas (m²).
+struct Candidate {
+  int i, j;
+  double gap_m, area_m2, cement_m2, grain_m2;
+};
+struct BondCandidates {
+  std::vector<Candidate> bonds;
+  long overlapping = 0, overlap_no_cement = 0, across_gap = 0, gap_pairs = 0;
+  double overlap_sum = 0;
+};
+
+/// Bonds: each pair that overlaps, or whose neck the cement closes across a gap.
+BondCandidates cement_bond_candidates(const TriaxialPlan& plan, dem::System& sys, const voxel::LabelVolume& vol,
+                                      const std::vector<voxel::Sphere>& spheres, double r_max) {
+  const voxel::SphereIndex index(spheres, 2 * r_max);
+  BondCandidates out;
+  std::vector<Candidate>& bonds = out.bonds;
+  long& overlapping = out.overlapping;
+  long& overlap_no_cement = out.overlap_no_cement;
+  long& across_gap = out.across_gap;
+  long& gap_pairs = out.gap_pairs;
+  double& overlap_sum = out.overlap_sum;
+  for (const auto& [i, j] : sys.pairs_within_gap(plan.max_bridge_gap_m)) {
+    const dem::Vec3 xa = sys.position_m(i), xb = sys.position_m(j);
+    const double ra = sys.radius_m(i), rb = sys.radius_m(j);
+    const double d = (xb - xa).norm(), ov = ra + rb - d;
+    const voxel::Sphere a{{xa.x(), xa.y(), xa.z()}, ra}, b{{xb.x(), xb.y(), xb.z()}, rb};
+    const double t = std::clamp((d * d + ra * ra - rb * rb) / (2 * d), 0.0, d);
+    const dem::Vec3 p0 = xa + t * (xb - xa) / d;
+    const voxel::Neck neck = voxel::measure_neck(vol, a, b, near_spheres(index, spheres, r_max, p0, std::min(ra, rb), xa, xb));
+    double area = neck.area_m2;
+    if (ov > 0) {
+      ++overlapping;
+      overlap_sum += ov;
+      area = std::max(area, M_PI * std::max(0.0, ra * ra - t * t));  // at least the overlap disk
+      if (neck.cement_area_m2 <= 0) ++overlap_no_cement;
+    } else {
+      ++gap_pairs;
+      if (!(neck.bridged && neck.area_m2 > 0)) continue;
+      ++across_gap;
     }
-    if (bonds.empty()) throw dem::SimulationError("triaxial: no pair of the specimen is bonded");
-    long redraws = 0;
-    const auto draws = dem::draw_bond_strengths(plan.strengths, plan.seed + 7919, bonds.size(), &redraws);
-    std::ostringstream csv;
-    csv.precision(9);
-    csv << "# cement bonds of the reconstructed rock: gap < 0 is an overlap taken as force-free; area = the neck's solid "
-           "cross-section (m^2)\nbond,grain_a,grain_b,gap_m,area_m2,cement_area_m2,grain_area_m2,kn_N_m,kt_N_m\n";
-    double area_sum = 0, cement_sum = 0;
-    for (std::size_t k = 0; k < bonds.size(); ++k) {
-      const auto& c = bonds[k];
-      dem::System::BondSpec b;
-      b.normal_strength_pa = draws[k].first;
-      b.shear_strength_pa = draws[k].second;
-      b.area_m2 = c.area_m2;
-      b.kn_N_m = plan.bond_stiffness_factor * m.kn_N_m * c.area_m2 / (M_PI * r_bar * r_bar);
-      b.kt_N_m = b.kn_N_m * m.kt_N_m / m.kn_N_m;
-      b.force_free = true;
-      b.pending = plan.cement_at == "confined";
-      sys.add_bond(c.i, c.j, b);
-      area_sum += c.area_m2;
-      cement_sum += c.cement_m2;
-      csv << k << ',' << sys.id(c.i) << ',' << sys.id(c.j) << ',' << c.gap_m << ',' << c.area_m2 << ',' << c.cement_m2
-          << ',' << c.grain_m2 << ',' << b.kn_N_m << ',' << b.kt_N_m << '\n';
-    }
-    dem::write_file_atomic(out + "/bonds_geometry.csv", csv.str());
-    sys.refresh_forces();
-    sys.set_producer("sedrock-biaxial/3d-genesis");
-    const double nb = double(bonds.size());
-    const Json g{{"n_grains", n},
-                 {"n_bonds", bonds.size()},
-                 {"bonds_per_grain", nb / double(n)},
-                 {"bonded_in_contact", overlapping},
-                 {"bonded_across_gap", across_gap},
-                 {"pairs_apart_considered", gap_pairs},
-                 {"overlapping_without_cement", overlap_no_cement},
-                 {"strength_redraws", redraws},
-                 {"porosity", image_porosity},
-                 {"porosity_rule", "voxel porosity of the cemented specimen image"},
-                 {"mean_overlap_m", overlapping ? overlap_sum / double(overlapping) : 0.0},
-                 {"mean_bond_area_m2", area_sum / nb},
-                 {"mean_bond_radius_m", std::sqrt(area_sum / nb / M_PI)},
-                 {"cement_fraction_of_bond_area", area_sum > 0 ? cement_sum / area_sum : 0.0},
-                 {"contact_kn_N_m", m.kn_N_m},
-                 {"contact", contact_json(plan.contact)},
-                 {"bond_stiffness_factor", plan.bond_stiffness_factor},
-                 {"cement_at", plan.cement_at},
-                 {"xi", cement.xi},
-                 {"zeta", cement.zeta},
-                 {"kappa", cement.kappa},
-                 {"voxel_m", plan.voxel_m},
-                 {"sub_volume_m", {sub.lo[0], sub.hi[0], sub.lo[1], sub.hi[1], sub.lo[2], sub.hi[2]}},
-                 {"box_m", {box.lo[0], box.hi[0], box.lo[1], box.hi[1], box.lo[2], box.hi[2]}},
-                 {"genesis_seconds", clock.seconds()}};
-    sys.save_checkpoint(genesis);
-    dem::write_file_atomic(out + "/genesis.json", g.dump(2) + "\n");  // last: the genesis is complete
-    std::cerr << "[triaxial] " << bonds.size() << " bonds (" << nb / double(n) << " per grain; " << overlapping
-              << " overlapping, " << across_gap << " across a gap), mean neck radius "
-              << std::sqrt(area_sum / nb / M_PI) * 1e6 << " um, cement " << (area_sum > 0 ? cement_sum / area_sum : 0.0)
-              << " of the bond area\n";
+    bonds.push_back({i, j, -ov, area, neck.cement_area_m2, neck.grain_area_m2});
   }
+  if (bonds.empty()) throw dem::SimulationError("triaxial: no pair of the specimen is bonded");
+  return out;
+}
+
+/// The bonded specimen of the cemented rock: its image, its bonds (bonds_geometry.csv), and
+/// genesis.bin and genesis.json (written last: the genesis is complete).
+void build_cemented_genesis(const TriaxialPlan& plan, const dem::Pack& compacted, const voxel::CementParams& cement,
+                            const dem::Box& sub, const SpecimenCut& cut, const dem::SystemConfig& sc,
+                            const std::string& out) {
+  const dem::Pack& spec_pack = cut.pack;
+  const dem::Box& box = cut.box;
+  const double r_max = cut.r_max, r_bar = cut.r_bar;
+  const std::size_t n = cut.n;
+  const auto& m = sc.material;
+  const std::string genesis = out + "/genesis.bin";
+  app::Stopwatch clock;
+  std::unique_ptr<tbb::global_control> tbb_threads;
+  if (plan.threads > 0)
+    tbb_threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, plan.threads);
+  const auto spheres = spheres_of(compacted);
+  const voxel::LabelVolume vol = cemented_specimen_image(plan, compacted, cement, spheres, cut, out);
+  const double image_porosity = voxel::porosity(vol);
+  dem::System sys = dem::specimen_from_pack(spec_pack, sc, 1.0);
+  const BondCandidates found = cement_bond_candidates(plan, sys, vol, spheres, r_max);
+  const std::vector<Candidate>& bonds = found.bonds;
+  const long overlapping = found.overlapping, overlap_no_cement = found.overlap_no_cement, across_gap = found.across_gap,
+             gap_pairs = found.gap_pairs;
+  const double overlap_sum = found.overlap_sum;
+  long redraws = 0;
+  const auto draws = dem::draw_bond_strengths(plan.strengths, plan.seed + 7919, bonds.size(), &redraws);
+  std::ostringstream csv;
+  csv.precision(9);
+  csv << "# cement bonds of the reconstructed rock: gap < 0 is an overlap taken as force-free; area = the neck's solid "
+         "cross-section (m^2)\nbond,grain_a,grain_b,gap_m,area_m2,cement_area_m2,grain_area_m2,kn_N_m,kt_N_m\n";
+  double area_sum = 0, cement_sum = 0;
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    const auto& c = bonds[k];
+    dem::System::BondSpec b;
+    b.normal_strength_pa = draws[k].first;
+    b.shear_strength_pa = draws[k].second;
+    b.area_m2 = c.area_m2;
+    b.kn_N_m = plan.bond_stiffness_factor * m.kn_N_m * c.area_m2 / (M_PI * r_bar * r_bar);
+    b.kt_N_m = b.kn_N_m * m.kt_N_m / m.kn_N_m;
+    b.force_free = true;
+    b.pending = plan.cement_at == "confined";
+    sys.add_bond(c.i, c.j, b);
+    area_sum += c.area_m2;
+    cement_sum += c.cement_m2;
+    csv << k << ',' << sys.id(c.i) << ',' << sys.id(c.j) << ',' << c.gap_m << ',' << c.area_m2 << ',' << c.cement_m2
+        << ',' << c.grain_m2 << ',' << b.kn_N_m << ',' << b.kt_N_m << '\n';
+  }
+  dem::write_file_atomic(out + "/bonds_geometry.csv", csv.str());
+  sys.refresh_forces();
+  sys.set_producer("sedrock-biaxial/3d-genesis");
+  const double nb = double(bonds.size());
+  const Json g{{"n_grains", n},
+               {"n_bonds", bonds.size()},
+               {"bonds_per_grain", nb / double(n)},
+               {"bonded_in_contact", overlapping},
+               {"bonded_across_gap", across_gap},
+               {"pairs_apart_considered", gap_pairs},
+               {"overlapping_without_cement", overlap_no_cement},
+               {"strength_redraws", redraws},
+               {"porosity", image_porosity},
+               {"porosity_rule", "voxel porosity of the cemented specimen image"},
+               {"mean_overlap_m", overlapping ? overlap_sum / double(overlapping) : 0.0},
+               {"mean_bond_area_m2", area_sum / nb},
+               {"mean_bond_radius_m", std::sqrt(area_sum / nb / M_PI)},
+               {"cement_fraction_of_bond_area", area_sum > 0 ? cement_sum / area_sum : 0.0},
+               {"contact_kn_N_m", m.kn_N_m},
+               {"contact", contact_json(plan.contact)},
+               {"bond_stiffness_factor", plan.bond_stiffness_factor},
+               {"cement_at", plan.cement_at},
+               {"xi", cement.xi},
+               {"zeta", cement.zeta},
+               {"kappa", cement.kappa},
+               {"voxel_m", plan.voxel_m},
+               {"sub_volume_m", {sub.lo[0], sub.hi[0], sub.lo[1], sub.hi[1], sub.lo[2], sub.hi[2]}},
+               {"box_m", {box.lo[0], box.hi[0], box.lo[1], box.hi[1], box.lo[2], box.hi[2]}},
+               {"genesis_seconds", clock.seconds()}};
+  sys.save_checkpoint(genesis);
+  dem::write_file_atomic(out + "/genesis.json", g.dump(2) + "\n");  // last: the genesis is complete
+  std::cerr << "[triaxial] " << bonds.size() << " bonds (" << nb / double(n) << " per grain; " << overlapping
+            << " overlapping, " << across_gap << " across a gap), mean neck radius "
+            << std::sqrt(area_sum / nb / M_PI) * 1e6 << " um, cement " << (area_sum > 0 ? cement_sum / area_sum : 0.0)
+            << " of the bond area\n";
+}
+
+}  // namespace
+
+Json run_triaxial(const TriaxialPlan& plan, const dem::Pack& compacted, const voxel::CementParams& cement,
+                  const std::string& out) {
+  if (compacted.dimension != 3) throw dem::InputError("triaxial: needs the 3D compacted pack");
+  make_output_dir(out, fs::is_regular_file(out + "/checkpoint.bin"));  // resumed: keep what it holds
+  const dem::Box sub = triaxial_sub_volume(plan, compacted);
+  const SpecimenCut cut = cut_specimen(compacted, sub);
+  const dem::SystemConfig sc = triaxial_system_config(plan, cut);
+  if (!fs::is_regular_file(out + "/genesis.bin") && !fs::is_regular_file(out + "/checkpoint.bin"))
+    build_cemented_genesis(plan, compacted, cement, sub, cut, sc, out);
   if (!fs::is_regular_file(out + "/genesis.json"))
     throw dem::InputError("triaxial: '" + out + "' holds genesis.bin without genesis.json; remove the folder to build it again");
-  return run_compression(compression_spec(plan, out, box, r_min, r_max, sc));
+  return run_compression(compression_spec(plan, out, cut.box, cut.r_min, cut.r_max, sc));
 }
 
 }  // namespace sedrock::app

@@ -94,6 +94,162 @@ void validate_clay_params(const ClayParams& p) {
   if (!std::isfinite(p.contact_exclusion_m)) throw InputError("clay contact_exclusion_m must be finite");
 }
 
+namespace {
+
+// Give up after this many consecutive draws that add no clay (the sites are used up).
+constexpr std::int64_t max_idle = 20000;
+
+/// A lining flake at `base` on a grain surface of outward normal `u`: normal to the surface
+/// (growing into the pore) or lying on it, by p.lining_orientation.
+Plate lining_plate(const Vec& base, const Vec& u, const ClayParams& p, std::mt19937_64& rng) {
+const Vec t1 = any_perpendicular(u, rng);
+Plate plate;
+plate.c = base;
+if (p.lining_orientation == FlakeOrientation::normal) {
+  plate.e0 = u;  // grows outward into the pore
+  plate.lo0 = 0;
+  plate.hi0 = p.flake_length_m;
+  plate.e1 = t1;
+  plate.half1 = 0.5 * p.flake_width_m;
+  plate.n = cross(u, t1);
+  plate.half_t = 0.5 * p.flake_thickness_m;
+} else {
+  plate.e0 = t1;  // lies on the surface
+  plate.lo0 = -0.5 * p.flake_length_m;
+  plate.hi0 = 0.5 * p.flake_length_m;
+  plate.e1 = cross(u, t1);
+  plate.half1 = 0.5 * p.flake_width_m;
+  plate.n = u;
+  plate.c = {base[0] + 0.5 * p.flake_thickness_m * u[0], base[1] + 0.5 * p.flake_thickness_m * u[1],
+             base[2] + 0.5 * p.flake_thickness_m * u[2]};
+  plate.half_t = 0.5 * p.flake_thickness_m;
+}
+  return plate;
+}
+
+/// Pore-lining clay: flakes at random points of the grain surfaces (grains drawn ∝ R²), away from
+/// the grain contacts, until `target` voxels are clay.
+void place_lining(LabelGrid& grid, const std::vector<Sphere>& spheres, const ClayParams& p, std::int64_t target,
+                  std::mt19937_64& rng, std::uniform_real_distribution<double>& u01, ClayStats& stats) {
+  const VoxelLattice& lat = grid.lattice();
+  const Box3 box = lat.covered_box();
+  const std::int64_t lining_target = target;
+  // Grains whose surface meets the region, drawn ∝ R².
+  std::vector<std::size_t> cand;
+  std::vector<double> cumulative;
+  double total = 0;
+  for (std::size_t i = 0; i < spheres.size(); ++i) {
+    const Sphere& s = spheres[i];
+    double d2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double c = s.centre_m[a];
+      const double e = c < box.lo_m[a] ? box.lo_m[a] - c : (c > box.hi_m[a] ? c - box.hi_m[a] : 0.0);
+      d2 += e * e;
+    }
+    if (d2 > s.radius_m * s.radius_m) continue;
+    cand.push_back(i);
+    total += s.radius_m * s.radius_m;
+    cumulative.push_back(total);
+  }
+  if (cand.empty()) throw InputError("clay: no grain surface in the region for pore lining");
+  const double rmax = max_radius_m(spheres);
+  const SphereIndex index(spheres, 2 * rmax);
+  const double exclusion = p.contact_exclusion_m >= 0 ? p.contact_exclusion_m : p.flake_length_m;
+  std::vector<std::uint32_t> near;
+  std::int64_t attempts = 0;
+  while (stats.lining_voxels < lining_target) {
+    if (++attempts > max_idle) {
+      throw InputError("clay: could not place the pore lining after " + std::to_string(stats.lining_voxels) +
+                       " voxels: no free grain surface left (lower lining_fraction or the flake size)");
+    }
+    const double pick = u01(rng) * total;
+    const std::size_t g = cand[static_cast<std::size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), pick) -
+                                                        cumulative.begin())];
+    const Sphere& s = spheres[g];
+    const Vec u = random_unit(rng);
+    const Vec q{s.centre_m[0] + s.radius_m * u[0], s.centre_m[1] + s.radius_m * u[1], s.centre_m[2] + s.radius_m * u[2]};
+    // Not at a contact: no other grain within the exclusion distance of the surface point.
+    near.clear();
+    index.within(q, rmax + exclusion, near);
+    bool at_contact = false;
+    for (std::uint32_t j : near) {
+      if (j == g) continue;
+      const Sphere& o = spheres[j];
+      const Vec d{q[0] - o.centre_m[0], q[1] - o.centre_m[1], q[2] - o.centre_m[2]};
+      if (std::sqrt(dot(d, d)) - o.radius_m < exclusion) {
+        at_contact = true;
+        break;
+      }
+    }
+    if (at_contact) continue;
+    // Base: first pore voxel outward along the normal (through cement), within 0.5 R.
+    Vec base = q;
+    bool found = false;
+    for (double t = 0; t <= 0.5 * s.radius_m; t += 0.5 * lat.voxel_m) {
+      const Vec x{q[0] + t * u[0], q[1] + t * u[1], q[2] + t * u[2]};
+      std::int64_t c[3];
+      if (!voxel_of(lat, x, c)) break;
+      const Label l = grid.get(c[0], c[1], c[2]);
+      if (l == Label::pore) {
+        base = x;
+        found = true;
+        break;
+      }
+      if (l == Label::clay) break;
+    }
+    if (!found) continue;
+    const Plate plate = lining_plate(base, u, p, rng);
+    const std::int64_t added = rasterize_plate(grid, plate, lining_target - stats.lining_voxels);
+    if (added > 0) {
+      ++stats.flakes;
+      attempts = 0;
+    }
+    stats.lining_voxels += added;
+  }
+}
+
+/// Pore-filling clay: flakes (or aggregates of flakes) of random orientation at random pore
+/// voxels until `target` voxels are clay.
+void place_filling(LabelGrid& grid, const ClayParams& p, std::int64_t target, std::mt19937_64& rng,
+                   std::uniform_real_distribution<double>& u01, ClayStats& stats) {
+  const VoxelLattice& lat = grid.lattice();
+  const std::int64_t filling_target = target;
+  std::uniform_int_distribution<std::int64_t> pick_i(0, lat.dims[0] - 1), pick_j(0, lat.dims[1] - 1),
+      pick_k(0, lat.dims[2] - 1);
+  std::int64_t attempts = 0;
+  while (stats.filling_voxels < filling_target) {
+    if (++attempts > max_idle) throw InputError("clay: could not place the pore filling (no pore voxel found)");
+    const std::int64_t i = pick_i(rng), j = pick_j(rng), k = pick_k(rng);
+    if (grid.get(i, j, k) != Label::pore) continue;
+    const Vec centre{lat.centre_m(0, i), lat.centre_m(1, j), lat.centre_m(2, k)};
+    for (int f = 0; f < p.flakes_per_aggregate && stats.filling_voxels < filling_target; ++f) {
+      Vec c = centre;
+      if (p.flakes_per_aggregate > 1) {
+        const Vec d = random_unit(rng);
+        const double r = p.aggregate_radius_m * std::cbrt(u01(rng));
+        for (int a = 0; a < 3; ++a) c[a] += r * d[a];
+      }
+      Plate plate;
+      plate.c = c;
+      plate.n = random_unit(rng);
+      plate.e0 = any_perpendicular(plate.n, rng);
+      plate.e1 = cross(plate.n, plate.e0);
+      plate.lo0 = -0.5 * p.flake_length_m;
+      plate.hi0 = 0.5 * p.flake_length_m;
+      plate.half1 = 0.5 * p.flake_width_m;
+      plate.half_t = 0.5 * p.flake_thickness_m;
+      const std::int64_t added = rasterize_plate(grid, plate, filling_target - stats.filling_voxels);
+      if (added > 0) {
+        ++stats.flakes;
+        attempts = 0;
+      }
+      stats.filling_voxels += added;
+    }
+  }
+}
+
+}  // namespace
+
 ClayStats apply_clay(LabelGrid& grid, const std::vector<Sphere>& spheres, const ClayParams& p) {
   validate_clay_params(p);
   validate_spheres(spheres);
@@ -110,140 +266,8 @@ ClayStats apply_clay(LabelGrid& grid, const std::vector<Sphere>& spheres, const 
   }
   std::mt19937_64 rng(p.seed);
   std::uniform_real_distribution<double> u01(0, 1);
-  const Box3 box = lat.covered_box();
-  // Give up after this many consecutive draws that add no clay (the sites are used up).
-  const std::int64_t max_idle = 20000;
-
-  if (lining_target > 0) {
-    // Grains whose surface meets the region, drawn ∝ R².
-    std::vector<std::size_t> cand;
-    std::vector<double> cumulative;
-    double total = 0;
-    for (std::size_t i = 0; i < spheres.size(); ++i) {
-      const Sphere& s = spheres[i];
-      double d2 = 0;
-      for (int a = 0; a < 3; ++a) {
-        const double c = s.centre_m[a];
-        const double e = c < box.lo_m[a] ? box.lo_m[a] - c : (c > box.hi_m[a] ? c - box.hi_m[a] : 0.0);
-        d2 += e * e;
-      }
-      if (d2 > s.radius_m * s.radius_m) continue;
-      cand.push_back(i);
-      total += s.radius_m * s.radius_m;
-      cumulative.push_back(total);
-    }
-    if (cand.empty()) throw InputError("clay: no grain surface in the region for pore lining");
-    const double rmax = max_radius_m(spheres);
-    const SphereIndex index(spheres, 2 * rmax);
-    const double exclusion = p.contact_exclusion_m >= 0 ? p.contact_exclusion_m : p.flake_length_m;
-    std::vector<std::uint32_t> near;
-    std::int64_t attempts = 0;
-    while (stats.lining_voxels < lining_target) {
-      if (++attempts > max_idle) {
-        throw InputError("clay: could not place the pore lining after " + std::to_string(stats.lining_voxels) +
-                         " voxels: no free grain surface left (lower lining_fraction or the flake size)");
-      }
-      const double pick = u01(rng) * total;
-      const std::size_t g = cand[static_cast<std::size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), pick) -
-                                                          cumulative.begin())];
-      const Sphere& s = spheres[g];
-      const Vec u = random_unit(rng);
-      const Vec q{s.centre_m[0] + s.radius_m * u[0], s.centre_m[1] + s.radius_m * u[1], s.centre_m[2] + s.radius_m * u[2]};
-      // Not at a contact: no other grain within the exclusion distance of the surface point.
-      near.clear();
-      index.within(q, rmax + exclusion, near);
-      bool at_contact = false;
-      for (std::uint32_t j : near) {
-        if (j == g) continue;
-        const Sphere& o = spheres[j];
-        const Vec d{q[0] - o.centre_m[0], q[1] - o.centre_m[1], q[2] - o.centre_m[2]};
-        if (std::sqrt(dot(d, d)) - o.radius_m < exclusion) {
-          at_contact = true;
-          break;
-        }
-      }
-      if (at_contact) continue;
-      // Base: first pore voxel outward along the normal (through cement), within 0.5 R.
-      Vec base = q;
-      bool found = false;
-      for (double t = 0; t <= 0.5 * s.radius_m; t += 0.5 * lat.voxel_m) {
-        const Vec x{q[0] + t * u[0], q[1] + t * u[1], q[2] + t * u[2]};
-        std::int64_t c[3];
-        if (!voxel_of(lat, x, c)) break;
-        const Label l = grid.get(c[0], c[1], c[2]);
-        if (l == Label::pore) {
-          base = x;
-          found = true;
-          break;
-        }
-        if (l == Label::clay) break;
-      }
-      if (!found) continue;
-      const Vec t1 = any_perpendicular(u, rng);
-      Plate plate;
-      plate.c = base;
-      if (p.lining_orientation == FlakeOrientation::normal) {
-        plate.e0 = u;  // grows outward into the pore
-        plate.lo0 = 0;
-        plate.hi0 = p.flake_length_m;
-        plate.e1 = t1;
-        plate.half1 = 0.5 * p.flake_width_m;
-        plate.n = cross(u, t1);
-        plate.half_t = 0.5 * p.flake_thickness_m;
-      } else {
-        plate.e0 = t1;  // lies on the surface
-        plate.lo0 = -0.5 * p.flake_length_m;
-        plate.hi0 = 0.5 * p.flake_length_m;
-        plate.e1 = cross(u, t1);
-        plate.half1 = 0.5 * p.flake_width_m;
-        plate.n = u;
-        plate.c = {base[0] + 0.5 * p.flake_thickness_m * u[0], base[1] + 0.5 * p.flake_thickness_m * u[1],
-                   base[2] + 0.5 * p.flake_thickness_m * u[2]};
-        plate.half_t = 0.5 * p.flake_thickness_m;
-      }
-      const std::int64_t added = rasterize_plate(grid, plate, lining_target - stats.lining_voxels);
-      if (added > 0) {
-        ++stats.flakes;
-        attempts = 0;
-      }
-      stats.lining_voxels += added;
-    }
-  }
-
-  if (filling_target > 0) {
-    std::uniform_int_distribution<std::int64_t> pick_i(0, lat.dims[0] - 1), pick_j(0, lat.dims[1] - 1),
-        pick_k(0, lat.dims[2] - 1);
-    std::int64_t attempts = 0;
-    while (stats.filling_voxels < filling_target) {
-      if (++attempts > max_idle) throw InputError("clay: could not place the pore filling (no pore voxel found)");
-      const std::int64_t i = pick_i(rng), j = pick_j(rng), k = pick_k(rng);
-      if (grid.get(i, j, k) != Label::pore) continue;
-      const Vec centre{lat.centre_m(0, i), lat.centre_m(1, j), lat.centre_m(2, k)};
-      for (int f = 0; f < p.flakes_per_aggregate && stats.filling_voxels < filling_target; ++f) {
-        Vec c = centre;
-        if (p.flakes_per_aggregate > 1) {
-          const Vec d = random_unit(rng);
-          const double r = p.aggregate_radius_m * std::cbrt(u01(rng));
-          for (int a = 0; a < 3; ++a) c[a] += r * d[a];
-        }
-        Plate plate;
-        plate.c = c;
-        plate.n = random_unit(rng);
-        plate.e0 = any_perpendicular(plate.n, rng);
-        plate.e1 = cross(plate.n, plate.e0);
-        plate.lo0 = -0.5 * p.flake_length_m;
-        plate.hi0 = 0.5 * p.flake_length_m;
-        plate.half1 = 0.5 * p.flake_width_m;
-        plate.half_t = 0.5 * p.flake_thickness_m;
-        const std::int64_t added = rasterize_plate(grid, plate, filling_target - stats.filling_voxels);
-        if (added > 0) {
-          ++stats.flakes;
-          attempts = 0;
-        }
-        stats.filling_voxels += added;
-      }
-    }
-  }
+  if (lining_target > 0) place_lining(grid, spheres, p, lining_target, rng, u01, stats);
+  if (filling_target > 0) place_filling(grid, p, filling_target, rng, u01, stats);
   return stats;
 }
 
