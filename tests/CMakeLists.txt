@@ -49,3 +49,11 @@ if(SEDROCK_BUILD_APPS)
   add_subdirectory(golden)
   add_subdirectory(apps)
 endif()
+# The code-size rule of ARCHITECTURE.md ("Size"): no function of the libraries and apps over about
+# 120 lines (the check allows 125). Python 3 only, no build outputs.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME CodeSize.FunctionLength
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-function-length.py ${PROJECT_SOURCE_DIR} --limit 125)
+  set_tests_properties(CodeSize.FunctionLength PROPERTIES LABELS unit TIMEOUT 120)
+endif()

@@ -153,7 +153,7 @@ void System::wall_pass(int tid, int lo, int hi, bool want) {
         wp.max_abs = std::max(wp.max_abs, fm);
       }
     }
-    wall_partial_[std::size_t(tid) * nw_par + w] = wp;
+    scratch_.walls[std::size_t(tid) * nw_par + w] = wp;
   }
 }
 
@@ -175,9 +175,9 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
         t0[i].setZero();
       }
     }
-    auto& defer = deferred_[std::size_t(tid)];
+    auto& defer = scratch_.deferred[std::size_t(tid)];
     defer.clear();
-    auto& broke = break_partial_[std::size_t(tid)];
+    auto& broke = scratch_.breaks[std::size_t(tid)];
     broke.clear();
     ForcePartial a;
     // No barrier here: a thread writes the forces of its own rows only (a pair whose other grain
@@ -267,7 +267,7 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
 
     wall_pass<Model>(tid, lo, hi, want);
     close_rows(nt, lo, hi, second_kick, want, a);
-    acc_[std::size_t(tid)] = a;
+    scratch_.stats[std::size_t(tid)] = a;
   }
 }
 

@@ -35,10 +35,10 @@ int System::thread_count() const {
 
 void System::prepare_force_pass(int nt) {
   split_.update(nt, int(p_.size()), nlist_);
-  deferred_.resize(std::size_t(nt));
-  break_partial_.resize(std::size_t(nt));
-  acc_.assign(std::size_t(nt), ForcePartial{});
-  wall_partial_.assign(std::size_t(nt) * walls_.size(), WallPartial{});
+  scratch_.deferred.resize(std::size_t(nt));
+  scratch_.breaks.resize(std::size_t(nt));
+  scratch_.stats.assign(std::size_t(nt), ForcePartial{});
+  scratch_.walls.assign(std::size_t(nt) * walls_.size(), WallPartial{});
 }
 
 void System::compute_forces(bool second_kick) {
@@ -74,7 +74,7 @@ void System::close_rows(int nt, int lo, int hi, bool second_kick, bool want, For
   // then list order): deterministic at a given thread count.
 #pragma omp barrier
   for (int t = 0; t < nt; ++t)
-    for (const auto& d : deferred_[std::size_t(t)])
+    for (const auto& d : scratch_.deferred[std::size_t(t)])
       if (d.j >= lo && d.j < hi) {
         Fo[d.j] += d.f;
         To[d.j] += d.t;
@@ -121,7 +121,7 @@ void System::close_rows(int nt, int lo, int hi, bool second_kick, bool want, For
 void System::finish_force_pass(int nt, bool want) {
   const int n = int(p_.size());
   // Bond breaks of this step, in thread order (deterministic), converted to SI.
-  for (const auto& part : break_partial_)
+  for (const auto& part : scratch_.breaks)
     for (BondBreakEvent e : part) {
       e.point_m *= L_;
       breaks_.push_back(e);
@@ -136,7 +136,7 @@ void System::finish_force_pass(int nt, bool want) {
     int ncw = 0;
     double stiffness = 0;
     for (int t = 0; t < nt; ++t) {
-      const WallPartial& wp = wall_partial_[std::size_t(t) * nw + w];
+      const WallPartial& wp = scratch_.walls[std::size_t(t) * nw + w];
       fsum += wp.force;
       ncw += wp.contacts;
       stiffness += wp.stiffness;
@@ -156,7 +156,7 @@ void System::finish_force_pass(int nt, bool want) {
   StepStats st;
   double sum_c = wall_sum, max_c = wall_max, max_ov = 0;
   long nc = 0;
-  for (const auto& a : acc_) {
+  for (const auto& a : scratch_.stats) {
     sum_u += a.sum_u;
     max_u = std::max(max_u, a.max_u);
     floating += a.floating;

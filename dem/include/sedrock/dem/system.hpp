@@ -262,7 +262,7 @@ class System {
   template <class Model>
   bool cement_contact_pair(int i, int j, int k, const Vec3& d, double d2, const typename Model::Params& law,
                            PairResult& out);
-  /// The grain-wall contacts of rows [lo, hi) under `Model`, into wall_partial_ of thread `tid`.
+  /// The grain-wall contacts of rows [lo, hi) under `Model`, into scratch_.walls of thread `tid`.
   template <class Model>
   void wall_pass(int tid, int lo, int hi, bool want);
   struct ForcePartial;
@@ -307,26 +307,31 @@ class System {
     int j;
     Vec3 f, t;
   };
-  std::vector<std::vector<Deferred>> deferred_;
   struct WallPartial {
     Vec3 force = Vec3::Zero();
     int contacts = 0;
     double sum_abs = 0, max_abs = 0;
     double stiffness = 0;  // Σ of the law's tangent stiffness over the contacts
   };
-  std::vector<WallPartial> wall_partial_;  // [thread][wall]
   struct ForcePartial {  // a thread's share of the step statistics
     double sum_c = 0, max_c = 0, max_ov = 0, sum_u = 0, max_u = 0;
     long nc = 0, floating = 0;
   };
-  std::vector<ForcePartial> acc_;  // [thread]
+  /// The per-thread buffers of one force pass (prepare_force_pass sizes them; nothing in them
+  /// outlives the step).
+  struct ForceScratch {
+    std::vector<std::vector<Deferred>> deferred;      // [thread] forces on another thread's rows
+    std::vector<WallPartial> walls;                   // [thread][wall]
+    std::vector<ForcePartial> stats;                  // [thread]
+    std::vector<std::vector<BondBreakEvent>> breaks;  // [thread] breaks of this step (solver units)
+  };
+  ForceScratch scratch_;
   BondList bonds_;
   // The bonded pairs' keys (tag_a << 32 | tag_b), so that add_bond refuses a duplicate in O(1);
   // rebuilt from bonds_ whenever their counts differ (a loaded checkpoint).
   std::unordered_set<std::uint64_t> bond_keys_;
   bool bonds_unbreakable_ = false;
   bool forces_stale_ = false;  // force-free bonds added after the last force evaluation
-  std::vector<std::vector<BondBreakEvent>> break_partial_;  // [thread]: breaks of this step (solver units)
   std::vector<BondBreakEvent> breaks_;                      // since the last take_bond_breaks() (SI)
   std::string producer_;                                     // app/stage that wrote a checkpoint
   std::string protocol_state_;                               // the driving protocol's own state
