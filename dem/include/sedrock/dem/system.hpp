@@ -1,7 +1,7 @@
 // The DEM system: particles, walls, one pair loop, the integrator of Eq. 13-14, statistics and
 // checkpoints. Public values are SI; the state is held in the paper's dimensionless units.
 // System is the façade the protocols drive; its state lives in parts (Particles, WallSet,
-// BondList, NeighborList, ThreadSplit) and its code in one file per seam: system.cpp (grains,
+// BondList, NeighborList, ThreadSplit, ForceScratch) and its code in one file per seam: system.cpp (grains,
 // scales, settings, measures), system_walls.cpp, system_bonds.cpp, system_step.cpp (list, force
 // evaluation, integrator), system_force_pass.hpp (the pair loop), checkpoint.cpp.
 #pragma once
