@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include "sedrock/stages/crack_analysis.hpp"
 #include "sedrock/stages/crack_figures.hpp"
@@ -181,6 +182,21 @@ struct CracksRun {
   std::optional<double> d_null(std::size_t i) const {
     return null_results[i].fit ? std::optional<double>(null_results[i].fit->dimension) : std::nullopt;
   }
+  /// The largest and smallest box sizes (m) the fit of state `r` used, and how many.
+  std::tuple<double, double, int> fitted_range(const StateResult& r) const {
+    double amax = 0, amin = 0;
+    int nf = 0;
+    for (std::size_t k = 0; k < r.fitted.size(); ++k)
+      if (r.fitted[k]) {
+        if (nf++ == 0) amax = series[k];
+        amin = series[k];
+      }
+    return {amax, amin, nf};
+  }
+  /// The shifted grids N(a) is taken over: offsets² (2D) or offsets³ (3D).
+  int offset_grids() const {
+    return sp.dimension == 3 ? opt.offsets * opt.offsets * opt.offsets : opt.offsets * opt.offsets;
+  }
   /// ln(N(a_k+1)/N(a_k)) / ln(a_k/a_k+1) between neighbouring box sizes (null where a count is 0).
   Json local_slopes(const StateResult& r) const;
   Json state_table_json() const;
@@ -300,13 +316,7 @@ void CracksRun::write_tables() const {
     t << "\n";
     for (std::size_t i = 0; i < results.size(); ++i) {
       const auto& r = results[i];
-      double amax = 0, amin = 0;
-      int nf = 0;
-      for (std::size_t k = 0; k < r.fitted.size(); ++k)
-        if (r.fitted[k]) {
-          if (nf++ == 0) amax = series[k];
-          amin = series[k];
-        }
+      const auto [amax, amin, nf] = fitted_range(r);
       t << i << ',' << r.state.set << ',' << g(r.state.strain, 10) << ',' << opt_csv(r.stress_pa) << ','
         << opt_csv(r.sigma_bar) << ',' << r.broken_bonds << ',' << opt_csv(r.dp) << ','
         << (r.fit ? g(r.fit->dimension, 10) : "") << ',' << (r.fit ? g(r.fit->dimension_stderr, 10) : "") << ','
@@ -452,7 +462,7 @@ Json CracksRun::dp_at_paper_end() const {
 
 Json CracksRun::summary_json(double seconds) const {
   const double width = sp.width();
-  const int grids = sp.dimension == 3 ? opt.offsets * opt.offsets * opt.offsets : opt.offsets * opt.offsets;
+  const int grids = offset_grids();
   return Json{
       {"app", "sedrock-cracks"},
       {"input_cracks", opt.cracks_path},
@@ -511,7 +521,7 @@ Json CracksRun::summary_json(double seconds) const {
 }
 
 std::string CracksRun::report() const {
-  const int grids = sp.dimension == 3 ? opt.offsets * opt.offsets * opt.offsets : opt.offsets * opt.offsets;
+  const int grids = offset_grids();
   std::ostringstream o;
   o << "sedrock-cracks: " << rec.cracks.size() << " cracks (" << sp.dimension << "D), specimen "
     << mm(sp.box.extent(0)) << " x " << mm(sp.box.extent(1)) << (sp.dimension == 3 ? " x " + mm(sp.box.extent(2)) : "")
@@ -525,13 +535,7 @@ std::string CracksRun::report() const {
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
     char line[256];
-    double amax = 0, amin = 0;
-    int nf = 0;
-    for (std::size_t k = 0; k < r.fitted.size(); ++k)
-      if (r.fitted[k]) {
-        if (nf++ == 0) amax = series[k];
-        amin = series[k];
-      }
+    const auto [amax, amin, nf] = fitted_range(r);
     std::snprintf(line, sizeof line, "  %5zu  %-5s  %7.4f  %6ld  %6s  %10s  %5s  %6s  %5s  %s", i, r.state.set.c_str(),
                   100 * r.state.strain, r.broken_bonds, r.dp ? g(100 * *r.dp, 3).c_str() : "-",
                   r.sigma_bar ? g(*r.sigma_bar, 4).c_str() : "-", r.fit ? g(r.fit->dimension, 3).c_str() : "-",

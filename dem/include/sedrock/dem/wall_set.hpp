@@ -25,8 +25,7 @@ struct WallSet {
   int add(const Wall& w, std::size_t n_grains);
   /// A grain was appended: a zero history against every wall.
   void add_grain();
-  /// Whether wall `i`'s friction was set explicitly (set_wall_friction).
-  bool friction_given(std::size_t i) const { return i < friction_set.size() && friction_set[i]; }
+  /// Wall `i`'s friction was set explicitly (set_wall_friction): kept when the grains' changes.
   void mark_friction_given(std::size_t i);
   /// Some wall has moved more than skin/2 since the last build (or the walls changed).
   bool moved_too_far(double skin) const;
