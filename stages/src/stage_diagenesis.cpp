@@ -129,18 +129,18 @@ Json diagenesis_summary(const DiagenesisOptions& o, const DiagenesisInputs& in, 
   return summary;
 }
 
-std::int64_t tile_capacity_voxels(const DiagenesisOptions& o, const voxel::VoxelLattice& lattice) {
+std::int64_t tile_capacity_voxels(const DiagenesisOptions& o, const voxel::VoxelLattice& lattice, double bytes_per_voxel) {
   const double faces = 8.0 * static_cast<double>(lattice.dims[0] * lattice.dims[1] +
                                                  lattice.dims[0] * lattice.dims[2] + lattice.dims[1] * lattice.dims[2]);
   const double held = process_rss_bytes(), margin = 64.0 * 1024 * 1024;
   const double left = static_cast<double>(o.max_memory_bytes) - held - faces - margin;
-  const double voxels = left / kTiledBytesPerVoxel;
+  const double voxels = left / bytes_per_voxel;
   if (!(voxels >= voxel::kBlockVoxels)) {
     std::ostringstream m;
     const double mib = 1024.0 * 1024.0;
     m << "'--max-memory' " << static_cast<double>(o.max_memory_bytes) / mib << " MiB is too small: the pack and its power cells hold "
       << held / mib << " MiB, the tiles' shared faces need " << faces / mib << " MiB and a tile of one 8^3 block "
-      << kTiledBytesPerVoxel * voxel::kBlockVoxels / mib << " MiB more (and " << margin / mib << " MiB of slack)";
+      << bytes_per_voxel * voxel::kBlockVoxels / mib << " MiB more (and " << margin / mib << " MiB of slack)";
     throw voxel::InputError(m.str());
   }
   return static_cast<std::int64_t>(std::min(voxels, 9.0e18));
@@ -287,7 +287,9 @@ Json run_diagenesis(const DiagenesisOptions& o) {
   std::optional<voxel::CementGeometry> geometry;
   if (o.cement_enabled) geometry.emplace(spheres, power_cell_domain(pack), lattice.covered_box(), in.mean_radius_m);
   if (o.max_memory_bytes > 0) {
-    const std::int64_t capacity = tile_capacity_voxels(o, lattice);
+    const bool clay = o.clay.lining_fraction + o.clay.filling_fraction > 0;
+    const std::int64_t capacity =
+        tile_capacity_voxels(o, lattice, kTiledBytesPerVoxel + (clay ? kClayBytesPerVoxel : 0.0));
     if (capacity < lattice.count()) return run_diagenesis_tiled(o, in, geometry, capacity, t0);
   } else if (lattice.count() > voxel::kMaxVoxels) {
     throw voxel::InputError("region: more than 2^31 voxels; bound the memory (--max-memory) to compute it by tiles");

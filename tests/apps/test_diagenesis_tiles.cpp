@@ -1,7 +1,7 @@
 // The diagenesis of an image tile by tile (stages/diagenesis_parts.hpp) against the whole image: the
 // same labels, to the byte, and the same κ, porosities, connected porosities, specific surface and
 // profiles, to the bit, for two tile sizes (slabs and cubes), on a compacted-like pack of 300 grains
-// (CI's size); and the app's refusals of a bound too small and of clay in a tiled run.
+// (CI's size); the same with clay; and the app's refusals of a bound too small.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -100,7 +100,47 @@ TEST(DiagenesisTiles, TiledEqualsTheWholeImageForTwoTileSizes) {
   EXPECT_NEAR(whole["porosity_after"].get<double>(), 0.18, 1.0 / static_cast<double>(ref.lattice.count()) + 1e-12);
 }
 
-TEST(DiagenesisTilesErrors, ABoundTooSmallAndClayInATiledRunAreRefused) {
+// Clay by tiles (voxel::apply_clay_by_tiles): cement solved for 18% after lining and filling clay,
+// tiled in columns whose windows (the tile and the clay's halo) are cut inside the image, gives the
+// whole image's labels and measures.
+TEST(DiagenesisTiles, ClayByTilesEqualsTheWholeImage) {
+  const std::string d = run_dir("clay");
+  double side = 0;
+  const std::string pack = write_pack(d, side);
+  auto with_clay = [&](const std::string& out) {
+    app::DiagenesisOptions o = options(pack, side, out);
+    o.clay.lining_fraction = 0.02;
+    o.clay.filling_fraction = 0.01;
+    o.clay.flakes_per_aggregate = 4;
+    o.seed = 3;
+    return o;
+  };
+  const json whole = app::run_diagenesis(with_clay(d + "/whole"));
+  const voxel::LabelVolume ref = voxel::read_nrrd(d + "/whole/labels.nhdr");
+  const std::int64_t cap = 120 * 120 * 120;
+  ASSERT_GT(ref.lattice.count(), cap);
+  const json t = run_tiled(with_clay(d + "/tiled"), cap);
+  SCOPED_TRACE(t["tiles"].dump());
+  EXPECT_GE(t["tiles"]["count"].get<int>(), 4);
+  const voxel::LabelVolume got = voxel::read_nrrd(d + "/tiled/labels.nhdr");
+  ASSERT_EQ(got.lattice.dims, ref.lattice.dims);
+  std::int64_t differ = 0, clay = 0;
+  for (std::size_t i = 0; i < ref.labels.size(); ++i) {
+    differ += got.labels[i] != ref.labels[i];
+    clay += ref.labels[i] == 3;
+  }
+  EXPECT_EQ(differ, 0) << "voxels whose label differs";
+  EXPECT_EQ(clay, std::llround(0.02 * static_cast<double>(ref.labels.size())) +
+                      std::llround(0.01 * static_cast<double>(ref.labels.size())));
+  for (const char* k : {"kappa", "porosity_before", "porosity_after", "grain_fraction", "cement_fraction", "clay_fraction",
+                        "clay_lining_voxels", "clay_filling_voxels", "specific_surface_per_m"})
+    EXPECT_EQ(t[k], whole[k]) << k;
+  EXPECT_EQ(t["connected_porosity"], whole["connected_porosity"]);
+  EXPECT_EQ(slurp(d + "/tiled/profiles.csv"), slurp(d + "/whole/profiles.csv"));
+  EXPECT_NEAR(whole["porosity_after"].get<double>(), 0.18, 1e-3);
+}
+
+TEST(DiagenesisTilesErrors, ABoundTooSmallIsRefused) {
   const std::string d = run_dir("errors");
   double side = 0;
   const std::string pack = write_pack(d, side);
@@ -123,8 +163,4 @@ TEST(DiagenesisTilesErrors, ABoundTooSmallAndClayInATiledRunAreRefused) {
     EXPECT_EQ(wait_exit(spawn(args, log)), 2) << slurp(log);
     EXPECT_NE(slurp(log).find(c.expect), std::string::npos) << slurp(log);
   }
-  // Clay needs the whole image: refused when the image needs tiles.
-  app::DiagenesisOptions o = options(pack, side, d + "/clay");
-  o.clay.lining_fraction = 0.01;
-  EXPECT_THROW(run_tiled(o, 24 * 24 * 24), std::exception);
 }

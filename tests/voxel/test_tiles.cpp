@@ -139,3 +139,43 @@ TEST(Tiles, KthSmallestInTwoPassesIsNthElement) {
   EXPECT_FALSE(s.choose(2));
   EXPECT_THROW(s.offer(-1.0), InputError);
 }
+
+// Equal values ordered by their tie index (the clay's voxel index): the k-th (value, tie) pair is
+// the lexicographic k-th, whatever order the pairs are offered in.
+TEST(Tiles, KthSmallestOrdersEqualValuesByTheirTie) {
+  std::vector<std::pair<double, std::int64_t>> v;
+  for (std::int64_t i = 0; i < 5000; ++i) v.emplace_back(static_cast<double>(i % 7) + 0.5, (i * 7919) % 5000);
+  std::mt19937_64 rng(3);
+  std::shuffle(v.begin(), v.end(), rng);
+  std::vector<std::pair<double, std::int64_t>> sorted = v;
+  std::sort(sorted.begin(), sorted.end());
+  for (const std::int64_t k : {std::int64_t{1}, std::int64_t{714}, std::int64_t{715}, std::int64_t{2500}, std::int64_t{5000}}) {
+    KthSmallest s;
+    for (const auto& [x, t] : v) s.offer(x, t);
+    ASSERT_TRUE(s.choose(k));
+    std::shuffle(v.begin(), v.end(), rng);
+    for (const auto& [x, t] : v) s.offer(x, t);
+    EXPECT_EQ(s.result(), sorted[static_cast<std::size_t>(k - 1)].first) << k;
+    EXPECT_EQ(s.result_tie(), sorted[static_cast<std::size_t>(k - 1)].second) << k;
+  }
+}
+
+// A tiling for work with a halo: every window (tile grown by the halo, within the image) fits the
+// bound, the tiles cover the image, and a bound that not even a block with its halo fits is refused.
+TEST(Tiles, PlanWithHaloKeepsEveryWindowInTheBound) {
+  const VoxelLattice whole = make_lattice(box_from_region({0, 1e-3, 0, 0.8e-3, 0, 0.3e-3}), 5e-6);  // 200 x 160 x 60
+  for (const std::int64_t cap : {std::int64_t{1500000}, std::int64_t{600000}, std::int64_t{250000}}) {
+    const TilePlan plan = plan_tiles_with_halo(whole, cap, 16);
+    SCOPED_TRACE(cap);
+    EXPECT_GT(plan.tiles(), 1);
+    std::int64_t covered = 0;
+    for (std::int64_t t = 0; t < plan.tiles(); ++t) {
+      const IndexBox core = index_box(tile_lattice(whole, plan, t));
+      covered += core.count();
+      EXPECT_LE(grow_within(core, 16, whole).count(), cap);
+    }
+    EXPECT_EQ(covered, whole.count());
+  }
+  EXPECT_EQ(plan_tiles_with_halo(whole, whole.count(), 16).tiles(), 1);
+  EXPECT_THROW(plan_tiles_with_halo(whole, 39 * 39 * 39, 16), InputError);  // an 8³ block and its halo: 40³
+}

@@ -43,6 +43,71 @@ VoxelLattice tile_lattice(const VoxelLattice& whole, const TilePlan& plan, std::
   return l;
 }
 
+IndexBox index_box(const VoxelLattice& lattice) {
+  IndexBox b;
+  for (int a = 0; a < 3; ++a) {
+    b.lo[a] = lattice.first[a];
+    b.hi[a] = lattice.first[a] + lattice.dims[a];
+  }
+  return b;
+}
+
+IndexBox grow_within(const IndexBox& box, std::int64_t halo, const VoxelLattice& whole) {
+  const IndexBox w = index_box(whole);
+  IndexBox b;
+  for (int a = 0; a < 3; ++a) {
+    b.lo[a] = std::max(w.lo[a], box.lo[a] - halo);
+    b.hi[a] = std::min(w.hi[a], box.hi[a] + halo);
+  }
+  return b;
+}
+
+VoxelLattice box_lattice(const VoxelLattice& whole, const IndexBox& box) {
+  VoxelLattice l = whole;
+  for (int a = 0; a < 3; ++a) {
+    l.first[a] = box.lo[a];
+    l.dims[a] = box.extent(a);
+  }
+  return l;
+}
+
+TilePlan plan_tiles_with_halo(const VoxelLattice& whole, std::int64_t max_window_voxels, std::int64_t halo) {
+  const auto& d = whole.dims;
+  TilePlan best;
+  if (whole.count() <= max_window_voxels) {
+    best.tile_dims = d;
+    best.counts = {1, 1, 1};
+    return best;
+  }
+  auto tiles_along = [](std::int64_t n, std::int64_t t) { return (n + t - 1) / t; };
+  const std::int64_t longest = std::max(d[0], d[1]);
+  std::int64_t fewest = -1;
+  // Square x-y tiles of side s (a multiple of 8), each as long along z as its window allows.
+  for (std::int64_t s = (longest + kBlockDim - 1) / kBlockDim * kBlockDim; s >= kBlockDim; s -= kBlockDim) {
+    const std::int64_t tx = std::min(s, d[0]), ty = std::min(s, d[1]);
+    const double wx = static_cast<double>(std::min(d[0], tx + 2 * halo));
+    const double wy = static_cast<double>(std::min(d[1], ty + 2 * halo));
+    const double layers = static_cast<double>(max_window_voxels) / (wx * wy);  // window layers that fit
+    std::int64_t tz;
+    if (layers >= static_cast<double>(d[2])) {
+      tz = d[2];
+    } else {
+      tz = static_cast<std::int64_t>((layers - 2.0 * static_cast<double>(halo)) / kBlockDim) * kBlockDim;
+      if (layers - 2.0 * static_cast<double>(halo) < kBlockDim) continue;
+    }
+    const std::int64_t n = tiles_along(d[0], tx) * tiles_along(d[1], ty) * tiles_along(d[2], tz);
+    if (fewest < 0 || n < fewest) {
+      fewest = n;
+      best.tile_dims = {tx, ty, tz};
+      for (int a = 0; a < 3; ++a) best.counts[a] = tiles_along(d[a], best.tile_dims[a]);
+    }
+  }
+  if (fewest < 0)
+    throw InputError("tiles: an 8^3 block with its halo of " + std::to_string(halo) + " voxels needs more than " +
+                     std::to_string(max_window_voxels) + " voxels");
+  return best;
+}
+
 TiledMeasures::TiledMeasures(const VoxelLattice& whole, const TilePlan& plan) : whole_(whole), plan_(plan) {
   for (int a = 0; a < 3; ++a) profile_pores_[a].assign(static_cast<std::size_t>(whole.dims[a]), 0);
 }
@@ -191,14 +256,14 @@ std::uint64_t KthSmallest::bucket_of(double v) {
   return bits >> 44;  // sign, exponent and 8 mantissa bits: monotone for values >= 0
 }
 
-void KthSmallest::offer(double v) {
+void KthSmallest::offer(double v, std::int64_t tie) {
   if (!(v >= 0)) throw InputError("tiles: a critical kappa that is negative or NaN");
   const std::uint64_t b = bucket_of(v);
   if (pass_ == 0) {
     ++buckets_[static_cast<std::size_t>(b)];
     ++total_;
   } else if (b == chosen_) {
-    kept_.push_back(v);
+    kept_.emplace_back(v, tie);
   }
 }
 
@@ -224,7 +289,8 @@ double KthSmallest::result() {
     throw InputError("tiles: the second pass did not see the values of the first");
   auto nth = kept_.begin() + (k_in_bucket_ - 1);
   std::nth_element(kept_.begin(), nth, kept_.end());
-  return *nth;
+  tie_ = nth->second;
+  return nth->first;
 }
 
 }  // namespace sedrock::voxel

@@ -49,16 +49,21 @@ std::string diagenesis_profiles_csv(const voxel::VoxelLattice& lattice, const st
 /// Bytes a tiled run plans per voxel of a tile (the tile's grid, its dense copy, its pore component
 /// ids and critical κ); measured against the peak resident size in docs/voxel.md.
 inline constexpr double kTiledBytesPerVoxel = 16.0;
+/// Bytes the clay adds per voxel of a window (its times, 8, and a dense copy, 1): a run with clay
+/// plans kTiledBytesPerVoxel + kClayBytesPerVoxel.
+inline constexpr double kClayBytesPerVoxel = 9.0;
 
-/// @brief The most voxels a tile may hold under `o.max_memory_bytes`, given what this process holds
-/// already (the pack, the power cells): (bound − resident − the tiles' shared faces − 64 MiB) /
-/// kTiledBytesPerVoxel. Throws InputError naming '--max-memory' when that is below one 8³ block.
-std::int64_t tile_capacity_voxels(const DiagenesisOptions& o, const voxel::VoxelLattice& lattice);
+/// @brief The most voxels a tile (with clay: a tile's window) may hold under `o.max_memory_bytes`,
+/// given what this process holds already (the pack, the power cells): (bound − resident − the
+/// tiles' shared faces − 64 MiB) / bytes_per_voxel. Throws InputError naming '--max-memory' when
+/// that is below one 8³ block.
+std::int64_t tile_capacity_voxels(const DiagenesisOptions& o, const voxel::VoxelLattice& lattice,
+                                  double bytes_per_voxel = kTiledBytesPerVoxel);
 
 /// @brief The diagenesis of `o` tile by tile (tiles of at most `max_tile_voxels`): the same labels
 /// and measures as the whole-image run, labels written as NRRD (labels.nhdr, labels.raw), sections,
-/// profiles.csv, summary.json (with "tiles"). Clay and a start image are refused: they are added on
-/// the whole image only.
+/// profiles.csv, summary.json (with "tiles"). With clay, `max_tile_voxels` bounds a tile's window
+/// (the tile and the clay's halo). A start image is refused: it is read whole.
 Json run_diagenesis_tiled(const DiagenesisOptions& o, const DiagenesisInputs& in,
                           const std::optional<voxel::CementGeometry>& geometry, std::int64_t max_tile_voxels,
                           std::chrono::steady_clock::time_point t0);
