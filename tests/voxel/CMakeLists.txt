@@ -39,3 +39,4 @@ target_link_libraries(voxel_transport_study PRIVATE sedrock::voxel)
 sedrock_add_test(NAME voxel_transport_test LABEL verification SOURCES test_transport.cpp LIBS sedrock::voxel
                  SPLIT_LABEL unit SPLIT_FILTER "TransportUnit.*")
 sedrock_add_test(NAME voxel_tiles_test LABEL unit SOURCES test_tiles.cpp LIBS sedrock::voxel)
+sedrock_add_test(NAME voxel_nrrd_test LABEL unit SOURCES test_nrrd.cpp LIBS sedrock::voxel)

@@ -34,7 +34,6 @@ ClayCut choose_clay_cut(const char* kind, std::int64_t target, std::int64_t room
   if (!(t_start > 0) || !std::isfinite(t_start)) t_start = 1.0;
   double t_max = t_start;
   std::int64_t last = -1;
-  double last_gain = -1;
   for (;;) {
     KthSmallest kth;
     const auto offer = [&](double t, std::int64_t i) { kth.offer(t, i); };
@@ -50,20 +49,19 @@ ClayCut choose_clay_cut(const char* kind, std::int64_t target, std::int64_t room
       cut.index = kth.result_tie();
       return cut;
     }
-    // The amount cannot be placed when twice the flakes add under 0.1% more clay (the sites are
-    // taken), when the gains of the last doublings, shrinking, could not add up to it even if they
-    // went on shrinking in the same ratio, or when the time has grown 2^10-fold.
+    // The amount cannot be placed when twice the flakes add under 1% more clay to at least 1,000
+    // voxels and ten more such gains would still fall short (the sites are taken: coverage
+    // saturates), or when the time has grown 2^10-fold. (A few voxels with no new arrival by
+    // chance are not a stall.)
     const double now = static_cast<double>(kth.count());
-    const double gain = now - static_cast<double>(last), ratio = gain / last_gain;
-    const bool stalled = last > 0 && gain < 1e-3 * static_cast<double>(last);
-    const bool shrinking = last_gain > 0 && ratio < 0.9 && now + gain * ratio / (1 - ratio) < static_cast<double>(target);
-    if (stalled || shrinking || t_max > 1024 * t_start) {
+    const double gain = now - static_cast<double>(last);
+    const bool stalled = last >= 1000 && gain < 0.01 * static_cast<double>(last) && now + 10 * gain < static_cast<double>(target);
+    if (stalled || t_max > 1024 * t_start) {
       throw InputError(std::string("clay: could not place the pore ") + kind + ": only " + std::to_string(kth.count()) +
                        " of its " + std::to_string(target) + " voxels are within reach of its flakes" +
                        (std::string(kind) == "lining" ? " (no free grain surface left: lower lining_fraction or the flake size)"
                                                       : " (lower filling_fraction)"));
     }
-    if (last >= 0) last_gain = gain;
     last = kth.count();
     t_max *= 2;
   }

@@ -137,9 +137,17 @@ LabelVolume read_nrrd(const std::string& nhdr_path) {
   }
   if (!sized || !spaced || !origin || data_file.empty()) bad("needs sizes, space directions, space origin and data file");
   for (int a = 0; a < 3; ++a) v.lattice.origin_m[a] -= 0.5 * v.lattice.voxel_m;
+  // Checked before anything is allocated: the product, then the data file's length.
+  if (static_cast<double>(v.lattice.dims[0]) * static_cast<double>(v.lattice.dims[1]) *
+          static_cast<double>(v.lattice.dims[2]) > static_cast<double>(kMaxVoxels))
+    bad("sizes: more than 2^31 voxels");
   const std::string raw = (std::filesystem::path(nhdr_path).parent_path() / data_file).string();
   std::ifstream r(raw, std::ios::binary);
   if (!r) bad("cannot open its data file '" + raw + "'");
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(raw, ec);
+  if (ec || bytes != static_cast<std::uintmax_t>(v.lattice.count()))
+    bad("its data file '" + raw + "' does not hold exactly " + std::to_string(v.lattice.count()) + " bytes");
   v.labels.resize(static_cast<std::size_t>(v.lattice.count()));
   r.read(reinterpret_cast<char*>(v.labels.data()), static_cast<std::streamsize>(v.labels.size()));
   if (r.gcount() != static_cast<std::streamsize>(v.labels.size()) || r.peek() != EOF)

@@ -20,8 +20,8 @@ enum class FlakeOrientation { normal, parallel };
 /// @brief Clay model. A flake is a thin rectangular plate length × width × thickness (m); on a
 /// lattice it is the set of voxel centres within the plate, its half-thickness at least the
 /// standard digital plane's (|n|₁·h/2) so that no flake has holes.
-/// Largest aggregate (book) of flakes: a kaolinite book holds tens to hundreds of plates, and
-/// every flake of an aggregate is tried in the aggregate's small sphere, so a larger one only spins.
+/// Largest aggregate (book) of flakes: a kaolinite book holds tens to hundreds of plates, and an
+/// aggregate's cost grows with its flakes, all rasterized within its small sphere.
 inline constexpr int kMaxFlakesPerAggregate = 1000;
 
 struct ClayParams {
@@ -137,8 +137,8 @@ using ClayPass = std::function<std::int64_t(double t_max, const std::function<vo
 /// time must grow: it starts at `t_start` and doubles). `kind` ("lining", "filling") and `room`
 /// (the voxels the clay still to come needs, of `bulk_voxels`) name the errors: InputError when the
 /// pore space holds fewer than `room` voxels, or when the flakes stop adding clay (twice the time
-/// adds under 0.1%, the shrinking gains of the doublings could not reach the amount, or the time
-/// has grown 2^10-fold).
+/// adds under 1% to at least 1,000 voxels and ten such gains would not reach the amount, or the
+/// time has grown 2^10-fold).
 ClayCut choose_clay_cut(const char* kind, std::int64_t target, std::int64_t room, double bulk_voxels, double t_start,
                         const ClayPass& pass);
 

@@ -34,7 +34,8 @@ class NrrdWriter {
 
 /// @brief Read a labels.nhdr written by NrrdWriter (its raw file beside it). Throws InputError on a
 /// header that is not sedrock's (type uint8, dimension 3, raw encoding, sizes, space directions
-/// and origin) or a raw file of the wrong size.
+/// and origin), sizes of more than 2^31 voxels (the image is read whole), a raw file of the wrong
+/// size (checked before the image is allocated) or a value that is not a label.
 LabelVolume read_nrrd(const std::string& nhdr_path);
 
 }  // namespace sedrock::voxel
