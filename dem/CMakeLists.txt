@@ -9,7 +9,9 @@ target_include_directories(sedrock_dem PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sedrock_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
-target_compile_options(sedrock_dem PRIVATE -O3 -fno-math-errno)
+# -ffp-contract=off: no fused multiply-adds, so that the vector loops (contact_batch.cpp) and a
+# -march=native build give the baseline build's bits.
+target_compile_options(sedrock_dem PRIVATE -O3 -fno-math-errno -ffp-contract=off)
 install(TARGETS sedrock_dem EXPORT sedrockTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -115,6 +115,7 @@ int body(int argc, char** argv) {
               {"particle_steps_per_s", double(sys.size()) * double(steps) / secs},
               {"omp_spincount", app::omp_spin_policy()},
               {"neighbor_builds", sys.neighbor_builds()},
+              {"listed_pairs", sys.listed_pairs()},
               {"contacts", sys.stats().contacts}};
   std::cout << j.dump() << std::endl;
   return 0;

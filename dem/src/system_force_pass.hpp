@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 
+#include "sedrock/dem/contact_batch.hpp"
+#include "sedrock/dem/pair_scan.hpp"
 #include "sedrock/dem/system.hpp"
 
 namespace sedrock::dem {
@@ -160,114 +162,167 @@ void System::wall_pass(int tid, int lo, int hi, bool want) {
 template <class Model, bool Periodic>
 void System::force_pass(int tid, int nt, bool second_kick, bool want) {
   // Called by every thread of a parallel region (the barriers below bind to it).
-  const double dt = dt_;
   using P = typename Model::Params;
-  const P law = std::get<P>(law_);           // the contact law's constants
-  const ContactParams bond_law = bond_law_;  // the contact bonds' springs and dashpots
-  int* row_contacts = split_.row_contacts.data();
-  {
-    const int lo = split_.bounds[std::size_t(tid)], hi = split_.bounds[std::size_t(tid) + 1];
-    {
-      Vec3* __restrict f0 = p_.f.data();
-      Vec3* __restrict t0 = p_.t.data();
+  const P law = std::get<P>(law_);  // the contact law's constants
+  const int lo = split_.bounds[std::size_t(tid)], hi = split_.bounds[std::size_t(tid) + 1];
+  for (int i = lo; i < hi; ++i) {
+    p_.f[std::size_t(i)].setZero();
+    p_.t[std::size_t(i)].setZero();
+  }
+  scratch_.deferred[std::size_t(tid)].clear();
+  scratch_.breaks[std::size_t(tid)].clear();
+  // No barrier here: a thread writes the forces of its own rows only (a pair whose other grain
+  // belongs to another thread is deferred), so no thread can see another's zeroing half done.
+  // Periodic runs: the partner's image shift per pair (compiled out of walled runs).
+  std::array<Vec3, 27> S{};
+  if constexpr (Periodic)
+    for (int c = 0; c < 27; ++c) S[std::size_t(c)] = per_.shift(c);
+  PairScanInput scan_in{nlist_.offsets.data(), nlist_.partners.data(), nlist_.touching.data(), p_.x.data(),
+                        p_.r.data(), nullptr, nullptr};
+  if constexpr (Periodic) {
+    scan_in.image = nlist_.image.data();
+    scan_in.shifts = S.data();
+  }
+  if (double* xr = scratch_.packed) {
+    // The vector scan's (x, y, z, R) of every grain: written by the drift of a step, else here,
+    // each thread its own rows.
+    if (!scratch_.packed_fresh) {
       for (int i = lo; i < hi; ++i) {
-        f0[i].setZero();
-        t0[i].setZero();
+        double* q = xr + 4 * std::size_t(i);
+        q[0] = p_.x[std::size_t(i)].x(), q[1] = p_.x[std::size_t(i)].y(), q[2] = p_.x[std::size_t(i)].z();
+        q[3] = p_.r[std::size_t(i)];
       }
+#pragma omp barrier
     }
-    auto& defer = scratch_.deferred[std::size_t(tid)];
-    defer.clear();
-    auto& broke = scratch_.breaks[std::size_t(tid)];
-    broke.clear();
-    ForcePartial a;
-    // No barrier here: a thread writes the forces of its own rows only (a pair whose other grain
-    // belongs to another thread is deferred), so no thread can see another's zeroing half done.
-    const Vec3 g = g_;
-    const Vec3* X = p_.x.data();
-    const Vec3* Vv = p_.v.data();
-    const Vec3* W = p_.w.data();
-    const double* R = p_.r.data();
-    const double* Mm = p_.m.data();
-    Vec3* Fo = p_.f.data();
-    Vec3* To = p_.t.data();
-    const int* off = nlist_.offsets.data();
-    const int* part = nlist_.partners.data();
-    Vec3* sh = nlist_.shear.data();
-    unsigned char* touch = nlist_.touching.data();
-    const double* IMm = p_.inv_m.data();
-    // Periodic runs: the partner's image shift per pair (compiled out of walled runs).
-    [[maybe_unused]] const unsigned char* IMG = nlist_.image.data();
-    [[maybe_unused]] std::array<Vec3, 27> S{};
-    if constexpr (Periodic)
-      for (int c = 0; c < 27; ++c) S[std::size_t(c)] = per_.shift(c);
-    for (int i = lo; i < hi; ++i) {
-      const Vec3 xi = X[i];
-      const double ri = R[i];
-      Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-      int contacts_i = 0;
-      // A pair's force F on j, with lever arms ai, aj to its contact point, accumulated on both
-      // grains (j's deferred when another thread owns it), and counted in the step statistics.
-      auto apply_pair = [&](int j, const Vec3& F, const Vec3& nrm, double ai, double aj, double overlap) {
-        const Vec3 tq = -nrm.cross(F);  // torque per lever arm: on i (ai n) x (-F); on j (-aj n) x F
-        fi -= F;
-        ti += ai * tq;
-        if (j >= lo && j < hi) {
-          Fo[j] += F;
-          To[j] += aj * tq;
-        } else {
-          defer.push_back(Deferred{j, F, aj * tq});
-        }
-        ++contacts_i;
-        if (want) {
-          const double fm = F.norm();
-          a.sum_c += fm;
-          a.max_c = std::max(a.max_c, fm);
-          a.max_ov = std::max(a.max_ov, overlap);
-          ++a.nc;
-        }
-      };
-      for (int k = off[i]; k < off[i + 1]; ++k) {
-        const int j = part[k];
-        Vec3 d = X[j] - xi;
-        if constexpr (Periodic) d += S[IMG[k]];
-        const double rs = ri + R[j];
-        const double d2 = d.squaredNorm();
-        if (touch[k] == pair_kind::Bonded) {  // evaluated whatever the distance (it may be in tension)
-          const PairResult pr = bonded_pair<Model>(i, j, k, d, d2, law, bond_law, broke);
-          apply_pair(j, pr.force, pr.nrm, pr.ai, pr.aj, pr.overlap);
-          continue;
-        }
-        if (touch[k] == pair_kind::CementContact) {
-          PairResult pr;
-          if (cement_contact_pair<Model>(i, j, k, d, d2, law, pr)) apply_pair(j, pr.force, pr.nrm, pr.ai, pr.aj, pr.overlap);
-          continue;
-        }
-        if (d2 >= rs * rs) {
-          // Apart: forget the history. Test before writing: most listed pairs never touch,
-          // and a store per pair per step would dirty the whole history array.
-          if (touch[k] != pair_kind::Apart) touch[k] = pair_kind::Apart;  // no store for the many that stay apart
-          continue;
-        }
-        if (touch[k] == pair_kind::Apart) {  // a new contact: no tangential history yet
-          sh[k].setZero();
-          touch[k] = pair_kind::Contact;
-        }
-        const double dist = std::sqrt(d2);
-        const Vec3 nrm = d * (1.0 / dist);
-        const double overlap = rs - dist;
-        const Vec3 vrel = Vv[j] - Vv[i] - (ri * W[i] + R[j] * W[j]).cross(nrm);
-        const double meff = Model::needs_mass(law) ? 1.0 / (IMm[i] + IMm[j]) : 0.0;
-        const ContactForce cf = Model::eval(PairGeometry{nrm, overlap, ri * R[j] / rs, vrel, meff}, sh[k], dt, law);
-        apply_pair(j, cf.force_on_b, nrm, ri, R[j], overlap);
-      }
-      Fo[i] += fi + Mm[i] * g;  // body force (Eq. 13: C m̄ ĝ) added here, in parallel
-      row_contacts[i] = contacts_i;
-      To[i] += ti;
-    }
+    scan_in.xr = xr;
+  }
+  // The rows in blocks: a scan of the block's listed pairs (the distance test, the pair kinds)
+  // lists its touching pairs in a ContactBatch, whose geometry and law run as vector loops; then
+  // the block's pairs are applied in list order, bonds and cement contacts evaluated in turn, so
+  // that every force sums in the order of a pair-by-pair loop.
+  ForcePartial a;
+  const int* off = nlist_.offsets.data();
+  PairBlock& block = scratch_.blocks[std::size_t(tid)];
+  for (int i0 = lo; i0 < hi;) {
+    // The block: rows from i0 while their listed pairs fit the batch (at least one row).
+    int i1 = i0 + 1;
+    while (i1 < hi && off[i1 + 1] - off[i0] <= kBatchPairs) ++i1;
+    block.reserve(std::max(off[i1] - off[i0], kBatchPairs), i1 - i0);
+    evaluate_block<Model>(scan_in, i0, i1, law, block);
+    apply_block<Model, Periodic>(tid, i0, i1, law, S.data(), want, a);
+    i0 = i1;
+  }
+  wall_pass<Model>(tid, lo, hi, want);
+  close_rows(nt, lo, hi, second_kick, want, a);
+  scratch_.stats[std::size_t(tid)] = a;
+}
 
-    wall_pass<Model>(tid, lo, hi, want);
-    close_rows(nt, lo, hi, second_kick, want, a);
-    scratch_.stats[std::size_t(tid)] = a;
+template <class Model>
+void System::evaluate_block(const PairScanInput& scan_in, int i0, int i1, const typename Model::Params& law,
+                            PairBlock& block) {
+  // The scan of rows [i0, i1) into the block's batch, then the batch's contacts: geometry, law,
+  // torques, and the histories back to the list.
+  ContactBatch& batch = block.batch;
+  PairScanOutput scan;
+  scan.events = block.events.data();
+  scan.row_end = block.row_events.data();
+  scan.touching = batch.slot();
+  scan.touching_row = batch.a();
+  scan.touching_partner = batch.b();
+  scan.dx = batch[ContactBatch::Dx];
+  scan.dy = batch[ContactBatch::Dy];
+  scan.dz = batch[ContactBatch::Dz];
+  scan.d2 = batch[ContactBatch::D2];
+  scan_pair_rows(scan_in, i0, i1, scan);
+  batch.set_count(scan.n_touching);
+  Vec3* sh = nlist_.shear.data();
+  unsigned char* touch = nlist_.touching.data();
+  const int* slot = batch.slot();
+  for (int c = 0; c < batch.count(); ++c) {
+    const int k = slot[c];
+    if (touch[k] == pair_kind::Apart) {  // a new contact: no tangential history yet
+      sh[k].setZero();
+      touch[k] = pair_kind::Contact;
+    }
+  }
+  batch_pair_geometry(batch, PairSources{p_.v.data(), p_.w.data(), p_.r.data(), p_.inv_m.data()},
+                      Model::needs_mass(law));
+  eval_contact_batch<Model>(batch, sh, dt_, law);
+  batch_torques(batch, p_.r.data());
+  for (int c = 0; c < batch.count(); ++c) sh[slot[c]] = batch.shear(c);
+}
+
+template <class Model, bool Periodic>
+void System::apply_block(int tid, int i0, int i1, const typename Model::Params& law, const Vec3* S, bool want,
+                         ForcePartial& a) {
+  // The forces of rows [i0, i1) in list order: the batch's contacts, and each bond and cement
+  // contact evaluated in its turn; each row's sums and its body force (Eq. 13: C m̄ ĝ).
+  const int lo = split_.bounds[std::size_t(tid)], hi = split_.bounds[std::size_t(tid) + 1];
+  const ContactBatch& batch = scratch_.blocks[std::size_t(tid)].batch;
+  const int* ev = scratch_.blocks[std::size_t(tid)].events.data();
+  const int* row_end = scratch_.blocks[std::size_t(tid)].row_events.data();
+  auto& defer = scratch_.deferred[std::size_t(tid)];
+  auto& broke = scratch_.breaks[std::size_t(tid)];
+  const ContactParams bond_law = bond_law_;  // the contact bonds' springs and dashpots
+  const Vec3 g = g_;
+  const Vec3* X = p_.x.data();
+  const double* Mm = p_.m.data();
+  Vec3* Fo = p_.f.data();
+  Vec3* To = p_.t.data();
+  const int* part = nlist_.partners.data();
+  const unsigned char* touch = nlist_.touching.data();
+  [[maybe_unused]] const unsigned char* IMG = nlist_.image.data();
+  int e = 0, c = 0;
+  for (int i = i0; i < i1; ++i) {
+    const Vec3 xi = X[i];
+    Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+    int contacts_i = 0;
+    // A pair's force F on j and its torques on i and j, accumulated on both grains (j's
+    // deferred when another thread owns it), and counted in the step statistics.
+    auto apply_forces = [&](int j, const Vec3& F, const Vec3& ti_add, const Vec3& tj_add, double overlap) {
+      fi -= F;
+      ti += ti_add;
+      if (j >= lo && j < hi) {
+        Fo[j] += F;
+        To[j] += tj_add;
+      } else {
+        defer.push_back(Deferred{j, F, tj_add});
+      }
+      ++contacts_i;
+      if (want) {
+        const double fm = F.norm();
+        a.sum_c += fm;
+        a.max_c = std::max(a.max_c, fm);
+        a.max_ov = std::max(a.max_ov, overlap);
+        ++a.nc;
+      }
+    };
+    // The same from the lever arms ai, aj to the contact point.
+    auto apply_pair = [&](int j, const PairResult& pr) {
+      const Vec3 tq = -pr.nrm.cross(pr.force);  // torque per lever arm: on i (ai n) x (-F); on j (-aj n) x F
+      apply_forces(j, pr.force, pr.ai * tq, pr.aj * tq, pr.overlap);
+    };
+    for (const int e_end = row_end[i - i0]; e < e_end; ++e) {
+      const int k = ev[e];
+      if (touch[k] == pair_kind::Contact) {
+        apply_forces(batch.b()[c], batch.force(c), batch.torque_a(c), batch.torque_b(c), batch[ContactBatch::Overlap][c]);
+        ++c;
+        continue;
+      }
+      const int j = part[k];
+      Vec3 d = X[j] - xi;
+      if constexpr (Periodic) d += S[IMG[k]];
+      const double d2 = d.squaredNorm();
+      if (touch[k] == pair_kind::Bonded) {  // evaluated whatever the distance (it may be in tension)
+        apply_pair(j, bonded_pair<Model>(i, j, k, d, d2, law, bond_law, broke));
+        continue;
+      }
+      PairResult pr;  // a cement contact
+      if (cement_contact_pair<Model>(i, j, k, d, d2, law, pr)) apply_pair(j, pr);
+    }
+    Fo[i] += fi + Mm[i] * g;  // body force (Eq. 13: C m̄ ĝ) added here, in parallel
+    split_.row_contacts[std::size_t(i)] = contacts_i;
+    To[i] += ti;
   }
 }
 

@@ -13,6 +13,7 @@
 
 #include "sedrock/dem/errors.hpp"
 #include "system_checks.hpp"
+#include "sedrock/dem/pair_scan.hpp"
 #include "system_force_pass.hpp"
 
 namespace sedrock::dem {
@@ -37,6 +38,13 @@ void System::prepare_force_pass(int nt) {
   split_.update(nt, int(p_.size()), nlist_);
   scratch_.deferred.resize(std::size_t(nt));
   scratch_.breaks.resize(std::size_t(nt));
+  scratch_.blocks.resize(std::size_t(nt));
+  scratch_.packed = nullptr;
+  if (pair_scan_packs(per_.any())) {
+    scratch_.packed_storage.resize(4 * p_.size() + 4);
+    const auto addr = reinterpret_cast<std::uintptr_t>(scratch_.packed_storage.data());
+    scratch_.packed = scratch_.packed_storage.data() + ((32 - addr % 32) % 32) / sizeof(double);
+  }
   scratch_.stats.assign(std::size_t(nt), ForcePartial{});
   scratch_.walls.assign(std::size_t(nt) * walls_.size(), WallPartial{});
 }
@@ -225,6 +233,8 @@ void System::step_with() {
   const bool have_ref = nlist_.ref_x.size() == p_.size();
   const Vec3* __restrict REF = have_ref ? nlist_.ref_x.data() : nullptr;
   const double cl = config_.material.local_damping;
+  const double* __restrict RAD = p_.r.data();
+  double* __restrict XR = scratch_.packed;  // the vector scan's (x, y, z, R), written with the drift
   std::vector<double> worst_t(std::size_t(nt), have_ref ? 0.0 : 1e300);
   std::vector<long> nonfinite_t(std::size_t(nt), 0);  // a NaN displacement would vanish from the max
   long nonfinite = 0;
@@ -248,6 +258,10 @@ void System::step_with() {
         W[i].x() = W[i].y() = 0;
       }
       X[i] += dt * V[i];
+      if (XR) {
+        double* q = XR + 4 * std::size_t(i);
+        q[0] = X[i].x(), q[1] = X[i].y(), q[2] = X[i].z(), q[3] = RAD[i];
+      }
       if (REF) {
         const double d2 = (X[i] - REF[i]).squaredNorm();
         if (!(d2 < 1e300)) ++bad;
@@ -270,10 +284,12 @@ void System::step_with() {
                                                    : w > 0.25 * nlist_.skin * nlist_.skin;
         rebuild = moved || walls_.moved_too_far(nlist_.skin);
         if (!rebuild && walls_.candidates.size() != walls_.size()) walls_.build_candidates(p_, nlist_.skin, false);
+        scratch_.packed_fresh = !rebuild;  // the drift packed every grain (a rebuild may reorder them)
       }
     }  // implicit barrier: every thread sees `rebuild` and `nonfinite`
     if (nonfinite == 0 && !rebuild) force_pass<Model, Periodic>(tid, nt, /*second_kick=*/true, want);
   }
+  scratch_.packed_fresh = false;
   if (nonfinite > 0)
     throw SimulationError("the state is no longer finite at step " + std::to_string(step_) + ": " +
                           std::to_string(nonfinite) + " grains moved to NaN or infinity (a time step far above the "

@@ -1,5 +1,6 @@
 sedrock_add_test(NAME test_dem_unit LABEL unit
   SOURCES test_pack_io.cpp test_contact_law.cpp test_generation.cpp test_neighbor_list.cpp test_pack_stats.cpp
+          test_contact_batch.cpp
   LIBS sedrock::dem)
 # Closed-form physics and restart checks; the input checks, the strength draws and the 2D neighbour
 # list in these files are single pieces on hand-made input: unit tier.

@@ -7,12 +7,15 @@
 //     `make_wall()` (SI -> solver units for grain pairs and for a grain on a wall),
 //     `scale_stiffness_N_m()` (K* of the dimensionless units, Eq. 12);
 //   - its force: `eval(PairGeometry, shear history, dt, Params)` -> ContactForce, and `needs_mass()`;
+//     optionally `eval_batch(ContactBatch&, history, dt, Params)`, the same over a batch of pairs as a
+//     vector loop (contact_batch.hpp; the linear law has one), bit for bit what eval() gives;
 //   - the stiffness it reports: `critical_dt_s()` with `critical_dt_rule` (the stable step),
 //     `tangent_stiffness()` and `servo_stiffness()` (the PFC servo's gain);
 //   - its elastic `energy()`, its `name` and its checkpoint `fields()`.
-// The pair loop (system_force_pass.hpp) computes the pair's geometry once (PairGeometry) and calls the law's
-// eval() through a template instantiated for every registered law; nothing else in the engine
-// names a law. To add one: write laws/<law>.hpp, include it below and append it to ContactLaws.
+// The pair loop (system_force_pass.hpp) computes the geometry of a batch of touching pairs once
+// (batch_pair_geometry) and calls eval_contact_batch() below, a template instantiated for every
+// registered law; walls, bonds and cement contacts call eval() pair by pair; nothing else in the
+// engine names a law. To add one: write laws/<law>.hpp, include it below and append it to ContactLaws.
 //
 // Bonds are laws of the same layer with their own constants (bond_law.hpp): a contact bond's
 // springs are the linear constants of [material] whatever the contact law, a cement bond has its
@@ -21,8 +24,11 @@
 #include <cstddef>
 #include <string>
 #include <tuple>
+#include <type_traits>
+#include <utility>
 #include <variant>
 
+#include "sedrock/dem/contact_batch.hpp"
 #include "sedrock/dem/errors.hpp"
 #include "sedrock/dem/laws/hertz_mindlin.hpp"
 #include "sedrock/dem/laws/linear.hpp"
@@ -53,6 +59,33 @@ struct LawList {
     return found;
   }
 };
+
+/// Whether a law has its own vector loop over a ContactBatch (`eval_batch`).
+template <class Law, class = void>
+struct has_eval_batch : std::false_type {};
+template <class Law>
+struct has_eval_batch<Law, std::void_t<decltype(Law::eval_batch(std::declval<ContactBatch&>(), std::declval<const Vec3*>(),
+                                                                 0.0, std::declval<const typename Law::Params&>()))>>
+    : std::true_type {};
+
+/// @brief The law's force on every pair of a batch whose geometry is computed
+/// (batch_pair_geometry): its own `eval_batch()` where it has one (optional: a law needs only
+/// eval()), else its eval() pair by pair. Each pair's history is read from `shear` (the list's,
+/// by slot) and advanced into the batch (ContactBatch::Sx, Sy, Sz).
+template <class Law>
+void eval_contact_batch(ContactBatch& b, const Vec3* shear, double dt, const typename Law::Params& p) {
+  if constexpr (has_eval_batch<Law>::value) {
+    Law::eval_batch(b, shear, dt, p);
+  } else {
+    const int* slot = b.slot();
+    for (int c = 0; c < b.count(); ++c) {
+      Vec3 s = shear[slot[c]];
+      const ContactForce cf = Law::eval(b.geometry(c), s, dt, p);
+      b.set_shear(c, s);
+      b.set_force(c, cf.force_on_b);
+    }
+  }
+}
 
 /// The registered laws, in checkpoint order (an index is saved with a state: append, never reorder).
 using ContactLaws = LawList<LinearLaw, HertzMindlinLaw>;

@@ -13,9 +13,11 @@
 
 #include "sedrock/dem/bonds.hpp"
 #include "sedrock/dem/contact_law.hpp"
+#include "sedrock/dem/contact_batch.hpp"
 #include "sedrock/dem/contact_models.hpp"
 #include "sedrock/dem/material.hpp"
 #include "sedrock/dem/neighbor_list.hpp"
+#include "sedrock/dem/pair_scan.hpp"
 #include "sedrock/dem/pack.hpp"
 #include "sedrock/dem/particles.hpp"
 #include "sedrock/dem/scales.hpp"
@@ -213,6 +215,8 @@ class System {
   const char* critical_dt_rule() const;
   const Particles& particles() const { return p_; }
   long neighbor_builds() const { return nlist_.builds; }
+  /// Pairs in the neighbour list now (each pair once), for benchmarks and diagnostics.
+  std::size_t listed_pairs() const { return nlist_.pair_count(); }
 
   // ---- checkpoint ----
   /// Which app and stage this state belongs to ("sedrock-biaxial/loading"); saved in checkpoints.
@@ -246,6 +250,18 @@ class System {
   /// The force pass of thread `tid` of `nt`, called inside a parallel region of nt threads.
   template <class Model, bool Periodic>
   void force_pass(int tid, int nt, bool second_kick, bool want_stats);
+  struct PairBlock;
+  struct ForcePartial;
+  /// The block of rows [i0, i1) of the pair loop: its scan into `block` and its batch of contacts
+  /// evaluated under `Model` (their forces and torques in the batch, their histories in the list).
+  template <class Model>
+  void evaluate_block(const PairScanInput& scan_in, int i0, int i1, const typename Model::Params& law,
+                      PairBlock& block);
+  /// The block's forces applied in list order by thread `tid` (bonds and cement contacts evaluated
+  /// in turn), with the rows' body forces; `S` the 27 image shifts of a periodic run.
+  template <class Model, bool Periodic>
+  void apply_block(int tid, int i0, int i1, const typename Model::Params& law, const Vec3* S, bool want,
+                   ForcePartial& a);
   /// What a pair evaluation hands back to the pair loop: the force on j, the normal and the lever
   /// arms to the contact point, the overlap (for the statistics).
   struct PairResult {
@@ -265,7 +281,6 @@ class System {
   /// The grain-wall contacts of rows [lo, hi) under `Model`, into scratch_.walls of thread `tid`.
   template <class Model>
   void wall_pass(int tid, int lo, int hi, bool want);
-  struct ForcePartial;
   /// The end of a thread's force pass: the barrier, the deferred cross-range forces, the 2D
   /// projection, the second half kick and the unbalanced-force statistics of rows [lo, hi).
   void close_rows(int nt, int lo, int hi, bool second_kick, bool want, ForcePartial& a);
@@ -317,6 +332,21 @@ class System {
     double sum_c = 0, max_c = 0, max_ov = 0, sum_u = 0, max_u = 0;
     long nc = 0, floating = 0;
   };
+  /// A thread's block of rows in the pair loop (system_force_pass.hpp), on cache lines of its own:
+  /// the pushes of two threads would otherwise write the same line.
+  struct alignas(64) PairBlock {
+    ContactBatch batch;             // the block's touching pairs
+    std::vector<int> events;        // the block's non-apart list slots, in list order
+    std::vector<int> row_events;    // per row of the block: the end of its events
+    /// Room for `pairs` listed pairs in `rows` rows (and 8 slots more: the scan stores whole vectors).
+    void reserve(int pairs, int rows) {
+      if (int(events.size()) < pairs + 8) {
+        events.resize(std::size_t(pairs) + 8);
+        batch.reserve(pairs + 8);
+      }
+      if (int(row_events.size()) < rows) row_events.resize(std::size_t(rows));
+    }
+  };
   /// The per-thread buffers of one force pass (prepare_force_pass sizes them; nothing in them
   /// outlives the step).
   struct ForceScratch {
@@ -324,7 +354,13 @@ class System {
     std::vector<WallPartial> walls;                   // [thread][wall]
     std::vector<ForcePartial> stats;                  // [thread]
     std::vector<std::vector<BondBreakEvent>> breaks;  // [thread] breaks of this step (solver units)
+    std::vector<PairBlock> blocks;                    // [thread]
+    std::vector<double> packed_storage;               // per grain (x, y, z, R) for the vector scan,
+    double* packed = nullptr;                         // from a 32-byte boundary (null: not used)
+    bool packed_fresh = false;                        // `packed` holds this step's positions
   };
+  /// Listed pairs per block of rows of the pair loop (unless one row alone holds more).
+  static constexpr int kBatchPairs = 256;
   ForceScratch scratch_;
   BondList bonds_;
   // The bonded pairs' keys (tag_a << 32 | tag_b), so that add_bond refuses a duplicate in O(1);

@@ -2,11 +2,13 @@
 // layer (contact_models.hpp): it owns its constants (read from [material]: kn_N_m, kt_N_m,
 // friction, cohesion_N, beta_s, gamma_n_per_s), their conversion to solver units, its stable time
 // step sqrt(m_min/Kn), its stiffness for the servo, its energy and its checkpoint fields. The force
-// itself is linear_contact() (contact_law.hpp), which the contact bonds share.
+// itself is linear_contact() (contact_law.hpp), which the contact bonds share, and over a batch of
+// pairs linear_contact_batch() (contact_batch.cpp), which gives the same bits.
 #pragma once
 #include <cmath>
 #include <vector>
 
+#include "sedrock/dem/contact_batch.hpp"
 #include "sedrock/dem/contact_law.hpp"
 #include "sedrock/dem/material.hpp"
 #include "sedrock/dem/pair_geometry.hpp"
@@ -48,6 +50,10 @@ struct LinearLaw {
   SEDROCK_ALWAYS_INLINE static bool needs_mass(const Params& p) { return p.gamma_n != 0; }
   SEDROCK_ALWAYS_INLINE static ContactForce eval(const PairGeometry& g, Vec3& shear, double dt, const Params& p) {
     return linear_contact(g.n, g.overlap, g.v_rel, shear, g.m_eff, dt, p);
+  }
+  /// The same over a batch of pairs, as a vector loop (contact_batch.cpp), to the bit.
+  static void eval_batch(ContactBatch& b, const Vec3* shear, double dt, const Params& p) {
+    linear_contact_batch(b, shear, dt, p);
   }
   /// dF/dUn of one contact: Kn at any overlap.
   SEDROCK_ALWAYS_INLINE static double tangent_stiffness(const Params& p, double /*overlap*/, double /*r_eff*/) { return p.kn; }

@@ -1,0 +1,161 @@
+// scan_pair_rows (pair_scan.hpp): a scalar form for any x86-64 and any layout, and an AVX-512
+// form (eight listed pairs at once: gathered positions and radii, compressed slot lists) chosen at
+// run time where the CPU has it and the axes are not periodic.
+#include "sedrock/dem/pair_scan.hpp"
+
+#include <cstdint>
+
+#include "sedrock/dem/neighbor_list.hpp"
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+#include <immintrin.h>
+#define SEDROCK_SCAN_AVX512 1
+#endif
+
+namespace sedrock::dem {
+namespace {
+
+void scan_scalar(const PairScanInput& in, int i0, int i1, PairScanOutput& out) {
+  const int* __restrict off = in.offsets;
+  const int* __restrict part = in.partners;
+  unsigned char* __restrict kinds = in.kinds;
+  int* __restrict ev = out.events;
+  int* __restrict cand = out.touching;
+  int* __restrict cand_row = out.touching_row;
+  int ne = 0, nc = 0;
+  for (int i = i0; i < i1; ++i) {
+    const Vec3 xi = in.x[i];
+    const double ri = in.r[i];
+    for (int k = off[i]; k < off[i + 1]; ++k) {
+      const unsigned char kind = kinds[k];
+      if (kind == pair_kind::Bonded || kind == pair_kind::CementContact) {
+        ev[ne++] = k;
+        continue;
+      }
+      const int j = part[k];
+      Vec3 d = in.x[j] - xi;
+      if (in.image) d += in.shifts[in.image[k]];
+      const double rs = ri + in.r[j];
+      const double d2 = d.squaredNorm();
+      if (d2 >= rs * rs) {
+        // Test before writing: most listed pairs stay apart, and need no store.
+        if (kind != pair_kind::Apart) kinds[k] = pair_kind::Apart;
+        continue;
+      }
+      ev[ne++] = k;
+      cand[nc] = k;
+      out.touching_partner[nc] = j;
+      out.dx[nc] = d.x();
+      out.dy[nc] = d.y();
+      out.dz[nc] = d.z();
+      out.d2[nc] = d2;
+      cand_row[nc++] = i;
+    }
+    out.row_end[i - i0] = ne;
+  }
+  out.n_events = ne;
+  out.n_touching = nc;
+}
+
+#ifdef SEDROCK_SCAN_AVX512
+// GCC 12's _mm512_insertf64x4 reads an "undefined" vector it declares as `__Y = __Y`, which
+// -Wmaybe-uninitialized reports at every use; the lanes it leaves undefined are all overwritten.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#define SEDROCK_AVX512_TARGET __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq,popcnt")))
+
+/// Lanes 0-3 of (x, y, z, R) from four grains' packed rows: a 4 x 4 transpose.
+SEDROCK_AVX512_TARGET inline void transpose4(__m256d a, __m256d b, __m256d c, __m256d d, __m256d& x, __m256d& y,
+                                             __m256d& z, __m256d& r) {
+  const __m256d t0 = _mm256_unpacklo_pd(a, b), t1 = _mm256_unpackhi_pd(a, b);  // (ax bx az bz), (ay by ar br)
+  const __m256d t2 = _mm256_unpacklo_pd(c, d), t3 = _mm256_unpackhi_pd(c, d);
+  x = _mm256_permute2f128_pd(t0, t2, 0x20);
+  z = _mm256_permute2f128_pd(t0, t2, 0x31);
+  y = _mm256_permute2f128_pd(t1, t3, 0x20);
+  r = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+
+SEDROCK_AVX512_TARGET void scan_avx512(const PairScanInput& in, int i0, int i1, PairScanOutput& out) {
+  const int* off = in.offsets;
+  const int* part = in.partners;
+  unsigned char* kinds = in.kinds;
+  const double* xr = in.xr;
+  const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m128i two = _mm_set1_epi8(2);  // pair_kind::Bonded and above are evaluated whatever the distance
+  alignas(32) int jj[8];
+  int ne = 0, nc = 0;
+  for (int i = i0; i < i1; ++i) {
+    const double* own = xr + 4 * std::size_t(i);
+    const __m512d xi = _mm512_set1_pd(own[0]), yi = _mm512_set1_pd(own[1]);
+    const __m512d zi = _mm512_set1_pd(own[2]), ri = _mm512_set1_pd(own[3]);
+    const __m256i row = _mm256_set1_epi32(i);
+    for (int k = off[i], end = off[i + 1]; k < end; k += 8) {
+      const int left = end - k;
+      const __mmask8 m = left >= 8 ? __mmask8(0xFF) : __mmask8((1u << left) - 1);
+      const __m256i j = _mm256_maskz_loadu_epi32(m, part + k);  // 0 in the lanes past the row
+      _mm256_store_si256(reinterpret_cast<__m256i*>(jj), j);
+      // The partners' packed rows, transposed to x, y, z, R (lanes 4-7 only when the row has them).
+      __m256d xl, yl, zl, rl, xh = _mm256_setzero_pd(), yh = xh, zh = xh, rh = xh;
+#define SEDROCK_ROW_OF(l) _mm256_load_pd(xr + 4 * std::size_t(jj[l]))
+      transpose4(SEDROCK_ROW_OF(0), SEDROCK_ROW_OF(1), SEDROCK_ROW_OF(2), SEDROCK_ROW_OF(3), xl, yl, zl, rl);
+      if (left > 4) transpose4(SEDROCK_ROW_OF(4), SEDROCK_ROW_OF(5), SEDROCK_ROW_OF(6), SEDROCK_ROW_OF(7), xh, yh, zh, rh);
+#undef SEDROCK_ROW_OF
+      const __m512d xj = _mm512_insertf64x4(_mm512_zextpd256_pd512(xl), xh, 1);
+      const __m512d yj = _mm512_insertf64x4(_mm512_zextpd256_pd512(yl), yh, 1);
+      const __m512d zj = _mm512_insertf64x4(_mm512_zextpd256_pd512(zl), zh, 1);
+      const __m512d rj = _mm512_insertf64x4(_mm512_zextpd256_pd512(rl), rh, 1);
+      // d = x_j - x_i and |d|² = (dx² + dy²) + dz², in the scalar form's order
+      const __m512d dx = _mm512_sub_pd(xj, xi), dy = _mm512_sub_pd(yj, yi), dz = _mm512_sub_pd(zj, zi);
+      const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+      const __m512d rs = _mm512_add_pd(ri, rj);
+      const __mmask8 near = _mm512_mask_cmp_pd_mask(m, d2, _mm512_mul_pd(rs, rs), _CMP_NGE_UQ);  // !(d2 >= rs²)
+      const __m128i kind = _mm_maskz_loadu_epi8(m, kinds + k);
+      const __mmask8 special = __mmask8(_mm_mask_cmpge_epu8_mask(m, kind, two));
+      const __mmask8 hit = __mmask8(near & ~special);
+      const __mmask8 event = __mmask8(special | hit);
+      const __m256i slot = _mm256_add_epi32(_mm256_set1_epi32(k), iota);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.events + ne), _mm256_maskz_compress_epi32(event, slot));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.touching + nc), _mm256_maskz_compress_epi32(hit, slot));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.touching_row + nc), row);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.touching_partner + nc), _mm256_maskz_compress_epi32(hit, j));
+      _mm512_storeu_pd(out.dx + nc, _mm512_maskz_compress_pd(hit, dx));
+      _mm512_storeu_pd(out.dy + nc, _mm512_maskz_compress_pd(hit, dy));
+      _mm512_storeu_pd(out.dz + nc, _mm512_maskz_compress_pd(hit, dz));
+      _mm512_storeu_pd(out.d2 + nc, _mm512_maskz_compress_pd(hit, d2));
+      ne += __builtin_popcount(unsigned(event));
+      nc += __builtin_popcount(unsigned(hit));
+      // Apart (0) for the rest (events keep their kind): stored only where a kind changes.
+      const __mmask16 lapsed = _mm_mask_test_epi8_mask(__mmask16(m & ~event), kind, kind);
+      if (lapsed) _mm_mask_storeu_epi8(kinds + k, lapsed, _mm_setzero_si128());
+    }
+    out.row_end[i - i0] = ne;
+  }
+  out.n_events = ne;
+  out.n_touching = nc;
+}
+
+bool have_avx512() {
+  static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                          __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
+  return yes;
+}
+#endif
+
+}  // namespace
+
+bool pair_scan_packs(bool periodic) {
+#ifdef SEDROCK_SCAN_AVX512
+  return !periodic && have_avx512();
+#else
+  (void)periodic;
+  return false;
+#endif
+}
+
+void scan_pair_rows(const PairScanInput& in, int i0, int i1, PairScanOutput& out) {
+#ifdef SEDROCK_SCAN_AVX512
+  if (in.xr) return scan_avx512(in, i0, i1, out);
+#endif
+  scan_scalar(in, i0, i1, out);
+}
+
+}  // namespace sedrock::dem
