@@ -60,8 +60,10 @@ void scan_scalar(const PairScanInput& in, int i0, int i1, PairScanOutput& out) {
 #ifdef SEDROCK_SCAN_AVX512
 // GCC 12's _mm512_insertf64x4 reads an "undefined" vector it declares as `__Y = __Y`, which
 // -Wmaybe-uninitialized reports at every use; the lanes it leaves undefined are all overwritten.
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#define SEDROCK_AVX512_TARGET __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq,popcnt")))
+#endif
+#define SEDROCK_AVX512_TARGET __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq,popcnt,bmi2")))
 
 /// Lanes 0-3 of (x, y, z, R) from four grains' packed rows: a 4 x 4 transpose.
 SEDROCK_AVX512_TARGET inline void transpose4(__m256d a, __m256d b, __m256d c, __m256d d, __m256d& x, __m256d& y,
@@ -74,60 +76,96 @@ SEDROCK_AVX512_TARGET inline void transpose4(__m256d a, __m256d b, __m256d c, __
   r = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 
+/// Up to eight listed pairs from slot k0 on (n_mem of them, in memory order) in the lanes `lanes`
+/// of a vector, against grain i's (x, y, z, R) in each lane: their events and touching pairs
+/// appended to `out` in lane order (which is list order), lapsed kinds set to Apart. Returns the
+/// lanes that are events. `Spread`: the lanes are not the n_mem lowest (two rows in one vector).
+template <bool Spread>
+SEDROCK_AVX512_TARGET inline __mmask8 scan_chunk(const PairScanInput& in, int k0, int n_mem, __mmask8 lanes,
+                                                 __m512d xi, __m512d yi, __m512d zi, __m512d ri, __m256i row,
+                                                 PairScanOutput& out, int& ne, int& nc) {
+  const double* xr = in.xr;
+  const __mmask8 mem = __mmask8((1u << n_mem) - 1);
+  // The slots, partners and kinds, spread from memory order into the lanes (0 in the others).
+  const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  __m256i slot = _mm256_add_epi32(_mm256_set1_epi32(k0), iota);
+  __m256i j = _mm256_maskz_loadu_epi32(mem, in.partners + k0);
+  __m256i kind = _mm256_cvtepu8_epi32(_mm_maskz_loadu_epi8(mem, in.kinds + k0));
+  if constexpr (Spread) {
+    slot = _mm256_add_epi32(_mm256_set1_epi32(k0), _mm256_maskz_expand_epi32(lanes, iota));
+    j = _mm256_maskz_expand_epi32(lanes, j);
+    kind = _mm256_maskz_expand_epi32(lanes, kind);
+  }
+  alignas(32) int jj[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(jj), j);
+  // The partners' packed rows, transposed to x, y, z, R (lanes 4-7 only when used).
+  __m256d xl, yl, zl, rl, xh = _mm256_setzero_pd(), yh = xh, zh = xh, rh = xh;
+#define SEDROCK_ROW_OF(l) _mm256_load_pd(xr + 4 * std::size_t(jj[l]))
+  transpose4(SEDROCK_ROW_OF(0), SEDROCK_ROW_OF(1), SEDROCK_ROW_OF(2), SEDROCK_ROW_OF(3), xl, yl, zl, rl);
+  if (lanes & 0xF0) transpose4(SEDROCK_ROW_OF(4), SEDROCK_ROW_OF(5), SEDROCK_ROW_OF(6), SEDROCK_ROW_OF(7), xh, yh, zh, rh);
+#undef SEDROCK_ROW_OF
+  const __m512d xj = _mm512_insertf64x4(_mm512_zextpd256_pd512(xl), xh, 1);
+  const __m512d yj = _mm512_insertf64x4(_mm512_zextpd256_pd512(yl), yh, 1);
+  const __m512d zj = _mm512_insertf64x4(_mm512_zextpd256_pd512(zl), zh, 1);
+  const __m512d rj = _mm512_insertf64x4(_mm512_zextpd256_pd512(rl), rh, 1);
+  // d = x_j - x_i and |d|² = (dx² + dy²) + dz², in the scalar form's order
+  const __m512d dx = _mm512_sub_pd(xj, xi), dy = _mm512_sub_pd(yj, yi), dz = _mm512_sub_pd(zj, zi);
+  const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+  const __m512d rs = _mm512_add_pd(ri, rj);
+  const __mmask8 near = _mm512_mask_cmp_pd_mask(lanes, d2, _mm512_mul_pd(rs, rs), _CMP_NGE_UQ);  // !(d2 >= rs²)
+  // pair_kind::Bonded and above are evaluated whatever the distance
+  const __mmask8 special = _mm256_mask_cmpge_epu32_mask(lanes, kind, _mm256_set1_epi32(2));
+  const __mmask8 hit = __mmask8(near & ~special);
+  const __mmask8 event = __mmask8(special | hit);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.events + ne), _mm256_maskz_compress_epi32(event, slot));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.touching + nc), _mm256_maskz_compress_epi32(hit, slot));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.touching_row + nc), _mm256_maskz_compress_epi32(hit, row));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.touching_partner + nc), _mm256_maskz_compress_epi32(hit, j));
+  _mm512_storeu_pd(out.dx + nc, _mm512_maskz_compress_pd(hit, dx));
+  _mm512_storeu_pd(out.dy + nc, _mm512_maskz_compress_pd(hit, dy));
+  _mm512_storeu_pd(out.dz + nc, _mm512_maskz_compress_pd(hit, dz));
+  _mm512_storeu_pd(out.d2 + nc, _mm512_maskz_compress_pd(hit, d2));
+  ne += __builtin_popcount(unsigned(event));
+  nc += __builtin_popcount(unsigned(hit));
+  // Apart (0) for the rest (events keep their kind): stored only where a kind changes, the lanes
+  // gathered back into memory order.
+  const __mmask8 lapsed = _mm256_mask_test_epi32_mask(__mmask8(lanes & ~event), kind, kind);
+  if (lapsed)
+    _mm_mask_storeu_epi8(in.kinds + k0, __mmask16(Spread ? _pext_u32(lapsed, lanes) : lapsed), _mm_setzero_si128());
+  return event;
+}
+
 SEDROCK_AVX512_TARGET void scan_avx512(const PairScanInput& in, int i0, int i1, PairScanOutput& out) {
   const int* off = in.offsets;
-  const int* part = in.partners;
-  unsigned char* kinds = in.kinds;
   const double* xr = in.xr;
-  const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  const __m128i two = _mm_set1_epi8(2);  // pair_kind::Bonded and above are evaluated whatever the distance
-  alignas(32) int jj[8];
   int ne = 0, nc = 0;
-  for (int i = i0; i < i1; ++i) {
+  for (int i = i0; i < i1;) {
+    const int len = off[i + 1] - off[i];
     const double* own = xr + 4 * std::size_t(i);
+    if (len <= 4 && i + 1 < i1 && off[i + 2] - off[i + 1] <= 4) {
+      // Two short rows in one vector: row i in lanes 0-3, row i + 1 in lanes 4-7.
+      const int len2 = off[i + 2] - off[i + 1];
+      const double* next = own + 4;
+#define SEDROCK_TWO(q) _mm512_insertf64x4(_mm512_set1_pd(own[q]), _mm256_set1_pd(next[q]), 1)
+      const __mmask8 lanes = __mmask8(((1u << len) - 1) | (((1u << len2) - 1) << 4));
+      const int ne0 = ne;
+      const __mmask8 event = scan_chunk<true>(in, off[i], len + len2, lanes, SEDROCK_TWO(0), SEDROCK_TWO(1), SEDROCK_TWO(2),
+                                        SEDROCK_TWO(3), _mm256_setr_epi32(i, i, i, i, i + 1, i + 1, i + 1, i + 1), out,
+                                        ne, nc);
+#undef SEDROCK_TWO
+      out.row_end[i - i0] = ne0 + __builtin_popcount(unsigned(event & 0x0F));
+      out.row_end[i + 1 - i0] = ne;
+      i += 2;
+      continue;
+    }
     const __m512d xi = _mm512_set1_pd(own[0]), yi = _mm512_set1_pd(own[1]);
     const __m512d zi = _mm512_set1_pd(own[2]), ri = _mm512_set1_pd(own[3]);
-    const __m256i row = _mm256_set1_epi32(i);
     for (int k = off[i], end = off[i + 1]; k < end; k += 8) {
-      const int left = end - k;
-      const __mmask8 m = left >= 8 ? __mmask8(0xFF) : __mmask8((1u << left) - 1);
-      const __m256i j = _mm256_maskz_loadu_epi32(m, part + k);  // 0 in the lanes past the row
-      _mm256_store_si256(reinterpret_cast<__m256i*>(jj), j);
-      // The partners' packed rows, transposed to x, y, z, R (lanes 4-7 only when the row has them).
-      __m256d xl, yl, zl, rl, xh = _mm256_setzero_pd(), yh = xh, zh = xh, rh = xh;
-#define SEDROCK_ROW_OF(l) _mm256_load_pd(xr + 4 * std::size_t(jj[l]))
-      transpose4(SEDROCK_ROW_OF(0), SEDROCK_ROW_OF(1), SEDROCK_ROW_OF(2), SEDROCK_ROW_OF(3), xl, yl, zl, rl);
-      if (left > 4) transpose4(SEDROCK_ROW_OF(4), SEDROCK_ROW_OF(5), SEDROCK_ROW_OF(6), SEDROCK_ROW_OF(7), xh, yh, zh, rh);
-#undef SEDROCK_ROW_OF
-      const __m512d xj = _mm512_insertf64x4(_mm512_zextpd256_pd512(xl), xh, 1);
-      const __m512d yj = _mm512_insertf64x4(_mm512_zextpd256_pd512(yl), yh, 1);
-      const __m512d zj = _mm512_insertf64x4(_mm512_zextpd256_pd512(zl), zh, 1);
-      const __m512d rj = _mm512_insertf64x4(_mm512_zextpd256_pd512(rl), rh, 1);
-      // d = x_j - x_i and |d|² = (dx² + dy²) + dz², in the scalar form's order
-      const __m512d dx = _mm512_sub_pd(xj, xi), dy = _mm512_sub_pd(yj, yi), dz = _mm512_sub_pd(zj, zi);
-      const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
-      const __m512d rs = _mm512_add_pd(ri, rj);
-      const __mmask8 near = _mm512_mask_cmp_pd_mask(m, d2, _mm512_mul_pd(rs, rs), _CMP_NGE_UQ);  // !(d2 >= rs²)
-      const __m128i kind = _mm_maskz_loadu_epi8(m, kinds + k);
-      const __mmask8 special = __mmask8(_mm_mask_cmpge_epu8_mask(m, kind, two));
-      const __mmask8 hit = __mmask8(near & ~special);
-      const __mmask8 event = __mmask8(special | hit);
-      const __m256i slot = _mm256_add_epi32(_mm256_set1_epi32(k), iota);
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.events + ne), _mm256_maskz_compress_epi32(event, slot));
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.touching + nc), _mm256_maskz_compress_epi32(hit, slot));
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.touching_row + nc), row);
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.touching_partner + nc), _mm256_maskz_compress_epi32(hit, j));
-      _mm512_storeu_pd(out.dx + nc, _mm512_maskz_compress_pd(hit, dx));
-      _mm512_storeu_pd(out.dy + nc, _mm512_maskz_compress_pd(hit, dy));
-      _mm512_storeu_pd(out.dz + nc, _mm512_maskz_compress_pd(hit, dz));
-      _mm512_storeu_pd(out.d2 + nc, _mm512_maskz_compress_pd(hit, d2));
-      ne += __builtin_popcount(unsigned(event));
-      nc += __builtin_popcount(unsigned(hit));
-      // Apart (0) for the rest (events keep their kind): stored only where a kind changes.
-      const __mmask16 lapsed = _mm_mask_test_epi8_mask(__mmask16(m & ~event), kind, kind);
-      if (lapsed) _mm_mask_storeu_epi8(kinds + k, lapsed, _mm_setzero_si128());
+      const int n_mem = end - k < 8 ? end - k : 8;
+      scan_chunk<false>(in, k, n_mem, __mmask8((1u << n_mem) - 1), xi, yi, zi, ri, _mm256_set1_epi32(i), out, ne, nc);
     }
     out.row_end[i - i0] = ne;
+    ++i;
   }
   out.n_events = ne;
   out.n_touching = nc;
@@ -135,7 +173,8 @@ SEDROCK_AVX512_TARGET void scan_avx512(const PairScanInput& in, int i0, int i1, 
 
 bool have_avx512() {
   static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-                          __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
+                          __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq") &&
+                          __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
   return yes;
 }
 #endif
