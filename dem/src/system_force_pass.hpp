@@ -187,11 +187,7 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
     // The vector scan's (x, y, z, R) of every grain: written by the drift of a step, else here,
     // each thread its own rows.
     if (!scratch_.packed_fresh) {
-      for (int i = lo; i < hi; ++i) {
-        double* q = xr + 4 * std::size_t(i);
-        q[0] = p_.x[std::size_t(i)].x(), q[1] = p_.x[std::size_t(i)].y(), q[2] = p_.x[std::size_t(i)].z();
-        q[3] = p_.r[std::size_t(i)];
-      }
+      for (int i = lo; i < hi; ++i) pack_grain(xr, i, p_.x[std::size_t(i)], p_.r[std::size_t(i)]);
 #pragma omp barrier
     }
     scan_in.xr = xr;
@@ -209,7 +205,7 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
     while (i1 < hi && off[i1 + 1] - off[i0] <= kBatchPairs) ++i1;
     block.reserve(std::max(off[i1] - off[i0], kBatchPairs), i1 - i0);
     evaluate_block<Model>(scan_in, i0, i1, law, block);
-    apply_block<Model, Periodic>(tid, i0, i1, law, S.data(), want, a);
+    apply_block<Model, Periodic>(tid, i0, i1, law, block, S.data(), want, a);
     i0 = i1;
   }
   wall_pass<Model>(tid, lo, hi, want);
@@ -253,14 +249,14 @@ void System::evaluate_block(const PairScanInput& scan_in, int i0, int i1, const 
 }
 
 template <class Model, bool Periodic>
-void System::apply_block(int tid, int i0, int i1, const typename Model::Params& law, const Vec3* S, bool want,
-                         ForcePartial& a) {
+void System::apply_block(int tid, int i0, int i1, const typename Model::Params& law, const PairBlock& block,
+                         const Vec3* S, bool want, ForcePartial& a) {
   // The forces of rows [i0, i1) in list order: the batch's contacts, and each bond and cement
   // contact evaluated in its turn; each row's sums and its body force (Eq. 13: C m̄ ĝ).
   const int lo = split_.bounds[std::size_t(tid)], hi = split_.bounds[std::size_t(tid) + 1];
-  const ContactBatch& batch = scratch_.blocks[std::size_t(tid)].batch;
-  const int* ev = scratch_.blocks[std::size_t(tid)].events.data();
-  const int* row_end = scratch_.blocks[std::size_t(tid)].row_events.data();
+  const ContactBatch& batch = block.batch;
+  const int* ev = block.events.data();
+  const int* row_end = block.row_events.data();
   auto& defer = scratch_.deferred[std::size_t(tid)];
   auto& broke = scratch_.breaks[std::size_t(tid)];
   const ContactParams bond_law = bond_law_;  // the contact bonds' springs and dashpots

@@ -258,10 +258,7 @@ void System::step_with() {
         W[i].x() = W[i].y() = 0;
       }
       X[i] += dt * V[i];
-      if (XR) {
-        double* q = XR + 4 * std::size_t(i);
-        q[0] = X[i].x(), q[1] = X[i].y(), q[2] = X[i].z(), q[3] = RAD[i];
-      }
+      if (XR) pack_grain(XR, i, X[i], RAD[i]);
       if (REF) {
         const double d2 = (X[i] - REF[i]).squaredNorm();
         if (!(d2 < 1e300)) ++bad;

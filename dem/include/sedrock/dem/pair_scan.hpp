@@ -21,6 +21,12 @@ struct PairScanInput {
   const double* xr = nullptr;
 };
 
+/// Grain i's row of the packed table PairScanInput::xr: (x, y, z, R).
+inline void pack_grain(double* xr, int i, const Vec3& x, double r) {
+  double* q = xr + 4 * static_cast<long>(i);
+  q[0] = x.x(), q[1] = x.y(), q[2] = x.z(), q[3] = r;
+}
+
 /// @brief Whether the vector form of scan_pair_rows runs here (AVX-512 in the CPU) for a system
 /// with or without periodic axes: the caller then packs PairScanInput::xr.
 bool pair_scan_packs(bool periodic);

@@ -257,11 +257,11 @@ class System {
   template <class Model>
   void evaluate_block(const PairScanInput& scan_in, int i0, int i1, const typename Model::Params& law,
                       PairBlock& block);
-  /// The block's forces applied in list order by thread `tid` (bonds and cement contacts evaluated
+  /// The forces of `block` (rows [i0, i1)) applied in list order by thread `tid` (bonds and cement contacts evaluated
   /// in turn), with the rows' body forces; `S` the 27 image shifts of a periodic run.
   template <class Model, bool Periodic>
-  void apply_block(int tid, int i0, int i1, const typename Model::Params& law, const Vec3* S, bool want,
-                   ForcePartial& a);
+  void apply_block(int tid, int i0, int i1, const typename Model::Params& law, const PairBlock& block,
+                   const Vec3* S, bool want, ForcePartial& a);
   /// What a pair evaluation hands back to the pair loop: the force on j, the normal and the lever
   /// arms to the contact point, the overlap (for the statistics).
   struct PairResult {
@@ -333,7 +333,7 @@ class System {
     long nc = 0, floating = 0;
   };
   /// A thread's block of rows in the pair loop (system_force_pass.hpp), on cache lines of its own:
-  /// the pushes of two threads would otherwise write the same line.
+  /// the batch counts two threads set would otherwise share a line.
   struct alignas(64) PairBlock {
     ContactBatch batch;             // the block's touching pairs
     std::vector<int> events;        // the block's non-apart list slots, in list order
