@@ -47,6 +47,11 @@ const toml::node* Config::find(const std::string& key) const {
 
 bool Config::has(const std::string& key) const { return find(key) != nullptr; }
 
+bool Config::is_string(const std::string& key) const {
+  const toml::node* n = find(key);
+  return n != nullptr && n->is_string();
+}
+
 namespace {
 [[noreturn]] void bad(const std::string& src, const std::string& key, const std::string& what) {
   throw InputError(src + ": config key '" + key + "' " + what);

@@ -47,7 +47,15 @@ void read_flow_config(Config& cfg, bool with_paths, FlowOptions& o) {
   const long layers = cfg.integer(p + "reservoir_layers", o.reservoir_layers);
   if (layers < 1 || layers > 64) fail(p + "reservoir_layers", "must be a whole number in 1..64");
   o.reservoir_layers = int(layers);
-  o.stokes.tau = cfg.number(p + "tau", o.stokes.tau);
+  // flow.tau: "auto" (the default: chosen for each axis from the geometry) or τ+ itself.
+  if (cfg.is_string(p + "tau")) {
+    const std::string t = cfg.string(p + "tau", "auto");
+    if (t != "auto") fail(p + "tau", "must be \"auto\" or a number in (0.5, 100], got '" + t + "'");
+    o.stokes.tau = voxel::kAutoTau;
+  } else if (cfg.has(p + "tau")) {
+    o.stokes.tau = cfg.number(p + "tau", 0);
+    if (!(o.stokes.tau > 0.5 && o.stokes.tau <= 100)) fail(p + "tau", "must be \"auto\" or a number in (0.5, 100]");
+  }
   o.stokes.magic = cfg.number(p + "magic", o.stokes.magic);
   o.stokes.seal_edges = cfg.boolean(p + "seal_edges", o.stokes.seal_edges);
   o.stokes.tolerance = cfg.number(p + "tolerance", o.stokes.tolerance);
@@ -85,7 +93,8 @@ void check_flow_options(const FlowOptions& o) {
     for (double v : *o.region_m)
       if (!std::isfinite(v)) fail("region", "must hold six finite numbers (metres)");
   if (o.axes.empty()) fail("axis", "needs at least one axis");
-  if (!(o.stokes.tau > 0.5 && o.stokes.tau <= 100)) fail("flow.tau", "must be in (0.5, 100]");
+  if (o.stokes.tau != voxel::kAutoTau && !(o.stokes.tau > 0.5 && o.stokes.tau <= 100))
+    fail("flow.tau", "must be \"auto\" or a number in (0.5, 100]");
   finite_positive(o.stokes.magic, "flow.magic", "dimensionless");
   finite_positive(o.stokes.tolerance, "flow.tolerance", "relative change of k per check");
   if (o.stokes.tolerance >= 1) fail("flow.tolerance", "must be below 1");

@@ -281,7 +281,8 @@ struct FlowResults {
   Json k_m2 = axis_object(), k_d = axis_object(), ff = axis_object(), archie = axis_object(), conn = axis_object();
   Json conv_f = axis_object(), conv_c = axis_object(), it_f = axis_object(), it_c = axis_object(), res_f = axis_object(),
        res_c = axis_object(), re = axis_object(), q_json = axis_object(), umax = axis_object(), nodes = axis_object(),
-       desc_f = axis_object(), desc_c = axis_object(), messages = axis_object(), tortuosity = axis_object();
+       desc_f = axis_object(), desc_c = axis_object(), messages = axis_object(), tortuosity = axis_object(),
+       tau = axis_object();
   Json files = Json::array();
 };
 
@@ -326,6 +327,7 @@ void flow_along(const FlowOptions& o, const voxel::LabelVolume& v, const voxel::
   res.k_d[ax] = k / kDarcyM2;
   res.conv_f[ax] = r.converged;
   res.it_f[ax] = r.steps;
+  res.tau[ax] = r.percolates ? Json(r.tau) : Json(nullptr);
   res.res_f[ax] = r.residual;
   res.nodes[ax] = r.nodes;
   if (!r.message.empty()) res.messages[ax] = r.message;
@@ -394,10 +396,13 @@ Json flow_summary(const FlowOptions& o, const Sample& sample, double phi, int so
   summary["messages"] = res.messages;
   std::ostringstream method;
   method << "flow: TRT lattice Boltzmann, D3Q19, linear (Stokes) equilibrium, half-way bounce-back on voxel faces, "
-            "body force; tau+ = "
-         << o.stokes.tau << ", magic = " << o.stokes.magic
+            "body force; tau+ = ";
+  if (o.stokes.tau == voxel::kAutoTau) method << "auto (nu = (tau+ - 1/2)/3 = 2.4 r_h^2 / L in voxels, tau+ in [0.55, 3]; tau_plus)";
+  else method << o.stokes.tau;
+  method << ", magic = " << o.stokes.magic
          << "; conduction: finite volumes on pore voxels, Jacobi-preconditioned conjugate gradients";
   summary["method"] = method.str();
+  summary["tau_plus"] = res.tau;
   summary["solid"] = "grain, cement and clay are solid: impermeable and insulating (clay microporosity and surface "
                      "conduction are not modelled)";
   Json lateral = axis_object();

@@ -81,6 +81,10 @@ TEST(FlowApp, SimpleCubicArrayFromAPackMatchesZickAndHomsy) {
     EXPECT_GT(k, 0.9 * k_zh) << ax;
     EXPECT_NEAR(s.at("permeability_darcy").at(ax).get<double>(), k / 9.869233e-13, 1e-9 * k / 9.869233e-13);
     EXPECT_TRUE(s.at("converged").at("flow").at(ax).get<bool>());
+    // flow.tau = auto (the default): a τ+ chosen for each axis, in [0.55, 3] (stokes_lbm.hpp).
+    const double tau = s.at("tau_plus").at(ax).get<double>();
+    EXPECT_GE(tau, 0.55) << ax;
+    EXPECT_LE(tau, 3.0) << ax;
   }
   // The cubic array is isotropic: the three axes agree to the solver's tolerance.
   EXPECT_NEAR(s["permeability_m2"]["x"].get<double>() / s["permeability_m2"]["z"].get<double>(), 1.0, 1e-4);
@@ -125,6 +129,8 @@ TEST(FlowAppErrors, BadInputIsRefusedNamingTheFieldBeforeAnyWrite) {
     f << "[flow]\ntau = 1.0\ntaux = 2\n";
     std::ofstream g(d + "/tau.toml");
     g << "[flow]\ntau = 0.5\n";
+    std::ofstream w(d + "/tau_word.toml");
+    w << "[flow]\ntau = \"fast\"\n";
     std::ofstream m(d + "/memory.toml");
     m << "[flow]\nmax_memory_bytes = 1000\n";
     std::ofstream t(d + "/truncated.tif");
@@ -150,6 +156,7 @@ TEST(FlowAppErrors, BadInputIsRefusedNamingTheFieldBeforeAnyWrite) {
       {{"--pack", pack, "--voxel", "4e-6", "--region", "3e-5", "1e-5", "0", "6e-5", "0", "6e-5", "--out", d + "/out"}, "region"},
       {{"--pack", pack, "--voxel", "4e-6", "--config", d + "/unknown.toml", "--out", d + "/out"}, "flow.taux"},
       {{"--pack", pack, "--voxel", "4e-6", "--config", d + "/tau.toml", "--out", d + "/out"}, "flow.tau"},
+      {{"--pack", pack, "--voxel", "4e-6", "--config", d + "/tau_word.toml", "--out", d + "/out"}, "flow.tau"},
       {{"--pack", pack, "--voxel", "4e-6", "--config", d + "/memory.toml", "--out", d + "/out"}, "needs about"},
       {{"--image", d + "/truncated.tif", "--out", d + "/out"}, "truncated.tif"},
       {{"--image", d + "/missing.tif", "--out", d + "/out"}, "missing.tif"},

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "sedrock/voxel/conduction.hpp"
 #include "sedrock/voxel/errors.hpp"
@@ -91,6 +92,30 @@ TEST(TransportUnit, BadOptionsAreRefusedNamingTheKey) {
   ConductionOptions c;
   c.tolerance = -1;
   EXPECT_THROW(solve_conduction(v, 0, periodic_cell(), c), InputError);
+}
+
+// flow.tau = auto (the default): ν = (τ+ − ½)/3 = 2.4 r_h²/L with τ+ kept in [0.55, 3]
+// (stokes_lbm.hpp). A slit of h pore rows in a periodic cell has h pore voxels and two pore–solid
+// faces per column: r_h = h/2 exactly. A τ+ given is used as given.
+TEST(TransportUnit, AutoTauFollowsTheHydraulicRadiusOverTheLength) {
+  EXPECT_DOUBLE_EQ(auto_tau_plus(1.5, 120), 0.5 + 3 * 2.4 * 2.25 / 120);
+  EXPECT_DOUBLE_EQ(auto_tau_plus(0.5, 1000), 0.55);
+  EXPECT_DOUBLE_EQ(auto_tau_plus(50, 10), 3.0);
+  EXPECT_DOUBLE_EQ(auto_tau_plus(std::numeric_limits<double>::infinity(), 10), 3.0);
+  const LabelVolume v = tc::slit(3, 8, 40, 4);
+  StokesOptions o;
+  const StokesResult r = solve_stokes(v, 0, periodic_cell(), o);
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_TRUE(r.tau_chosen);
+  EXPECT_DOUBLE_EQ(r.hydraulic_radius_voxels, 1.5);
+  EXPECT_EQ(r.length_voxels, 40);
+  EXPECT_DOUBLE_EQ(r.tau, auto_tau_plus(1.5, 40));
+  EXPECT_DOUBLE_EQ(r.tau_minus, 0.5 + o.magic / (r.tau - 0.5));
+  o.tau = 0.8;
+  const StokesResult given = solve_stokes(v, 0, periodic_cell(), o);
+  EXPECT_FALSE(given.tau_chosen);
+  EXPECT_DOUBLE_EQ(given.tau, 0.8);
+  EXPECT_NEAR(given.permeability_voxel2 / r.permeability_voxel2, 1.0, 1e-4);
 }
 
 TEST(TransportUnit, NoPathGivesZeroPermeabilityAtOnce) {

@@ -287,7 +287,29 @@ SEDROCK_KERNEL_CLONES void step_plain(const Lattice& lat, const double* __restri
   step_range<false>(lat, src, dst, p, begin, end);
 }
 
+/// The sample's pore voxels over its pore–solid faces (the bounced-back links of the six face
+/// directions from its nodes); infinite without solid.
+double hydraulic_radius(const Lattice& lat) {
+  std::int64_t faces = 0, nodes = 0;
+  for (std::int64_t node = 0; node < lat.n; ++node) {
+    if (!(lat.tags[node] & kInSample)) continue;
+    ++nodes;
+    const std::int32_t* l = lat.links.data() + (node / kLanes) * 18 * kLanes + node % kLanes;
+    for (int q = 1; q <= 6; ++q)
+      if (l[(q - 1) * kLanes] == static_cast<std::int32_t>(opposite(q) * lat.stride + node)) ++faces;
+  }
+  return faces > 0 ? double(nodes) / double(faces) : std::numeric_limits<double>::infinity();
+}
+
 }  // namespace
+
+double auto_tau_plus(double hydraulic_radius_voxels, double length_voxels) {
+  constexpr double kRule = 2.4, kTauMin = 0.55, kTauMax = 3.0;
+  if (!(length_voxels > 0)) return kTauMax;
+  const double nu = kRule * hydraulic_radius_voxels * hydraulic_radius_voxels / length_voxels;
+  if (!(nu < (kTauMax - 0.5) / 3.0)) return kTauMax;  // an infinite r_h (no solid) included
+  return std::clamp(0.5 + 3.0 * nu, kTauMin, kTauMax);
+}
 
 std::int64_t stokes_memory_bytes(std::int64_t nodes, std::int64_t domain_voxels) {
   // two population buffers, 18 links, a tag, coordinates (3 int32) and the voxel map (int32)
@@ -295,7 +317,8 @@ std::int64_t stokes_memory_bytes(std::int64_t nodes, std::int64_t domain_voxels)
 }
 
 StokesResult solve_stokes(const LabelVolume& volume, int axis, const TransportBoundaries& b, const StokesOptions& o) {
-  if (!(o.tau > 0.5) || !std::isfinite(o.tau)) throw InputError("flow.tau must be finite and above 0.5");
+  if (o.tau != kAutoTau && (!(o.tau > 0.5) || !std::isfinite(o.tau)))
+    throw InputError("flow.tau must be finite and above 0.5 (or auto)");
   if (!(o.magic > 0) || !std::isfinite(o.magic)) throw InputError("flow.magic must be finite and positive");
   if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) throw InputError("flow.tolerance must be finite and positive");
   if (o.check_every < 1) throw InputError("flow.check_every must be at least 1");
@@ -303,9 +326,7 @@ StokesResult solve_stokes(const LabelVolume& volume, int axis, const TransportBo
   if (b.reservoir_layers < 1 || b.reservoir_layers > 512)
     throw InputError("flow.reservoir_layers (times flow.refine) must be in 1..512");
   StokesResult r;
-  r.tau = o.tau;
   r.magic = o.magic;
-  r.tau_minus = 0.5 + o.magic / (o.tau - 0.5);
   const PoreGraph pg = build_pore_graph(volume, axis, b, b.reservoir_layers);
   r.percolates = pg.percolates;
   if (!pg.percolates) {
@@ -320,8 +341,13 @@ StokesResult solve_stokes(const LabelVolume& volume, int axis, const TransportBo
   Lattice lat = build_lattice(pg, nt, o.seal_edges);
   r.nodes = lat.n;
   r.sample_nodes = pg.sample_nodes;
-  const double nu = (o.tau - 0.5) / 3.0;
-  StepParams p{1.0 / o.tau, 1.0 / r.tau_minus, {0, 0, 0}, axis, false};
+  r.hydraulic_radius_voxels = hydraulic_radius(lat);
+  r.length_voxels = pg.dims[axis];
+  r.tau_chosen = o.tau == kAutoTau;
+  r.tau = r.tau_chosen ? auto_tau_plus(r.hydraulic_radius_voxels, double(r.length_voxels)) : o.tau;
+  r.tau_minus = 0.5 + o.magic / (r.tau - 0.5);
+  const double nu = (r.tau - 0.5) / 3.0;
+  StepParams p{1.0 / r.tau, 1.0 / r.tau_minus, {0, 0, 0}, axis, false};
   const double force = 1e-5;  // any value: the scheme is linear in F
   p.force[axis] = force;
   const std::int64_t n = lat.n;

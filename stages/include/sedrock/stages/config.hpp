@@ -28,6 +28,8 @@ class Config {
   std::string string(const std::string& key, const std::string& fallback);
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback);
   bool has(const std::string& key) const;
+  /// @brief The key is present and holds a string (for keys that take a number or a word).
+  bool is_string(const std::string& key) const;
 
   /// Throw InputError naming the first key in the file that no lookup asked for.
   void reject_unknown() const;

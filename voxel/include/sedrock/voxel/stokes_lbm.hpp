@@ -15,9 +15,14 @@
 
 namespace sedrock::voxel {
 
+/// StokesOptions::tau = kAutoTau: the solver chooses τ+ from the geometry (auto_tau_plus).
+constexpr double kAutoTau = 0.0;
+
 /// @brief The knobs of the Stokes solve.
 struct StokesOptions {
-  double tau = 0.7;             ///< τ+ (symmetric relaxation time), > 0.5; ν = (τ+ − ½)/3 voxel²/step
+  /// τ+ (symmetric relaxation time), > 0.5, ν = (τ+ − ½)/3 voxel²/step; or kAutoTau (the default):
+  /// auto_tau_plus() of the sample's hydraulic radius and the domain's length along the axis.
+  double tau = kAutoTau;
   double magic = 3.0 / 16.0;    ///< Λ = (τ+ − ½)(τ− − ½), > 0
   double tolerance = 1e-5;      ///< converged when k changes by less than this (relative) over one check
   long check_every = 100;       ///< steps between convergence checks, >= 1
@@ -40,7 +45,12 @@ struct StokesResult {
   long steps = 0;
   double residual = 0;          ///< last relative change of k over one check interval
   double permeability_voxel2 = 0;  ///< k / h² (superficial velocity · ν / driving gradient)
-  double tau = 0, magic = 0, tau_minus = 0;
+  double tau = 0, magic = 0, tau_minus = 0;  ///< the τ+ solved with (chosen, or as given), Λ, τ−
+  bool tau_chosen = false;      ///< τ+ was chosen by auto_tau_plus (StokesOptions::tau = kAutoTau)
+  /// The sample's pore voxels over its pore–solid voxel faces (faces on the sealed domain walls
+  /// included): the hydraulic radius r_h in voxels (infinite without solid).
+  double hydraulic_radius_voxels = 0;
+  std::int64_t length_voxels = 0;  ///< the domain's length along the axis (sample and reservoirs)
   std::int64_t nodes = 0;       ///< fluid nodes solved (sample and reservoirs)
   std::int64_t sample_nodes = 0;
   /// Superficial velocity along the axis over the sample and the largest node speed, per unit
@@ -52,12 +62,20 @@ struct StokesResult {
   std::string message;          ///< why nothing was solved, or why it stopped
 };
 
+/// @brief The τ+ chosen when StokesOptions::tau is kAutoTau: ν = (τ+ − ½)/3 = 2.4 r_h²/L, τ+ kept
+/// in [0.55, 3]. Two slow modes set the number of steps: momentum crossing a pore, at a rate ∝ ν/r_h²,
+/// and pressure crossing the domain's length L, at a rate ∝ k c_s²/(ν φ L²) with k ∝ φ r_h²
+/// (Kozeny); the fastest approach balances them, ν ∝ r_h²/L. The constant 2.4 is measured: the τ+
+/// that reached k within 1% in the fewest steps on six samples of the chain's rock, 0.55–1.0 apart
+/// (docs/transport.md, "Convergence"). k itself does not depend on τ+ (Λ fixed).
+double auto_tau_plus(double hydraulic_radius_voxels, double length_voxels);
+
 /// @brief Bytes a Stokes solve of `nodes` fluid nodes in a domain of `domain_voxels` voxels holds
 /// (populations ×2, links, coordinates, the voxel map), without the velocity field.
 std::int64_t stokes_memory_bytes(std::int64_t nodes, std::int64_t domain_voxels);
 
 /// @brief Solve the Stokes flow of `volume` along `axis` and return its permeability. Throws
-/// InputError for bad options (τ+ ≤ ½, Λ ≤ 0, a check interval below 1, a NaN) or a graph too large
+/// InputError for bad options (τ+ ≤ ½ other than kAutoTau, Λ ≤ 0, a check interval below 1, a NaN) or a graph too large
 /// for 32-bit links. A run that diverges or reaches max_steps returns converged = false with a
 /// message; a volume with no path along the axis returns percolates = false and k = 0 at once.
 StokesResult solve_stokes(const LabelVolume& volume, int axis, const TransportBoundaries& b, const StokesOptions& o);
