@@ -16,7 +16,8 @@ mkdir -p "$out"
   "$study" duct 6 12 24 48 --threads "$threads" | tail -n +2
   # Cells of n voxels: the sphere radius a = n (3c/4π)^(1/3) is about 8, 12, 16, 20 voxels, and
   # 30 and 40 for the denser arrays, whose narrow throats converge later.
-  # tau 3 converges the open (dilute) arrays five times faster than tau 1, to the same k.
+  # tau 3 converges the open (dilute) arrays five times faster than tau 1, to the same k (the
+  # study passes tau+ as given; sedrock-flow's default rule gives these cells 3 as well).
   "$study" spheres 0.027 43 64 86 107 --threads "$threads" --tau 3 | tail -n +2
   "$study" spheres 0.064 32 48 64 80 --threads "$threads" --tau 3 | tail -n +2
   "$study" spheres 0.125 26 39 52 64 96 --threads "$threads" --tau 1.5 | tail -n +2
