@@ -65,9 +65,10 @@ struct StokesResult {
 /// @brief The τ+ chosen when StokesOptions::tau is kAutoTau: ν = (τ+ − ½)/3 = 2.4 r_h²/L, τ+ kept
 /// in [0.55, 3]. Two slow modes set the number of steps: momentum crossing a pore, at a rate ∝ ν/r_h²,
 /// and pressure crossing the domain's length L, at a rate ∝ k c_s²/(ν φ L²) with k ∝ φ r_h²
-/// (Kozeny); the fastest approach balances them, ν ∝ r_h²/L. The constant 2.4 is measured: the τ+
-/// that reached k within 1% in the fewest steps on six samples of the chain's rock, 0.55–1.0 apart
-/// (docs/transport.md, "Convergence"). k itself does not depend on τ+ (Λ fixed).
+/// (Kozeny); the fastest approach balances them, ν ∝ r_h²/L. The constant 2.4 is measured: fitted
+/// to the τ+ that brought k within 1% in the fewest steps on four columns of the cemented rock, and
+/// checked on a compacted and a sedimented pack (docs/transport.md, "Convergence"). k itself does
+/// not depend on τ+ (Λ fixed).
 double auto_tau_plus(double hydraulic_radius_voxels, double length_voxels);
 
 /// @brief Bytes a Stokes solve of `nodes` fluid nodes in a domain of `domain_voxels` voxels holds
