@@ -2,9 +2,9 @@
 # FLOW1 (docs/benchmarks.md): k_z of the central 200 x 200 x 120 voxels (1 x 1 x 0.6 mm) of the
 # chain's cemented golden layer, to 1%. In one sitting: the machine's memory bandwidth (a
 # STREAM-like triad, 1 and 2 threads), the flow kernel's rate (1 and 2 threads) against the bound it
-# implies, sedrock-flow's time to solution and memory (2 threads), and, with --openfoam, simpleFoam
+# implies (ROUNDS interleaved rounds, default 5), sedrock-flow's time to solution and memory (2 threads), and, with --openfoam, simpleFoam
 # on the same voxels on 2 ranks.
-#   bash bench/flow/run_flow1.sh IMAGE [OUT=out/flow1] [--openfoam]
+#   [ROUNDS=5] bash bench/flow/run_flow1.sh IMAGE [OUT=out/flow1] [--openfoam]
 # IMAGE: 3-cement/labels.tif of `sedrock-reconstruct --out DIR` (the main job, 800 x 800 x 120).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -15,14 +15,28 @@ b=build/bench/flow
 mkdir -p "$out"
 # The central 1 x 1 mm of the layer's 4 x 4 mm footprint (the layer starts 0.5 mm inside the walls).
 region="0.0020 0.0030 0.0020 0.0030 0.0022 0.0028"
-echo "== triad"
-OMP_NUM_THREADS=1 $b/stream_triad 512 | tee "$out/triad_1.csv"
-OMP_NUM_THREADS=2 $b/stream_triad 512 | tee "$out/triad_2.csv"
-t1=$(tail -1 "$out/triad_1.csv" | cut -d, -f4)
-t2=$(tail -1 "$out/triad_2.csv" | cut -d, -f4)
-echo "== kernel rate (voxels 300-500 x 300-500 x 0-120 of the layer)"
-$b/bench_flow "$image" 300 1 300 500 300 500 0 120 --triad "$t1" | tee "$out/kernel_1.csv"
-$b/bench_flow "$image" 300 2 300 500 300 500 0 120 --triad "$t2" | tail -1 | tee -a "$out/kernel_1.csv"
+# The triad and the kernel interleaved, ROUNDS times (default 5): this VM's bandwidth can jump
+# between levels within minutes, so each round's share is taken against its own triad, and the
+# median round is reported (docs/benchmarks.md).
+echo "== triad and kernel rate, interleaved (voxels 300-500 x 300-500 x 0-120 of the layer)"
+echo "round,threads,triad_gb_per_s,mnups,share_of_bound" > "$out/kernel_rounds.csv"
+for round in $(seq 1 "${ROUNDS:-5}"); do
+  for t in 1 2; do
+    triad=$(OMP_NUM_THREADS=$t $b/stream_triad 512 | tail -1 | cut -d, -f4)
+    line=$($b/bench_flow "$image" 300 $t 300 500 300 500 0 120 --triad "$triad" | tail -1)
+    echo "$round,$t,$triad,$(echo "$line" | cut -d, -f7),$(echo "$line" | cut -d, -f10)" | tee -a "$out/kernel_rounds.csv"
+  done
+done
+python3 - "$out/kernel_rounds.csv" <<'PY'
+import csv, statistics, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+for t in ("1", "2"):
+    r = [x for x in rows if x["threads"] == t]
+    sh = [float(x["share_of_bound"]) for x in r]
+    print(f"{t} thread(s): kernel median {statistics.median(float(x['mnups']) for x in r):.1f} MNUPS, "
+          f"share median {statistics.median(sh):.0%} (range {min(sh):.0%}-{max(sh):.0%}), "
+          f"triad {min(float(x['triad_gb_per_s']) for x in r):.1f}-{max(float(x['triad_gb_per_s']) for x in r):.1f} GB/s")
+PY
 echo "== time to solution (2 threads)"
 /usr/bin/time -v build/apps/flow/sedrock-flow --image "$image" --region $region --axis z --threads 2 \
   --out "$out/sedrock" ${openfoam:+--export-openfoam "$out/openfoam"} 2> "$out/sedrock.log"
