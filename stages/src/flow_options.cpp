@@ -51,10 +51,9 @@ void read_flow_config(Config& cfg, bool with_paths, FlowOptions& o) {
   if (cfg.is_string(p + "tau")) {
     const std::string t = cfg.string(p + "tau", "auto");
     if (t != "auto") fail(p + "tau", "must be \"auto\" or a number in (0.5, 100], got '" + t + "'");
-    o.stokes.tau = voxel::kAutoTau;
+    o.stokes.tau.reset();
   } else if (cfg.has(p + "tau")) {
     o.stokes.tau = cfg.number(p + "tau", 0);
-    if (!(o.stokes.tau > 0.5 && o.stokes.tau <= 100)) fail(p + "tau", "must be \"auto\" or a number in (0.5, 100]");
   }
   o.stokes.magic = cfg.number(p + "magic", o.stokes.magic);
   o.stokes.seal_edges = cfg.boolean(p + "seal_edges", o.stokes.seal_edges);
@@ -93,7 +92,7 @@ void check_flow_options(const FlowOptions& o) {
     for (double v : *o.region_m)
       if (!std::isfinite(v)) fail("region", "must hold six finite numbers (metres)");
   if (o.axes.empty()) fail("axis", "needs at least one axis");
-  if (o.stokes.tau != voxel::kAutoTau && !(o.stokes.tau > 0.5 && o.stokes.tau <= 100))
+  if (o.stokes.tau && !(*o.stokes.tau > 0.5 && *o.stokes.tau <= 100))
     fail("flow.tau", "must be \"auto\" or a number in (0.5, 100]");
   finite_positive(o.stokes.magic, "flow.magic", "dimensionless");
   finite_positive(o.stokes.tolerance, "flow.tolerance", "relative change of k per check");

@@ -397,8 +397,10 @@ Json flow_summary(const FlowOptions& o, const Sample& sample, double phi, int so
   std::ostringstream method;
   method << "flow: TRT lattice Boltzmann, D3Q19, linear (Stokes) equilibrium, half-way bounce-back on voxel faces, "
             "body force; tau+ = ";
-  if (o.stokes.tau == voxel::kAutoTau) method << "auto (nu = (tau+ - 1/2)/3 = 2.4 r_h^2 / L in voxels, tau+ in [0.55, 3]; tau_plus)";
-  else method << o.stokes.tau;
+  if (o.stokes.tau) method << *o.stokes.tau;
+  else
+    method << "auto (nu = (tau+ - 1/2)/3 = " << voxel::kAutoTauFactor << " r_h^2 / L in voxels, tau+ in ["
+           << voxel::kAutoTauMin << ", " << voxel::kAutoTauMax << "]; tau_plus)";
   method << ", magic = " << o.stokes.magic
          << "; conduction: finite volumes on pore voxels, Jacobi-preconditioned conjugate gradients";
   summary["method"] = method.str();

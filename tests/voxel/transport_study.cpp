@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
         f_exact = tc::maxwell_formation_factor(c);
         cg = cr.iterations;
       }
-      std::printf("sphere c=%g,%ld,a=%.3f tau=%.3f,%.8g,%.8g,%.3e,%.8g,%.8g,%.3e,%ld,%ld\n", c, long(n), a, so.tau,
+      std::printf("sphere c=%g,%ld,a=%.3f tau=%.3f,%.8g,%.8g,%.3e,%.8g,%.8g,%.3e,%ld,%ld\n", c, long(n), a, s.tau,
                   s.permeability_voxel2, k_exact, s.permeability_voxel2 / k_exact - 1, f, f_exact,
                   f_exact > 0 ? f / f_exact - 1 : 0.0, s.steps, cg);
       std::fflush(stdout);

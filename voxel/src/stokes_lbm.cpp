@@ -101,6 +101,7 @@ struct Lattice {
   /// links[(chunk·18 + q − 1)·kLanes + lane]. The padding nodes past n read slot 0 and are never read.
   std::vector<std::int32_t> links;
   std::vector<std::uint8_t> tags;  // per node (stride of them; 0 on padding nodes)
+  std::int64_t sample_faces = 0;   // pore–solid voxel faces of the sample's nodes (bounced face links)
 };
 
 /// The node at voxel c − shift (wrapping where the graph wraps), or −1 for solid, a dropped voxel or
@@ -125,11 +126,13 @@ Lattice build_lattice(const PoreGraph& pg, int nt, bool seal_edges) {
   const std::int64_t n = lat.n, stride = lat.stride;
   lat.links.assign(static_cast<std::size_t>(stride * 18), 0);
   lat.tags.assign(static_cast<std::size_t>(stride), 0);
-#pragma omp parallel for schedule(static) num_threads(nt)
+  std::int64_t sample_faces = 0;
+#pragma omp parallel for schedule(static) num_threads(nt) reduction(+ : sample_faces)
   for (std::int64_t node = 0; node < n; ++node) {
     const auto& c = pg.coords[node];
     const std::int64_t chunk = node / kLanes, lane = node % kLanes;
     const std::array<std::int64_t, 3> c3{c[0], c[1], c[2]};
+    int faces = 0;  // the face links (q = 1..6) that bounce back
     for (int q = 1; q < kQ; ++q) {
       std::int32_t m = node_at(pg, c3, kC[q]);
       if (m >= 0 && seal_edges && q >= 7) {
@@ -145,16 +148,21 @@ Lattice build_lattice(const PoreGraph& pg, int nt, bool seal_edges) {
         }
         if (node_at(pg, c3, first) < 0 && node_at(pg, c3, second) < 0) m = -1;
       }
+      if (m < 0 && q <= 6) ++faces;
       lat.links[(chunk * 18 + (q - 1)) * kLanes + lane] =
           m >= 0 ? static_cast<std::int32_t>(q * stride + m) : static_cast<std::int32_t>(opposite(q) * stride + node);
     }
     const std::int64_t sc = pg.sample_coordinate(node);
     std::uint8_t t = 0;
-    if (sc >= 0 && sc < pg.sample_length) t |= kInSample;
+    if (sc >= 0 && sc < pg.sample_length) {
+      t |= kInSample;
+      sample_faces += faces;
+    }
     if (pg.pad > 0 && sc == -1) t |= kInletLayer;
     if (pg.pad > 0 && sc == pg.sample_length) t |= kOutletLayer;
     lat.tags[node] = t;
   }
+  lat.sample_faces = sample_faces;
   lat.f = AlignedDoubles(static_cast<std::size_t>(stride * kQ));
   lat.g = AlignedDoubles(static_cast<std::size_t>(stride * kQ));
   return lat;
@@ -287,28 +295,13 @@ SEDROCK_KERNEL_CLONES void step_plain(const Lattice& lat, const double* __restri
   step_range<false>(lat, src, dst, p, begin, end);
 }
 
-/// The sample's pore voxels over its pore–solid faces (the bounced-back links of the six face
-/// directions from its nodes); infinite without solid.
-double hydraulic_radius(const Lattice& lat) {
-  std::int64_t faces = 0, nodes = 0;
-  for (std::int64_t node = 0; node < lat.n; ++node) {
-    if (!(lat.tags[node] & kInSample)) continue;
-    ++nodes;
-    const std::int32_t* l = lat.links.data() + (node / kLanes) * 18 * kLanes + node % kLanes;
-    for (int q = 1; q <= 6; ++q)
-      if (l[(q - 1) * kLanes] == static_cast<std::int32_t>(opposite(q) * lat.stride + node)) ++faces;
-  }
-  return faces > 0 ? double(nodes) / double(faces) : std::numeric_limits<double>::infinity();
-}
-
 }  // namespace
 
 double auto_tau_plus(double hydraulic_radius_voxels, double length_voxels) {
-  constexpr double kRule = 2.4, kTauMin = 0.55, kTauMax = 3.0;
-  if (!(length_voxels > 0)) return kTauMax;
-  const double nu = kRule * hydraulic_radius_voxels * hydraulic_radius_voxels / length_voxels;
-  if (!(nu < (kTauMax - 0.5) / 3.0)) return kTauMax;  // an infinite r_h (no solid) included
-  return std::clamp(0.5 + 3.0 * nu, kTauMin, kTauMax);
+  if (!(length_voxels > 0)) return kAutoTauMax;
+  const double nu = kAutoTauFactor * hydraulic_radius_voxels * hydraulic_radius_voxels / length_voxels;
+  if (!(nu < (kAutoTauMax - 0.5) / 3.0)) return kAutoTauMax;  // an infinite r_h (no solid) included
+  return std::clamp(0.5 + 3.0 * nu, kAutoTauMin, kAutoTauMax);
 }
 
 std::int64_t stokes_memory_bytes(std::int64_t nodes, std::int64_t domain_voxels) {
@@ -317,7 +310,7 @@ std::int64_t stokes_memory_bytes(std::int64_t nodes, std::int64_t domain_voxels)
 }
 
 StokesResult solve_stokes(const LabelVolume& volume, int axis, const TransportBoundaries& b, const StokesOptions& o) {
-  if (o.tau != kAutoTau && (!(o.tau > 0.5) || !std::isfinite(o.tau)))
+  if (o.tau && (!(*o.tau > 0.5) || !std::isfinite(*o.tau)))
     throw InputError("flow.tau must be finite and above 0.5 (or auto)");
   if (!(o.magic > 0) || !std::isfinite(o.magic)) throw InputError("flow.magic must be finite and positive");
   if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) throw InputError("flow.tolerance must be finite and positive");
@@ -341,10 +334,11 @@ StokesResult solve_stokes(const LabelVolume& volume, int axis, const TransportBo
   Lattice lat = build_lattice(pg, nt, o.seal_edges);
   r.nodes = lat.n;
   r.sample_nodes = pg.sample_nodes;
-  r.hydraulic_radius_voxels = hydraulic_radius(lat);
+  r.hydraulic_radius_voxels = lat.sample_faces > 0 ? double(pg.sample_nodes) / double(lat.sample_faces)
+                                                   : std::numeric_limits<double>::infinity();
   r.length_voxels = pg.dims[axis];
-  r.tau_chosen = o.tau == kAutoTau;
-  r.tau = r.tau_chosen ? auto_tau_plus(r.hydraulic_radius_voxels, double(r.length_voxels)) : o.tau;
+  r.tau_chosen = !o.tau;
+  r.tau = o.tau ? *o.tau : auto_tau_plus(r.hydraulic_radius_voxels, double(r.length_voxels));
   r.tau_minus = 0.5 + o.magic / (r.tau - 0.5);
   const double nu = (r.tau - 0.5) / 3.0;
   StepParams p{1.0 / r.tau, 1.0 / r.tau_minus, {0, 0, 0}, axis, false};

@@ -7,6 +7,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,14 +16,15 @@
 
 namespace sedrock::voxel {
 
-/// StokesOptions::tau = kAutoTau: the solver chooses τ+ from the geometry (auto_tau_plus).
-constexpr double kAutoTau = 0.0;
+/// The rule that chooses τ+ when StokesOptions::tau is not set (auto_tau_plus):
+/// ν = (τ+ − ½)/3 = kAutoTauFactor r_h²/L, τ+ kept in [kAutoTauMin, kAutoTauMax].
+constexpr double kAutoTauFactor = 2.4, kAutoTauMin = 0.55, kAutoTauMax = 3.0;
 
 /// @brief The knobs of the Stokes solve.
 struct StokesOptions {
-  /// τ+ (symmetric relaxation time), > 0.5, ν = (τ+ − ½)/3 voxel²/step; or kAutoTau (the default):
+  /// τ+ (symmetric relaxation time), > 0.5, ν = (τ+ − ½)/3 voxel²/step. Not set (the default):
   /// auto_tau_plus() of the sample's hydraulic radius and the domain's length along the axis.
-  double tau = kAutoTau;
+  std::optional<double> tau;
   double magic = 3.0 / 16.0;    ///< Λ = (τ+ − ½)(τ− − ½), > 0
   double tolerance = 1e-5;      ///< converged when k changes by less than this (relative) over one check
   long check_every = 100;       ///< steps between convergence checks, >= 1
@@ -46,7 +48,7 @@ struct StokesResult {
   double residual = 0;          ///< last relative change of k over one check interval
   double permeability_voxel2 = 0;  ///< k / h² (superficial velocity · ν / driving gradient)
   double tau = 0, magic = 0, tau_minus = 0;  ///< the τ+ solved with (chosen, or as given), Λ, τ−
-  bool tau_chosen = false;      ///< τ+ was chosen by auto_tau_plus (StokesOptions::tau = kAutoTau)
+  bool tau_chosen = false;      ///< τ+ was chosen by auto_tau_plus (StokesOptions::tau not set)
   /// The sample's pore voxels over its pore–solid voxel faces (faces on the sealed domain walls
   /// included): the hydraulic radius r_h in voxels (infinite without solid).
   double hydraulic_radius_voxels = 0;
@@ -62,8 +64,8 @@ struct StokesResult {
   std::string message;          ///< why nothing was solved, or why it stopped
 };
 
-/// @brief The τ+ chosen when StokesOptions::tau is kAutoTau: ν = (τ+ − ½)/3 = 2.4 r_h²/L, τ+ kept
-/// in [0.55, 3]. Two slow modes set the number of steps: momentum crossing a pore, at a rate ∝ ν/r_h²,
+/// @brief The τ+ chosen when StokesOptions::tau is not set: ν = (τ+ − ½)/3 = 2.4 r_h²/L, τ+ kept
+/// in [0.55, 3] (the constants above). Two slow modes set the number of steps: momentum crossing a pore, at a rate ∝ ν/r_h²,
 /// and pressure crossing the domain's length L, at a rate ∝ k c_s²/(ν φ L²) with k ∝ φ r_h²
 /// (Kozeny); the fastest approach balances them, ν ∝ r_h²/L. The constant 2.4 is measured: fitted
 /// to the τ+ that brought k within 1% in the fewest steps on four columns of the cemented rock, and
@@ -76,7 +78,7 @@ double auto_tau_plus(double hydraulic_radius_voxels, double length_voxels);
 std::int64_t stokes_memory_bytes(std::int64_t nodes, std::int64_t domain_voxels);
 
 /// @brief Solve the Stokes flow of `volume` along `axis` and return its permeability. Throws
-/// InputError for bad options (τ+ ≤ ½ other than kAutoTau, Λ ≤ 0, a check interval below 1, a NaN) or a graph too large
+/// InputError for bad options (a τ+ ≤ ½, Λ ≤ 0, a check interval below 1, a NaN) or a graph too large
 /// for 32-bit links. A run that diverges or reaches max_steps returns converged = false with a
 /// message; a volume with no path along the axis returns percolates = false and k = 0 at once.
 StokesResult solve_stokes(const LabelVolume& volume, int axis, const TransportBoundaries& b, const StokesOptions& o);
