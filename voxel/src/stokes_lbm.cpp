@@ -101,7 +101,9 @@ struct Lattice {
   /// links[(chunk·18 + q − 1)·kLanes + lane]. The padding nodes past n read slot 0 and are never read.
   std::vector<std::int32_t> links;
   std::vector<std::uint8_t> tags;  // per node (stride of them; 0 on padding nodes)
-  std::int64_t sample_faces = 0;   // pore–solid voxel faces of the sample's nodes (bounced face links)
+  /// The sample's pore voxels over its pore–solid voxel faces (its bounced face links): the
+  /// hydraulic radius in voxels, infinite without solid.
+  double hydraulic_radius = 0;
 };
 
 /// The node at voxel c − shift (wrapping where the graph wraps), or −1 for solid, a dropped voxel or
@@ -162,7 +164,8 @@ Lattice build_lattice(const PoreGraph& pg, int nt, bool seal_edges) {
     if (pg.pad > 0 && sc == pg.sample_length) t |= kOutletLayer;
     lat.tags[node] = t;
   }
-  lat.sample_faces = sample_faces;
+  lat.hydraulic_radius = sample_faces > 0 ? double(pg.sample_nodes) / double(sample_faces)
+                                          : std::numeric_limits<double>::infinity();
   lat.f = AlignedDoubles(static_cast<std::size_t>(stride * kQ));
   lat.g = AlignedDoubles(static_cast<std::size_t>(stride * kQ));
   return lat;
@@ -334,8 +337,7 @@ StokesResult solve_stokes(const LabelVolume& volume, int axis, const TransportBo
   Lattice lat = build_lattice(pg, nt, o.seal_edges);
   r.nodes = lat.n;
   r.sample_nodes = pg.sample_nodes;
-  r.hydraulic_radius_voxels = lat.sample_faces > 0 ? double(pg.sample_nodes) / double(lat.sample_faces)
-                                                   : std::numeric_limits<double>::infinity();
+  r.hydraulic_radius_voxels = lat.hydraulic_radius;
   r.length_voxels = pg.dims[axis];
   r.tau_chosen = !o.tau;
   r.tau = o.tau ? *o.tau : auto_tau_plus(r.hydraulic_radius_voxels, double(r.length_voxels));
