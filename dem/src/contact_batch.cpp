@@ -26,11 +26,25 @@ void ContactBatch::reserve(int n) {
   count_ = 0;
 }
 
+void ContactBatch::pad() {
+  if (count_ == 0) return;
+  const int last = count_ - 1;
+  for (int c = count_; c < vector_count(); ++c) {
+    a()[c] = a()[last];
+    b()[c] = b()[last];
+    slot()[c] = slot()[last];
+    for (Field f : {Dx, Dy, Dz, D2}) (*this)[f][c] = (*this)[f][last];
+  }
+}
+
 namespace {
 using F = ContactBatch::Field;
 
+// `NeedMass` a template argument: a select inside the loop (m_eff or 0) is control flow that keeps
+// GCC from vectorizing it.
+template <bool NeedMass>
 SEDROCK_BATCH_CLONES void geometry_kernel(int n, int cap, double* __restrict base, const int* __restrict ia,
-                                          const int* __restrict ib, const PairSources& src, bool need_mass) {
+                                          const int* __restrict ib, const PairSources& src) {
   auto at = [&](F f) { return base + std::size_t(f) * std::size_t(cap); };
   const double* __restrict v = src.v[0].data();
   const double* __restrict w = src.w[0].data();
@@ -64,7 +78,8 @@ SEDROCK_BATCH_CLONES void geometry_kernel(int n, int cap, double* __restrict bas
     vry[c] = (v[3 * j + 1] - v[3 * i + 1]) - c1;
     vrz[c] = (v[3 * j + 2] - v[3 * i + 2]) - c2;
     reff[c] = ra * rb / rs;
-    meff[c] = need_mass ? 1.0 / (im[i] + im[j]) : 0.0;
+    if constexpr (NeedMass) meff[c] = 1.0 / (im[i] + im[j]);
+    else meff[c] = 0.0;
   }
 }
 
@@ -146,17 +161,18 @@ SEDROCK_BATCH_CLONES void torque_kernel(int n, int cap, double* __restrict base,
 
 void batch_torques(ContactBatch& b, const double* r) {
   if (b.count() == 0) return;
-  torque_kernel(b.count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), r);
+  torque_kernel(b.vector_count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), r);
 }
 
 void batch_pair_geometry(ContactBatch& b, const PairSources& src, bool need_mass) {
   if (b.count() == 0) return;
-  geometry_kernel(b.count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), src, need_mass);
+  if (need_mass) geometry_kernel<true>(b.vector_count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), src);
+  else geometry_kernel<false>(b.vector_count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), src);
 }
 
 void linear_contact_batch(ContactBatch& b, const Vec3* shear, double dt, const ContactParams& p) {
   if (b.count() == 0) return;
-  linear_kernel(b.count(), b.capacity(), b[ContactBatch::Dx], b.slot(), shear[0].data(), dt, p.kn, p.kt, p.friction,
+  linear_kernel(b.vector_count(), b.capacity(), b[ContactBatch::Dx], b.slot(), shear[0].data(), dt, p.kn, p.kt, p.friction,
                 p.cohesion, p.beta, p.gamma_n);
 }
 

@@ -165,10 +165,11 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
   using P = typename Model::Params;
   const P law = std::get<P>(law_);  // the contact law's constants
   const int lo = split_.bounds[std::size_t(tid)], hi = split_.bounds[std::size_t(tid) + 1];
-  for (int i = lo; i < hi; ++i) {
-    p_.f[std::size_t(i)].setZero();
-    p_.t[std::size_t(i)].setZero();
-  }
+  if (!scratch_.forces_zeroed)  // else the drift of this step zeroed them
+    for (int i = lo; i < hi; ++i) {
+      p_.f[std::size_t(i)].setZero();
+      p_.t[std::size_t(i)].setZero();
+    }
   scratch_.deferred[std::size_t(tid)].clear();
   scratch_.breaks[std::size_t(tid)].clear();
   // No barrier here: a thread writes the forces of its own rows only (a pair whose other grain
@@ -231,6 +232,7 @@ void System::evaluate_block(const PairScanInput& scan_in, int i0, int i1, const 
   scan.d2 = batch[ContactBatch::D2];
   scan_pair_rows(scan_in, i0, i1, scan);
   batch.set_count(scan.n_touching);
+  block.n_events = scan.n_events;
   Vec3* sh = nlist_.shear.data();
   unsigned char* touch = nlist_.touching.data();
   const int* slot = batch.slot();
@@ -268,6 +270,42 @@ void System::apply_block(int tid, int i0, int i1, const typename Model::Params& 
   const int* part = nlist_.partners.data();
   const unsigned char* touch = nlist_.touching.data();
   [[maybe_unused]] const unsigned char* IMG = nlist_.image.data();
+  if (!want && block.n_events == batch.count()) {
+    // Only touching pairs in this block (no bond, no cement contact): the same sums, in the same
+    // order, without the event list.
+    const int* B = batch.b();
+    const double *fx = batch[ContactBatch::Fx], *fy = batch[ContactBatch::Fy], *fz = batch[ContactBatch::Fz];
+    const double *tax = batch[ContactBatch::TAx], *tay = batch[ContactBatch::TAy], *taz = batch[ContactBatch::TAz];
+    const double *tbx = batch[ContactBatch::TBx], *tby = batch[ContactBatch::TBy], *tbz = batch[ContactBatch::TBz];
+    int* row_contacts = split_.row_contacts.data();
+    int c = 0;
+    for (int i = i0; i < i1; ++i) {
+      double f0 = 0, f1 = 0, f2 = 0, t0 = 0, t1 = 0, t2 = 0;
+      const int c_end = row_end[i - i0];
+      row_contacts[i] = c_end - c;
+      for (; c < c_end; ++c) {
+        const int j = B[c];
+        const double F0 = fx[c], F1 = fy[c], F2 = fz[c];
+        f0 -= F0, f1 -= F1, f2 -= F2;
+        t0 += tax[c], t1 += tay[c], t2 += taz[c];
+        if (j >= lo && j < hi) {
+          double* fj = Fo[j].data();
+          double* tj = To[j].data();
+          fj[0] += F0, fj[1] += F1, fj[2] += F2;
+          tj[0] += tbx[c], tj[1] += tby[c], tj[2] += tbz[c];
+        } else {
+          defer.push_back(Deferred{j, Vec3(F0, F1, F2), Vec3(tbx[c], tby[c], tbz[c])});
+        }
+      }
+      const double mi = Mm[i];
+      double* fi = Fo[i].data();
+      double* ti = To[i].data();
+      // Fo[i] += fi + m g, To[i] += ti, component by component as Eigen does it
+      fi[0] += f0 + mi * g.x(), fi[1] += f1 + mi * g.y(), fi[2] += f2 + mi * g.z();
+      ti[0] += t0, ti[1] += t1, ti[2] += t2;
+    }
+    return;
+  }
   int e = 0, c = 0;
   for (int i = i0; i < i1; ++i) {
     const Vec3 xi = X[i];

@@ -14,6 +14,7 @@
 #include "sedrock/dem/errors.hpp"
 #include "system_checks.hpp"
 #include "sedrock/dem/pair_scan.hpp"
+#include "verlet_kernels.hpp"
 #include "system_force_pass.hpp"
 
 namespace sedrock::dem {
@@ -239,12 +240,22 @@ void System::step_with() {
   std::vector<long> nonfinite_t(std::size_t(nt), 0);  // a NaN displacement would vanish from the max
   long nonfinite = 0;
   bool rebuild = false;
+  const bool fast_drift = cl == 0 && !two_d && REF;
+  scratch_.forces_zeroed = fast_drift;  // the force pass below need not zero them again
 #pragma omp parallel num_threads(nt)
   {
     const int tid = omp_get_thread_num();
     const int lo = split_.bounds[std::size_t(tid)], hi = split_.bounds[std::size_t(tid) + 1];
     double worst = worst_t[std::size_t(tid)];
     long bad = 0;
+    if (fast_drift) {
+      // The common case as one vector loop (verlet_kernels.hpp), which also zeroes the forces.
+      const detail::DriftArrays arr{X[0].data(), V[0].data(), W[0].data(), p_.f[0].data(), p_.t[0].data(), IM, II,
+                                    RAD, REF[0].data(), XR};
+      const detail::DriftFound found = detail::drift_rows(arr, lo, hi, dt, half, damp_pre, damp_pre_w, worst);
+      worst = found.worst_d2;
+      bad = found.nonfinite;
+    } else
     for (int i = lo; i < hi; ++i) {
       if (cl > 0) {
         V[i] = V[i] * damp_pre + (half * IM[i]) * locally_damped(F[i], V[i], cl);
@@ -287,6 +298,7 @@ void System::step_with() {
     if (nonfinite == 0 && !rebuild) force_pass<Model, Periodic>(tid, nt, /*second_kick=*/true, want);
   }
   scratch_.packed_fresh = false;
+  if (nonfinite > 0) scratch_.forces_zeroed = false;
   if (nonfinite > 0)
     throw SimulationError("the state is no longer finite at step " + std::to_string(step_) + ": " +
                           std::to_string(nonfinite) + " grains moved to NaN or infinity (a time step far above the "
@@ -298,6 +310,7 @@ void System::step_with() {
 #pragma omp parallel num_threads(nt)
     force_pass<Model, Periodic>(omp_get_thread_num(), nt, /*second_kick=*/true, want);
   }
+  scratch_.forces_zeroed = false;
   finish_force_pass(nt, want);
   ++step_;
   time_ += dt;

@@ -45,8 +45,16 @@ class ContactBatch {
   /// contents are kept only below count().
   void reserve(int n);
   void clear() { count_ = 0; }
-  /// Set the count after the index arrays were filled directly (a scan).
-  void set_count(int n) { count_ = n; }
+  /// Set the count after the index arrays and d (Dx, Dy, Dz, D2) were filled directly (a scan),
+  /// and copy the last pair's into the lanes up to vector_count(), so that the vector loops run on
+  /// whole vectors (a scalar remainder costs them as much as the vectors before it).
+  void set_count(int n) {
+    count_ = n;
+    pad();
+  }
+  /// count() rounded up to a whole vector of 8: the lanes from count() on repeat the last pair's
+  /// grains, slot and d (set_count), and what the vector loops write there is never read.
+  int vector_count() const { return (count_ + 7) / 8 * 8; }
   double* operator[](Field f) { return storage_.data() + offset_ + std::size_t(f) * std::size_t(capacity_); }
   const double* operator[](Field f) const {
     return storage_.data() + offset_ + std::size_t(f) * std::size_t(capacity_);
@@ -82,6 +90,7 @@ class ContactBatch {
   }
 
  private:
+  void pad();
   std::vector<double> storage_;  // FieldCount arrays of capacity_ doubles from offset_ (64-byte aligned
   std::size_t offset_ = 0;       // when reserved; a copy is correct, if perhaps not aligned)
   std::vector<int> index_;       // a, b, slot: three arrays of capacity_ + 8

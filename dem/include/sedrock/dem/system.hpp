@@ -338,6 +338,7 @@ class System {
     ContactBatch batch;             // the block's touching pairs
     std::vector<int> events;        // the block's non-apart list slots, in list order
     std::vector<int> row_events;    // per row of the block: the end of its events
+    int n_events = 0;               // the block's events (its touching pairs, bonds and cement contacts)
     /// Room for `pairs` listed pairs in `rows` rows (and 8 slots more: the scan stores whole vectors).
     void reserve(int pairs, int rows) {
       if (int(events.size()) < pairs + 8) {
@@ -358,6 +359,7 @@ class System {
     std::vector<double> packed_storage;               // per grain (x, y, z, R) for the vector scan,
     double* packed = nullptr;                         // from a 32-byte boundary (null: not used)
     bool packed_fresh = false;                        // `packed` holds this step's positions
+    bool forces_zeroed = false;                       // the drift zeroed the forces and torques
   };
   /// Listed pairs per block of rows of the pair loop (unless one row alone holds more).
   static constexpr int kBatchPairs = 256;
