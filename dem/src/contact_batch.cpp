@@ -1,6 +1,7 @@
 // The vector loops over a ContactBatch (contact_batch.hpp): the pairs' geometry and the linear
 // law. Each is compiled for AVX-512, AVX2 and the baseline x86-64, the best one chosen when the
-// library is loaded; the lanes do the scalar pair loop's operations in its order (no fused
+// library is loaded, and the geometry has an AVX-512 form that reads the packed motion rows
+// (PairSources::motion) where the CPU has it; the lanes do the scalar pair loop's operations in its order (no fused
 // multiply-add: dem/ is compiled with -ffp-contract=off), so every choice gives the same bits.
 #include "sedrock/dem/contact_batch.hpp"
 
@@ -11,6 +12,10 @@
 #define SEDROCK_BATCH_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define SEDROCK_BATCH_CLONES
+#endif
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+#include <immintrin.h>
+#define SEDROCK_GEOMETRY_AVX512 1  // the geometry from the packed motion rows (batch_geometry_packs)
 #endif
 
 namespace sedrock::dem {
@@ -136,6 +141,82 @@ SEDROCK_BATCH_CLONES void linear_kernel(int n, int cap, double* __restrict base,
     fz[c] = normal * n2 + f2;
   }
 }
+#ifdef SEDROCK_GEOMETRY_AVX512
+// GCC 12's AVX-512 intrinsics read an "undefined" vector they declare as `__Y = __Y`, which
+// -Wmaybe-uninitialized reports at every use (as in pair_scan.cpp); no lane of it is used.
+#if !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#define SEDROCK_AVX512_TARGET __attribute__((target("avx512f,avx512vl,avx512dq")))
+
+/// Eight rows of 8 doubles (one grain's motion row each) into eight vectors of one field each.
+SEDROCK_AVX512_TARGET inline void transpose8(__m512d r[8]) {
+  __m512d t[8], u[8];
+  for (int k = 0; k < 4; ++k) {
+    t[2 * k] = _mm512_unpacklo_pd(r[2 * k], r[2 * k + 1]);  // (a0 b0 a2 b2 a4 b4 a6 b6)
+    t[2 * k + 1] = _mm512_unpackhi_pd(r[2 * k], r[2 * k + 1]);  // (a1 b1 a3 b3 a5 b5 a7 b7)
+  }
+  const __m512i lo2 = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), hi2 = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  for (int k = 0; k < 2; ++k) {
+    u[4 * k] = _mm512_permutex2var_pd(t[4 * k], lo2, t[4 * k + 2]);
+    u[4 * k + 1] = _mm512_permutex2var_pd(t[4 * k + 1], lo2, t[4 * k + 3]);
+    u[4 * k + 2] = _mm512_permutex2var_pd(t[4 * k], hi2, t[4 * k + 2]);
+    u[4 * k + 3] = _mm512_permutex2var_pd(t[4 * k + 1], hi2, t[4 * k + 3]);
+  }
+  const __m512i lo4 = _mm512_setr_epi64(0, 1, 2, 3, 8, 9, 10, 11), hi4 = _mm512_setr_epi64(4, 5, 6, 7, 12, 13, 14, 15);
+  for (int f = 0; f < 4; ++f) {
+    r[f] = _mm512_permutex2var_pd(u[f], lo4, u[f + 4]);
+    r[f + 4] = _mm512_permutex2var_pd(u[f], hi4, u[f + 4]);
+  }
+}
+
+/// The geometry kernel above from the packed motion rows, eight pairs at a time (n a multiple of
+/// 8: the batch's vector_count()), each lane the same operations in the same order.
+template <bool NeedMass>
+SEDROCK_AVX512_TARGET void geometry_packed(int n, int cap, double* __restrict base, const int* __restrict ia,
+                                           const int* __restrict ib, const double* __restrict motion) {
+  auto at = [&](F f) { return base + std::size_t(f) * std::size_t(cap); };
+  const __m512d one = _mm512_set1_pd(1.0);
+  for (int c = 0; c < n; c += 8) {
+    __m512d A[8], B[8];  // after the transposes: v_x, v_y, v_z, R, ω_x, ω_y, ω_z, 1/m of the 8 A and B grains
+    for (int l = 0; l < 8; ++l) {
+      A[l] = _mm512_load_pd(motion + 8 * std::size_t(ia[c + l]));
+      B[l] = _mm512_load_pd(motion + 8 * std::size_t(ib[c + l]));
+    }
+    transpose8(A);
+    transpose8(B);
+    const __m512d dx = _mm512_load_pd(at(F::Dx) + c), dy = _mm512_load_pd(at(F::Dy) + c);
+    const __m512d dz = _mm512_load_pd(at(F::Dz) + c), d2 = _mm512_load_pd(at(F::D2) + c);
+    const __m512d ra = A[3], rb = B[3], rs = _mm512_add_pd(ra, rb);
+    const __m512d dist = _mm512_sqrt_pd(d2);
+    const __m512d inv = _mm512_div_pd(one, dist);
+    const __m512d n0 = _mm512_mul_pd(dx, inv), n1 = _mm512_mul_pd(dy, inv), n2 = _mm512_mul_pd(dz, inv);
+    _mm512_store_pd(at(F::Nx) + c, n0);
+    _mm512_store_pd(at(F::Ny) + c, n1);
+    _mm512_store_pd(at(F::Nz) + c, n2);
+    _mm512_store_pd(at(F::Overlap) + c, _mm512_sub_pd(rs, dist));
+    const __m512d w0 = _mm512_add_pd(_mm512_mul_pd(ra, A[4]), _mm512_mul_pd(rb, B[4]));
+    const __m512d w1 = _mm512_add_pd(_mm512_mul_pd(ra, A[5]), _mm512_mul_pd(rb, B[5]));
+    const __m512d w2 = _mm512_add_pd(_mm512_mul_pd(ra, A[6]), _mm512_mul_pd(rb, B[6]));
+    const __m512d c0 = _mm512_sub_pd(_mm512_mul_pd(w1, n2), _mm512_mul_pd(w2, n1));
+    const __m512d c1 = _mm512_sub_pd(_mm512_mul_pd(w2, n0), _mm512_mul_pd(w0, n2));
+    const __m512d c2 = _mm512_sub_pd(_mm512_mul_pd(w0, n1), _mm512_mul_pd(w1, n0));
+    _mm512_store_pd(at(F::VRx) + c, _mm512_sub_pd(_mm512_sub_pd(B[0], A[0]), c0));
+    _mm512_store_pd(at(F::VRy) + c, _mm512_sub_pd(_mm512_sub_pd(B[1], A[1]), c1));
+    _mm512_store_pd(at(F::VRz) + c, _mm512_sub_pd(_mm512_sub_pd(B[2], A[2]), c2));
+    _mm512_store_pd(at(F::Reff) + c, _mm512_div_pd(_mm512_mul_pd(ra, rb), rs));
+    if constexpr (NeedMass) _mm512_store_pd(at(F::Meff) + c, _mm512_div_pd(one, _mm512_add_pd(A[7], B[7])));
+    else _mm512_store_pd(at(F::Meff) + c, _mm512_setzero_pd());
+  }
+}
+
+bool have_avx512() {
+  static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                          __builtin_cpu_supports("avx512dq");
+  return yes;
+}
+#endif
+
 SEDROCK_BATCH_CLONES void torque_kernel(int n, int cap, double* __restrict base, const int* __restrict ia,
                                         const int* __restrict ib, const double* __restrict r) {
   auto at = [&](F f) { return base + std::size_t(f) * std::size_t(cap); };
@@ -164,8 +245,23 @@ void batch_torques(ContactBatch& b, const double* r) {
   torque_kernel(b.vector_count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), r);
 }
 
+bool batch_geometry_packs() {
+#ifdef SEDROCK_GEOMETRY_AVX512
+  return have_avx512();
+#else
+  return false;
+#endif
+}
+
 void batch_pair_geometry(ContactBatch& b, const PairSources& src, bool need_mass) {
   if (b.count() == 0) return;
+#ifdef SEDROCK_GEOMETRY_AVX512
+  if (src.motion) {
+    if (need_mass) geometry_packed<true>(b.vector_count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), src.motion);
+    else geometry_packed<false>(b.vector_count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), src.motion);
+    return;
+  }
+#endif
   if (need_mass) geometry_kernel<true>(b.vector_count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), src);
   else geometry_kernel<false>(b.vector_count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), src);
 }

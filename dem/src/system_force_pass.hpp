@@ -184,15 +184,19 @@ void System::force_pass(int tid, int nt, bool second_kick, bool want) {
     scan_in.image = nlist_.image.data();
     scan_in.shifts = S.data();
   }
-  if (double* xr = scratch_.packed) {
-    // The vector scan's (x, y, z, R) of every grain: written by the drift of a step, else here,
-    // each thread its own rows.
-    if (!scratch_.packed_fresh) {
-      for (int i = lo; i < hi; ++i) pack_grain(xr, i, p_.x[std::size_t(i)], p_.r[std::size_t(i)]);
-#pragma omp barrier
+  // The vector scan's (x, y, z, R) and the batch geometry's (v, R, ω, 1/m) of every grain, where
+  // they are used: written by the drift of a step, else here, each thread its own rows.
+  double* xr = scratch_.packed;
+  double* mo = scratch_.motion;
+  if ((xr || mo) && !scratch_.packed_fresh) {
+    for (int i = lo; i < hi; ++i) {
+      const std::size_t u = std::size_t(i);
+      if (xr) pack_grain(xr, i, p_.x[u], p_.r[u]);
+      if (mo) pack_motion(mo, i, p_.v[u], p_.r[u], p_.w[u], p_.inv_m[u]);
     }
-    scan_in.xr = xr;
+#pragma omp barrier
   }
+  scan_in.xr = xr;
   // The rows in blocks: a scan of the block's listed pairs (the distance test, the pair kinds)
   // lists its touching pairs in a ContactBatch, whose geometry and law run as vector loops; then
   // the block's pairs are applied in list order, bonds and cement contacts evaluated in turn, so
@@ -243,7 +247,7 @@ void System::evaluate_block(const PairScanInput& scan_in, int i0, int i1, const 
       touch[k] = pair_kind::Contact;
     }
   }
-  batch_pair_geometry(batch, PairSources{p_.v.data(), p_.w.data(), p_.r.data(), p_.inv_m.data()},
+  batch_pair_geometry(batch, PairSources{p_.v.data(), p_.w.data(), p_.r.data(), p_.inv_m.data(), scratch_.motion},
                       Model::needs_mass(law));
   eval_contact_batch<Model>(batch, sh, dt_, law);
   batch_torques(batch, p_.r.data());
@@ -285,6 +289,8 @@ void System::apply_block(int tid, int i0, int i1, const typename Model::Params& 
       row_contacts[i] = c_end - c;
       for (; c < c_end; ++c) {
         const int j = B[c];
+        __builtin_prefetch(Fo + B[c + 8], 1);  // B has room for 8 more (what lies there is only a hint)
+        __builtin_prefetch(To + B[c + 8], 1);
         const double F0 = fx[c], F1 = fy[c], F2 = fz[c];
         f0 -= F0, f1 -= F1, f2 -= F2;
         t0 += tax[c], t1 += tay[c], t2 += taz[c];

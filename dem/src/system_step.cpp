@@ -46,6 +46,12 @@ void System::prepare_force_pass(int nt) {
     const auto addr = reinterpret_cast<std::uintptr_t>(scratch_.packed_storage.data());
     scratch_.packed = scratch_.packed_storage.data() + ((32 - addr % 32) % 32) / sizeof(double);
   }
+  scratch_.motion = nullptr;
+  if (batch_geometry_packs()) {
+    scratch_.motion_storage.resize(8 * p_.size() + 8);
+    const auto addr = reinterpret_cast<std::uintptr_t>(scratch_.motion_storage.data());
+    scratch_.motion = scratch_.motion_storage.data() + ((64 - addr % 64) % 64) / sizeof(double);
+  }
   scratch_.stats.assign(std::size_t(nt), ForcePartial{});
   scratch_.walls.assign(std::size_t(nt) * walls_.size(), WallPartial{});
 }
@@ -236,6 +242,7 @@ void System::step_with() {
   const double cl = config_.material.local_damping;
   const double* __restrict RAD = p_.r.data();
   double* __restrict XR = scratch_.packed;  // the vector scan's (x, y, z, R), written with the drift
+  double* __restrict MO = scratch_.motion;  // the batch geometry's (v, R, ω, 1/m), the same
   std::vector<double> worst_t(std::size_t(nt), have_ref ? 0.0 : 1e300);
   std::vector<long> nonfinite_t(std::size_t(nt), 0);  // a NaN displacement would vanish from the max
   long nonfinite = 0;
@@ -251,7 +258,7 @@ void System::step_with() {
     if (fast_drift) {
       // The common case as one vector loop (verlet_kernels.hpp), which also zeroes the forces.
       const detail::DriftArrays arr{X[0].data(), V[0].data(), W[0].data(), p_.f[0].data(), p_.t[0].data(), IM, II,
-                                    RAD, REF[0].data(), XR};
+                                    RAD, REF[0].data(), XR, MO};
       const detail::DriftFound found = detail::drift_rows(arr, lo, hi, dt, half, damp_pre, damp_pre_w, worst);
       worst = found.worst_d2;
       bad = found.nonfinite;
@@ -270,6 +277,7 @@ void System::step_with() {
       }
       X[i] += dt * V[i];
       if (XR) pack_grain(XR, i, X[i], RAD[i]);
+      if (MO) pack_motion(MO, i, V[i], RAD[i], W[i], IM[i]);
       if (REF) {
         const double d2 = (X[i] - REF[i]).squaredNorm();
         if (!(d2 < 1e300)) ++bad;

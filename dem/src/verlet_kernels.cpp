@@ -12,7 +12,7 @@
 namespace sedrock::dem::detail {
 namespace {
 
-template <bool Pack>
+template <bool PackX, bool PackM>
 SEDROCK_VERLET_CLONES void drift_loop(const DriftArrays& a, int lo, int hi, double dt, double half, double damp_v,
                                       double damp_w, double& worst_io, long& bad_io) {
   double* __restrict x = a.x;
@@ -25,6 +25,7 @@ SEDROCK_VERLET_CLONES void drift_loop(const DriftArrays& a, int lo, int hi, doub
   const double* __restrict r = a.r;
   const double* __restrict ref = a.ref;
   double* __restrict xr = a.xr;
+  double* __restrict mo = a.motion;
   double worst = worst_io;
   long bad = 0;
 #pragma omp simd reduction(max : worst) reduction(+ : bad)
@@ -35,16 +36,21 @@ SEDROCK_VERLET_CLONES void drift_loop(const DriftArrays& a, int lo, int hi, doub
     const double v0 = v[q] * damp_v + hm * f[q], v1 = v[q + 1] * damp_v + hm * f[q + 1];
     const double v2 = v[q + 2] * damp_v + hm * f[q + 2];
     v[q] = v0, v[q + 1] = v1, v[q + 2] = v2;
-    w[q] = w[q] * damp_w + hI * t[q];
-    w[q + 1] = w[q + 1] * damp_w + hI * t[q + 1];
-    w[q + 2] = w[q + 2] * damp_w + hI * t[q + 2];
+    const double w0 = w[q] * damp_w + hI * t[q], w1 = w[q + 1] * damp_w + hI * t[q + 1];
+    const double w2 = w[q + 2] * damp_w + hI * t[q + 2];
+    w[q] = w0, w[q + 1] = w1, w[q + 2] = w2;
     f[q] = 0, f[q + 1] = 0, f[q + 2] = 0;
     t[q] = 0, t[q + 1] = 0, t[q + 2] = 0;
     const double x0 = x[q] + dt * v0, x1 = x[q + 1] + dt * v1, x2 = x[q + 2] + dt * v2;
     x[q] = x0, x[q + 1] = x1, x[q + 2] = x2;
-    if constexpr (Pack) {
+    if constexpr (PackX) {
       double* p = xr + 4 * std::size_t(i);
       p[0] = x0, p[1] = x1, p[2] = x2, p[3] = r[i];
+    }
+    if constexpr (PackM) {  // pack_motion (contact_batch.hpp)
+      double* p = mo + 8 * std::size_t(i);
+      p[0] = v0, p[1] = v1, p[2] = v2, p[3] = r[i];
+      p[4] = w0, p[5] = w1, p[6] = w2, p[7] = im[i];
     }
     // |x − x_ref|² as Eigen's squaredNorm: (d0² + d1²) + d2²
     const double d0 = x0 - ref[q], d1 = x1 - ref[q + 1], d2 = x2 - ref[q + 2];
@@ -62,8 +68,12 @@ DriftFound drift_rows(const DriftArrays& a, int lo, int hi, double dt, double ha
                       double worst_d2) {
   DriftFound out;
   out.worst_d2 = worst_d2;
-  if (a.xr) drift_loop<true>(a, lo, hi, dt, half, damp_v, damp_w, out.worst_d2, out.nonfinite);
-  else drift_loop<false>(a, lo, hi, dt, half, damp_v, damp_w, out.worst_d2, out.nonfinite);
+  double& wst = out.worst_d2;
+  long& bad = out.nonfinite;
+  if (a.xr && a.motion) drift_loop<true, true>(a, lo, hi, dt, half, damp_v, damp_w, wst, bad);
+  else if (a.xr) drift_loop<true, false>(a, lo, hi, dt, half, damp_v, damp_w, wst, bad);
+  else if (a.motion) drift_loop<false, true>(a, lo, hi, dt, half, damp_v, damp_w, wst, bad);
+  else drift_loop<false, false>(a, lo, hi, dt, half, damp_v, damp_w, wst, bad);
   return out;
 }
 

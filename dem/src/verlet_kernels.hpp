@@ -19,6 +19,7 @@ struct DriftArrays {
   const double* r;        ///< radii (for the packed table)
   const double* ref;      ///< positions at the last list build (the Verlet check)
   double* xr;             ///< the vector scan's packed (x, y, z, R), or null
+  double* motion;         ///< the batch geometry's packed (v, R, ω, 1/m) (pack_motion), or null
 };
 
 /// What the drift found: the largest squared displacement since the list build (max with the
@@ -29,7 +30,8 @@ struct DriftFound {
 };
 
 /// @brief Grains [lo, hi): v = v damp_v + (half/m) F, ω = ω damp_w + (half/I) T, x += dt v, their
-/// forces and torques set to zero, their packed rows written (when `a.xr`), and the Verlet check.
+/// forces and torques set to zero, their packed rows written (`a.xr` and `a.motion`, where not
+/// null), and the Verlet check.
 DriftFound drift_rows(const DriftArrays& a, int lo, int hi, double dt, double half, double damp_v, double damp_w,
                       double worst_d2);
 

@@ -21,7 +21,22 @@ struct PairSources {
   const Vec3* w = nullptr;
   const double* r = nullptr;
   const double* inv_m = nullptr;
+  /// Where batch_geometry_packs() says so: the same per grain in one row of 8 doubles,
+  /// (v, R, ω, 1/m), 64-byte aligned (pack_motion), read in place of the arrays: one cache line a
+  /// grain instead of four. Null: the arrays.
+  const double* motion = nullptr;
 };
+
+/// Grain i's row of the packed table PairSources::motion: (v_x, v_y, v_z, R, ω_x, ω_y, ω_z, 1/m).
+inline void pack_motion(double* motion, int i, const Vec3& v, double r, const Vec3& w, double inv_m) {
+  double* q = motion + 8 * static_cast<long>(i);
+  q[0] = v.x(), q[1] = v.y(), q[2] = v.z(), q[3] = r;
+  q[4] = w.x(), q[5] = w.y(), q[6] = w.z(), q[7] = inv_m;
+}
+
+/// @brief Whether batch_pair_geometry has its packed form here (AVX-512 in the CPU): the caller
+/// then packs PairSources::motion.
+bool batch_geometry_packs();
 
 class ContactBatch {
  public:

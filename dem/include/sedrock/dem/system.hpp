@@ -358,7 +358,9 @@ class System {
     std::vector<PairBlock> blocks;                    // [thread]
     std::vector<double> packed_storage;               // per grain (x, y, z, R) for the vector scan,
     double* packed = nullptr;                         // from a 32-byte boundary (null: not used)
-    bool packed_fresh = false;                        // `packed` holds this step's positions
+    std::vector<double> motion_storage;               // per grain (v, R, ω, 1/m) for the batch geometry,
+    double* motion = nullptr;                         // from a 64-byte boundary (null: not used)
+    bool packed_fresh = false;                        // `packed` and `motion` hold this step's state
     bool forces_zeroed = false;                       // the drift zeroed the forces and torques
   };
   /// Listed pairs per block of rows of the pair loop (unless one row alone holds more).
