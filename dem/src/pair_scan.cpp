@@ -76,26 +76,20 @@ SEDROCK_AVX512_TARGET inline void transpose4(__m256d a, __m256d b, __m256d c, __
   r = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 
-/// Up to eight listed pairs from slot k0 on (n_mem of them, in memory order) in the lanes `lanes`
-/// of a vector, against grain i's (x, y, z, R) in each lane: their events and touching pairs
-/// appended to `out` in lane order (which is list order), lapsed kinds set to Apart. Returns the
-/// lanes that are events. `Spread`: the lanes are not the n_mem lowest (two rows in one vector).
-template <bool Spread>
-SEDROCK_AVX512_TARGET inline __mmask8 scan_chunk(const PairScanInput& in, int k0, int n_mem, __mmask8 lanes,
+/// Up to eight listed pairs from slot k0 on (n_mem of them) in lanes 0 to n_mem - 1 of a vector,
+/// against their row's (x, y, z, R) in each lane (`row`, the row's index): their events and
+/// touching pairs appended to `out` in lane order (which is list order), lapsed kinds set to
+/// Apart. Returns the lanes that are events.
+SEDROCK_AVX512_TARGET inline __mmask8 scan_chunk(const PairScanInput& in, int k0, int n_mem,
                                                  __m512d xi, __m512d yi, __m512d zi, __m512d ri, __m256i row,
                                                  PairScanOutput& out, int& ne, int& nc) {
   const double* xr = in.xr;
-  const __mmask8 mem = __mmask8((1u << n_mem) - 1);
-  // The slots, partners and kinds, spread from memory order into the lanes (0 in the others).
+  const __mmask8 lanes = __mmask8((1u << n_mem) - 1);
+  // The slots, partners and kinds (0 in the other lanes).
   const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   __m256i slot = _mm256_add_epi32(_mm256_set1_epi32(k0), iota);
-  __m256i j = _mm256_maskz_loadu_epi32(mem, in.partners + k0);
-  __m256i kind = _mm256_cvtepu8_epi32(_mm_maskz_loadu_epi8(mem, in.kinds + k0));
-  if constexpr (Spread) {
-    slot = _mm256_add_epi32(_mm256_set1_epi32(k0), _mm256_maskz_expand_epi32(lanes, iota));
-    j = _mm256_maskz_expand_epi32(lanes, j);
-    kind = _mm256_maskz_expand_epi32(lanes, kind);
-  }
+  __m256i j = _mm256_maskz_loadu_epi32(lanes, in.partners + k0);
+  __m256i kind = _mm256_cvtepu8_epi32(_mm_maskz_loadu_epi8(lanes, in.kinds + k0));
   alignas(32) int jj[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(jj), j);
   // The partners' packed rows, transposed to x, y, z, R (lanes 4-7 only when used).
@@ -127,11 +121,10 @@ SEDROCK_AVX512_TARGET inline __mmask8 scan_chunk(const PairScanInput& in, int k0
   _mm512_storeu_pd(out.d2 + nc, _mm512_maskz_compress_pd(hit, d2));
   ne += __builtin_popcount(unsigned(event));
   nc += __builtin_popcount(unsigned(hit));
-  // Apart (0) for the rest (events keep their kind): stored only where a kind changes, the lanes
-  // gathered back into memory order.
+  // Apart (0) for the rest (events keep their kind): stored only where a kind changes.
   const __mmask8 lapsed = _mm256_mask_test_epi32_mask(__mmask8(lanes & ~event), kind, kind);
   if (lapsed)
-    _mm_mask_storeu_epi8(in.kinds + k0, __mmask16(Spread ? _pext_u32(lapsed, lanes) : lapsed), _mm_setzero_si128());
+    _mm_mask_storeu_epi8(in.kinds + k0, __mmask16(lapsed), _mm_setzero_si128());
   return event;
 }
 
@@ -140,29 +133,37 @@ SEDROCK_AVX512_TARGET void scan_avx512(const PairScanInput& in, int i0, int i1, 
   const double* xr = in.xr;
   int ne = 0, nc = 0;
   for (int i = i0; i < i1;) {
-    const int len = off[i + 1] - off[i];
     const double* own = xr + 4 * std::size_t(i);
-    if (len <= 4 && i + 1 < i1 && off[i + 2] - off[i + 1] <= 4) {
-      // Two short rows in one vector: row i in lanes 0-3, row i + 1 in lanes 4-7.
-      const int len2 = off[i + 2] - off[i + 1];
-      const double* next = own + 4;
-#define SEDROCK_TWO(q) _mm512_insertf64x4(_mm512_set1_pd(own[q]), _mm256_set1_pd(next[q]), 1)
-      const __mmask8 lanes = __mmask8(((1u << len) - 1) | (((1u << len2) - 1) << 4));
-      const int ne0 = ne;
-      const __mmask8 event = scan_chunk<true>(in, off[i], len + len2, lanes, SEDROCK_TWO(0), SEDROCK_TWO(1), SEDROCK_TWO(2),
-                                        SEDROCK_TWO(3), _mm256_setr_epi32(i, i, i, i, i + 1, i + 1, i + 1, i + 1), out,
-                                        ne, nc);
-#undef SEDROCK_TWO
-      out.row_end[i - i0] = ne0 + __builtin_popcount(unsigned(event & 0x0F));
-      out.row_end[i + 1 - i0] = ne;
-      i += 2;
+    // The rows from i whose slots fit one vector together (consecutive slots: the lanes are in
+    // memory order, row i + r's from off[i + r] - off[i] on).
+    const int k0 = off[i];
+    int m = 1;
+    while (m < 8 && i + m < i1 && off[i + m + 1] - k0 <= 8) ++m;
+    if (m >= 2) {
+      __m512d xi = _mm512_set1_pd(own[0]), yi = _mm512_set1_pd(own[1]);
+      __m512d zi = _mm512_set1_pd(own[2]), ri = _mm512_set1_pd(own[3]);
+      __m256i row = _mm256_set1_epi32(i);
+      for (int r = 1; r < m; ++r) {
+        const __mmask8 from = __mmask8(~((1u << (off[i + r] - k0)) - 1));  // row i + r's lanes and those after
+        const double* q = own + 4 * r;
+        xi = _mm512_mask_mov_pd(xi, from, _mm512_set1_pd(q[0]));
+        yi = _mm512_mask_mov_pd(yi, from, _mm512_set1_pd(q[1]));
+        zi = _mm512_mask_mov_pd(zi, from, _mm512_set1_pd(q[2]));
+        ri = _mm512_mask_mov_pd(ri, from, _mm512_set1_pd(q[3]));
+        row = _mm256_mask_mov_epi32(row, from, _mm256_set1_epi32(i + r));
+      }
+      const int n = off[i + m] - k0, ne0 = ne;
+      const __mmask8 event = scan_chunk(in, k0, n, xi, yi, zi, ri, row, out, ne, nc);
+      for (int r = 0; r < m; ++r)
+        out.row_end[i + r - i0] = ne0 + __builtin_popcount(unsigned(event) & ((1u << (off[i + r + 1] - k0)) - 1));
+      i += m;
       continue;
     }
     const __m512d xi = _mm512_set1_pd(own[0]), yi = _mm512_set1_pd(own[1]);
     const __m512d zi = _mm512_set1_pd(own[2]), ri = _mm512_set1_pd(own[3]);
     for (int k = off[i], end = off[i + 1]; k < end; k += 8) {
       const int n_mem = end - k < 8 ? end - k : 8;
-      scan_chunk<false>(in, k, n_mem, __mmask8((1u << n_mem) - 1), xi, yi, zi, ri, _mm256_set1_epi32(i), out, ne, nc);
+      scan_chunk(in, k, n_mem, xi, yi, zi, ri, _mm256_set1_epi32(i), out, ne, nc);
     }
     out.row_end[i - i0] = ne;
     ++i;
