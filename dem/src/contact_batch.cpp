@@ -171,7 +171,8 @@ SEDROCK_AVX512_TARGET inline void transpose8(__m512d r[8]) {
 }
 
 /// The geometry kernel above from the packed motion rows, eight pairs at a time (n a multiple of
-/// 8: the batch's vector_count()), each lane the same operations in the same order.
+/// 8: the batch's vector_count()), each lane the same operations in the same order. Unaligned
+/// loads and stores: a copied batch need not be aligned (they cost nothing more where it is).
 template <bool NeedMass>
 SEDROCK_AVX512_TARGET void geometry_packed(int n, int cap, double* __restrict base, const int* __restrict ia,
                                            const int* __restrict ib, const double* __restrict motion) {
@@ -180,33 +181,33 @@ SEDROCK_AVX512_TARGET void geometry_packed(int n, int cap, double* __restrict ba
   for (int c = 0; c < n; c += 8) {
     __m512d A[8], B[8];  // after the transposes: v_x, v_y, v_z, R, ω_x, ω_y, ω_z, 1/m of the 8 A and B grains
     for (int l = 0; l < 8; ++l) {
-      A[l] = _mm512_load_pd(motion + 8 * std::size_t(ia[c + l]));
-      B[l] = _mm512_load_pd(motion + 8 * std::size_t(ib[c + l]));
+      A[l] = _mm512_loadu_pd(motion + 8 * std::size_t(ia[c + l]));
+      B[l] = _mm512_loadu_pd(motion + 8 * std::size_t(ib[c + l]));
     }
     transpose8(A);
     transpose8(B);
-    const __m512d dx = _mm512_load_pd(at(F::Dx) + c), dy = _mm512_load_pd(at(F::Dy) + c);
-    const __m512d dz = _mm512_load_pd(at(F::Dz) + c), d2 = _mm512_load_pd(at(F::D2) + c);
+    const __m512d dx = _mm512_loadu_pd(at(F::Dx) + c), dy = _mm512_loadu_pd(at(F::Dy) + c);
+    const __m512d dz = _mm512_loadu_pd(at(F::Dz) + c), d2 = _mm512_loadu_pd(at(F::D2) + c);
     const __m512d ra = A[3], rb = B[3], rs = _mm512_add_pd(ra, rb);
     const __m512d dist = _mm512_sqrt_pd(d2);
     const __m512d inv = _mm512_div_pd(one, dist);
     const __m512d n0 = _mm512_mul_pd(dx, inv), n1 = _mm512_mul_pd(dy, inv), n2 = _mm512_mul_pd(dz, inv);
-    _mm512_store_pd(at(F::Nx) + c, n0);
-    _mm512_store_pd(at(F::Ny) + c, n1);
-    _mm512_store_pd(at(F::Nz) + c, n2);
-    _mm512_store_pd(at(F::Overlap) + c, _mm512_sub_pd(rs, dist));
+    _mm512_storeu_pd(at(F::Nx) + c, n0);
+    _mm512_storeu_pd(at(F::Ny) + c, n1);
+    _mm512_storeu_pd(at(F::Nz) + c, n2);
+    _mm512_storeu_pd(at(F::Overlap) + c, _mm512_sub_pd(rs, dist));
     const __m512d w0 = _mm512_add_pd(_mm512_mul_pd(ra, A[4]), _mm512_mul_pd(rb, B[4]));
     const __m512d w1 = _mm512_add_pd(_mm512_mul_pd(ra, A[5]), _mm512_mul_pd(rb, B[5]));
     const __m512d w2 = _mm512_add_pd(_mm512_mul_pd(ra, A[6]), _mm512_mul_pd(rb, B[6]));
     const __m512d c0 = _mm512_sub_pd(_mm512_mul_pd(w1, n2), _mm512_mul_pd(w2, n1));
     const __m512d c1 = _mm512_sub_pd(_mm512_mul_pd(w2, n0), _mm512_mul_pd(w0, n2));
     const __m512d c2 = _mm512_sub_pd(_mm512_mul_pd(w0, n1), _mm512_mul_pd(w1, n0));
-    _mm512_store_pd(at(F::VRx) + c, _mm512_sub_pd(_mm512_sub_pd(B[0], A[0]), c0));
-    _mm512_store_pd(at(F::VRy) + c, _mm512_sub_pd(_mm512_sub_pd(B[1], A[1]), c1));
-    _mm512_store_pd(at(F::VRz) + c, _mm512_sub_pd(_mm512_sub_pd(B[2], A[2]), c2));
-    _mm512_store_pd(at(F::Reff) + c, _mm512_div_pd(_mm512_mul_pd(ra, rb), rs));
-    if constexpr (NeedMass) _mm512_store_pd(at(F::Meff) + c, _mm512_div_pd(one, _mm512_add_pd(A[7], B[7])));
-    else _mm512_store_pd(at(F::Meff) + c, _mm512_setzero_pd());
+    _mm512_storeu_pd(at(F::VRx) + c, _mm512_sub_pd(_mm512_sub_pd(B[0], A[0]), c0));
+    _mm512_storeu_pd(at(F::VRy) + c, _mm512_sub_pd(_mm512_sub_pd(B[1], A[1]), c1));
+    _mm512_storeu_pd(at(F::VRz) + c, _mm512_sub_pd(_mm512_sub_pd(B[2], A[2]), c2));
+    _mm512_storeu_pd(at(F::Reff) + c, _mm512_div_pd(_mm512_mul_pd(ra, rb), rs));
+    if constexpr (NeedMass) _mm512_storeu_pd(at(F::Meff) + c, _mm512_div_pd(one, _mm512_add_pd(A[7], B[7])));
+    else _mm512_storeu_pd(at(F::Meff) + c, _mm512_setzero_pd());
   }
 }
 
@@ -256,7 +257,7 @@ bool batch_geometry_packs() {
 void batch_pair_geometry(ContactBatch& b, const PairSources& src, bool need_mass) {
   if (b.count() == 0) return;
 #ifdef SEDROCK_GEOMETRY_AVX512
-  if (src.motion) {
+  if (src.motion && have_avx512()) {
     if (need_mass) geometry_packed<true>(b.vector_count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), src.motion);
     else geometry_packed<false>(b.vector_count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), src.motion);
     return;

@@ -1,10 +1,12 @@
-// The pair loop's vector parts against their scalar meaning, to the bit: the batch's geometry,
-// linear law and torques (contact_batch.hpp) against linear_contact() pair by pair, and the vector
+// The pair loop's vector parts against their scalar meaning, to the bit: the batch's geometry
+// (from the particle arrays, and from the packed motion rows where the CPU has AVX-512), linear law
+// and torques (contact_batch.hpp) against linear_contact() pair by pair, and the vector
 // scan (pair_scan.hpp, AVX-512 where the CPU has it) against the scalar scan. A golden run of the
 // engine stays byte-identical only if these agree exactly, so every comparison is of bits.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -82,7 +84,18 @@ void check_linear_batch(const ContactParams& law, double dt, unsigned seed) {
     batch[ContactBatch::D2][c] = d.squaredNorm();
   }
   batch.set_count(n);
+  ContactBatch packed = batch;  // the same pairs, their geometry from the packed motion rows
   batch_pair_geometry(batch, PairSources{p.v.data(), p.w.data(), p.r.data(), p.inv_m.data()}, law.gamma_n != 0);
+  if (batch_geometry_packs()) {
+    std::vector<double> storage(8 * p.r.size() + 8);
+    double* motion = storage.data() + ((64 - reinterpret_cast<std::uintptr_t>(storage.data()) % 64) % 64) / sizeof(double);
+    for (std::size_t g = 0; g < p.r.size(); ++g) pack_motion(motion, int(g), p.v[g], p.r[g], p.w[g], p.inv_m[g]);
+    batch_pair_geometry(packed, PairSources{nullptr, nullptr, nullptr, nullptr, motion}, law.gamma_n != 0);
+    for (int c = 0; c < n; ++c)
+      for (auto f : {ContactBatch::Nx, ContactBatch::Ny, ContactBatch::Nz, ContactBatch::Overlap, ContactBatch::Reff,
+                     ContactBatch::VRx, ContactBatch::VRy, ContactBatch::VRz, ContactBatch::Meff})
+        ASSERT_TRUE(same_bits(packed[f][c], batch[f][c])) << "field " << int(f) << ", pair " << c;
+  }
   eval_contact_batch<LinearLaw>(batch, p.shear.data(), dt, law);
   batch_torques(batch, p.r.data());
   int slipped = 0;
