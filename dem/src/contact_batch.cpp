@@ -60,6 +60,7 @@ SEDROCK_BATCH_CLONES void geometry_kernel(int n, int cap, double* __restrict bas
   double *__restrict nx = at(F::Nx), *__restrict ny = at(F::Ny), *__restrict nz = at(F::Nz);
   double *__restrict ov = at(F::Overlap), *__restrict reff = at(F::Reff), *__restrict meff = at(F::Meff);
   double *__restrict vrx = at(F::VRx), *__restrict vry = at(F::VRy), *__restrict vrz = at(F::VRz);
+  double *__restrict lra = at(F::RA), *__restrict lrb = at(F::RB);
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
     const std::size_t i = std::size_t(ia[c]), j = std::size_t(ib[c]);
@@ -83,6 +84,8 @@ SEDROCK_BATCH_CLONES void geometry_kernel(int n, int cap, double* __restrict bas
     vry[c] = (v[3 * j + 1] - v[3 * i + 1]) - c1;
     vrz[c] = (v[3 * j + 2] - v[3 * i + 2]) - c2;
     reff[c] = ra * rb / rs;
+    lra[c] = ra;
+    lrb[c] = rb;
     if constexpr (NeedMass) meff[c] = 1.0 / (im[i] + im[j]);
     else meff[c] = 0.0;
   }
@@ -206,6 +209,8 @@ SEDROCK_AVX512_TARGET void geometry_packed(int n, int cap, double* __restrict ba
     _mm512_storeu_pd(at(F::VRy) + c, _mm512_sub_pd(_mm512_sub_pd(B[1], A[1]), c1));
     _mm512_storeu_pd(at(F::VRz) + c, _mm512_sub_pd(_mm512_sub_pd(B[2], A[2]), c2));
     _mm512_storeu_pd(at(F::Reff) + c, _mm512_div_pd(_mm512_mul_pd(ra, rb), rs));
+    _mm512_storeu_pd(at(F::RA) + c, ra);
+    _mm512_storeu_pd(at(F::RB) + c, rb);
     if constexpr (NeedMass) _mm512_storeu_pd(at(F::Meff) + c, _mm512_div_pd(one, _mm512_add_pd(A[7], B[7])));
     else _mm512_storeu_pd(at(F::Meff) + c, _mm512_setzero_pd());
   }
@@ -218,19 +223,19 @@ bool have_avx512() {
 }
 #endif
 
-SEDROCK_BATCH_CLONES void torque_kernel(int n, int cap, double* __restrict base, const int* __restrict ia,
-                                        const int* __restrict ib, const double* __restrict r) {
+SEDROCK_BATCH_CLONES void torque_kernel(int n, int cap, double* __restrict base) {
   auto at = [&](F f) { return base + std::size_t(f) * std::size_t(cap); };
   const double *__restrict nx = at(F::Nx), *__restrict ny = at(F::Ny), *__restrict nz = at(F::Nz);
   const double *__restrict fx = at(F::Fx), *__restrict fy = at(F::Fy), *__restrict fz = at(F::Fz);
   double *__restrict tax = at(F::TAx), *__restrict tay = at(F::TAy), *__restrict taz = at(F::TAz);
   double *__restrict tbx = at(F::TBx), *__restrict tby = at(F::TBy), *__restrict tbz = at(F::TBz);
+  const double *__restrict lra = at(F::RA), *__restrict lrb = at(F::RB);
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
     // tq = −(n × F), Eigen's cross product term by term; then the lever arms
     const double n0 = nx[c], n1 = ny[c], n2 = nz[c], f0 = fx[c], f1 = fy[c], f2 = fz[c];
     const double t0 = -(n1 * f2 - n2 * f1), t1 = -(n2 * f0 - n0 * f2), t2 = -(n0 * f1 - n1 * f0);
-    const double ra = r[ia[c]], rb = r[ib[c]];
+    const double ra = lra[c], rb = lrb[c];
     tax[c] = ra * t0;
     tay[c] = ra * t1;
     taz[c] = ra * t2;
@@ -241,9 +246,9 @@ SEDROCK_BATCH_CLONES void torque_kernel(int n, int cap, double* __restrict base,
 }
 }  // namespace
 
-void batch_torques(ContactBatch& b, const double* r) {
+void batch_torques(ContactBatch& b) {
   if (b.count() == 0) return;
-  torque_kernel(b.vector_count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), r);
+  torque_kernel(b.vector_count(), b.capacity(), b[ContactBatch::Dx]);
 }
 
 bool batch_geometry_packs() {

@@ -250,7 +250,7 @@ void System::evaluate_block(const PairScanInput& scan_in, int i0, int i1, const 
   batch_pair_geometry(batch, PairSources{p_.v.data(), p_.w.data(), p_.r.data(), p_.inv_m.data(), scratch_.motion},
                       Model::needs_mass(law));
   eval_contact_batch<Model>(batch, sh, dt_, law);
-  batch_torques(batch, p_.r.data());
+  batch_torques(batch);
   for (int c = 0; c < batch.count(); ++c) sh[slot[c]] = batch.shear(c);
 }
 

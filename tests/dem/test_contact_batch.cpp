@@ -93,11 +93,11 @@ void check_linear_batch(const ContactParams& law, double dt, unsigned seed) {
     batch_pair_geometry(packed, PairSources{nullptr, nullptr, nullptr, nullptr, motion}, law.gamma_n != 0);
     for (int c = 0; c < n; ++c)
       for (auto f : {ContactBatch::Nx, ContactBatch::Ny, ContactBatch::Nz, ContactBatch::Overlap, ContactBatch::Reff,
-                     ContactBatch::VRx, ContactBatch::VRy, ContactBatch::VRz, ContactBatch::Meff})
+                     ContactBatch::VRx, ContactBatch::VRy, ContactBatch::VRz, ContactBatch::Meff, ContactBatch::RA, ContactBatch::RB})
         ASSERT_TRUE(same_bits(packed[f][c], batch[f][c])) << "field " << int(f) << ", pair " << c;
   }
   eval_contact_batch<LinearLaw>(batch, p.shear.data(), dt, law);
-  batch_torques(batch, p.r.data());
+  batch_torques(batch);
   int slipped = 0;
   for (int c = 0; c < n; ++c) {
     // The scalar pair loop's arithmetic, as it was written before the batch.

@@ -44,8 +44,9 @@ class ContactBatch {
   enum Field : int {
     // written by the scan that found the pair: d = x_B − x_A (through the image) and |d|²
     Dx, Dy, Dz, D2,
-    // the geometry, written by batch_pair_geometry (PairGeometry's members)
-    Nx, Ny, Nz, Overlap, Reff, VRx, VRy, VRz, Meff,
+    // the geometry, written by batch_pair_geometry (PairGeometry's members, and the two radii for
+    // batch_torques' lever arms)
+    Nx, Ny, Nz, Overlap, Reff, VRx, VRy, VRz, Meff, RA, RB,
     // the tangential history after the law (written back to the list by the pair loop)
     Sx, Sy, Sz,
     // the law's output: the force on B
@@ -115,12 +116,14 @@ class ContactBatch {
 /// @brief The geometry of every pair of the batch from its grains and its d (Dx, Dy, Dz, D2), as
 /// the scalar pair loop computes it: dist = √|d|², n = d (1/dist),
 /// overlap = R_A + R_B − dist, v_rel = (v_B − v_A) − (R_A ω_A + R_B ω_B) × n (the lever arms R_A
-/// and R_B), r_eff = R_A R_B/(R_A + R_B), and m_eff = 1/(1/m_A + 1/m_B) when `need_mass` (else 0).
+/// and R_B), r_eff = R_A R_B/(R_A + R_B), and m_eff = 1/(1/m_A + 1/m_B) when `need_mass` (else 0);
+/// and R_A, R_B themselves (RA, RB).
 void batch_pair_geometry(ContactBatch& b, const PairSources& src, bool need_mass);
 
-/// @brief The torques of every pair's force F on B: −n × F times the lever arms R_A and R_B (the
-/// pair loop adds the first to A's torque, the second to B's), as the scalar pair loop computes them.
-void batch_torques(ContactBatch& b, const double* r);
+/// @brief The torques of every pair's force F on B: −n × F times the lever arms R_A and R_B (RA and
+/// RB, from batch_pair_geometry; the pair loop adds the first to A's torque, the second to B's), as
+/// the scalar pair loop computes them.
+void batch_torques(ContactBatch& b);
 
 /// @brief The linear law (linear_contact(), contact_law.hpp) over a whole batch: each pair's
 /// history read from `shear` (the list's, by slot) and advanced into the batch's Sx, Sy, Sz, and
