@@ -112,7 +112,9 @@ template <class Model>
 
 template <class Model>
 void System::wall_pass(int tid, int lo, int hi, bool want) {
-  // Each grain of this thread's rows against each plane, under the contact law's wall constants.
+  // Each grain of this thread's rows against each plane, under the contact law's wall constants:
+  // a wall's touching grains in a ContactBatch (the law's vector loop over them), then their
+  // forces applied in candidate order, as a grain-by-grain loop sums them.
   using P = typename Model::Params;
   const double dt = dt_;
   const std::size_t nw_par = walls_.size();
@@ -123,6 +125,7 @@ void System::wall_pass(int tid, int lo, int hi, bool want) {
   const double* Mm = p_.m.data();
   Vec3* Fo = p_.f.data();
   Vec3* To = p_.t.data();
+  ContactBatch& batch = scratch_.blocks[std::size_t(tid)].batch;
   for (std::size_t w = 0; w < nw_par; ++w) {
     const Wall& wl = walls_.planes[w];
     const P& wlaw = std::get<P>(wl.contact);
@@ -131,6 +134,9 @@ void System::wall_pass(int tid, int lo, int hi, bool want) {
     WallPartial wp;
     auto first = std::lower_bound(cand.begin(), cand.end(), lo);
     auto last = std::lower_bound(first, cand.end(), hi);
+    batch.reserve(int(last - first) + 8);
+    const Vec3 nrm = -wl.normal;  // from the grain (A) to the wall (B)
+    int n = 0;
     for (auto it = first; it != last; ++it) {
       const int i = *it;
       const double sdist = (X[i] - wl.point).dot(wl.normal);
@@ -139,11 +145,22 @@ void System::wall_pass(int tid, int lo, int hi, bool want) {
         wsh[i].setZero();
         continue;
       }
-      const Vec3 nrm = -wl.normal;  // from the grain (A) to the wall (B)
-      const double overlap = ri - sdist;
       const Vec3 vrel = wl.velocity - Vv[i] - (ri * W[i]).cross(nrm);
-      const ContactForce cf = Model::eval(PairGeometry{nrm, overlap, ri, vrel, Mm[i]}, wsh[i], dt, wlaw);
-      const Vec3& F = cf.force_on_b;
+      batch.a()[n] = batch.b()[n] = batch.slot()[n] = i;  // the wall's history is per grain
+      batch[ContactBatch::Nx][n] = nrm.x(), batch[ContactBatch::Ny][n] = nrm.y(), batch[ContactBatch::Nz][n] = nrm.z();
+      batch[ContactBatch::Overlap][n] = ri - sdist;
+      batch[ContactBatch::Reff][n] = ri;
+      batch[ContactBatch::VRx][n] = vrel.x(), batch[ContactBatch::VRy][n] = vrel.y(), batch[ContactBatch::VRz][n] = vrel.z();
+      batch[ContactBatch::Meff][n] = Mm[i];
+      ++n;
+    }
+    batch.set_count(n);
+    eval_contact_batch<Model>(batch, wsh, dt, wlaw);
+    for (int c = 0; c < n; ++c) {
+      const int i = batch.a()[c];
+      const double ri = R[i], overlap = batch[ContactBatch::Overlap][c];
+      wsh[i] = batch.shear(c);
+      const Vec3 F = batch.force(c);
       Fo[i] -= F;
       To[i] += ri * (-nrm.cross(F));
       wp.force += F;
