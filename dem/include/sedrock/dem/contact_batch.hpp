@@ -2,9 +2,11 @@
 // their geometry (batch_pair_geometry) and their law (the law's eval_batch, or its eval() pair by
 // pair) run as vector loops: the pair loop scans a block of rows for touching pairs (their grains
 // and list slots land here), evaluates the whole batch, and then applies the forces in list order
-// (system_force_pass.hpp). Every lane does the scalar code's operations in the scalar code's
-// order, without contraction into fused multiply-adds (dem/ is compiled with -ffp-contract=off),
-// so a batch gives the scalar pair loop's forces to the bit.
+// (system_force_pass.hpp); the wall pass batches a wall's touching grains the same way. A batch
+// is padded to whole vectors (set_count), so the loops run no scalar remainder. Every lane does
+// the scalar code's operations in the scalar code's order, without contraction into fused
+// multiply-adds (dem/ is compiled with -ffp-contract=off), so a batch gives the scalar pair loop's
+// forces to the bit.
 #pragma once
 #include <cstddef>
 #include <vector>
