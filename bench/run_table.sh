@@ -13,12 +13,10 @@ repeats=${2:-3}
 bench="$build/bench/dem/sedrock-bench"
 [ -x "$bench" ] || { echo "no $bench: build first (scripts/test.sh)"; exit 1; }
 command -v lmp > /dev/null || { echo "LAMMPS is not installed: apt-get install lammps"; exit 1; }
-shared="$here/../../shared/bench"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp "$here"/dem/sed3d.data "$here"/dem/sed3d_lammps.in "$here"/dem/sed3d_hertz_lammps.in "$here"/dem/sed3d_init.csv "$here"/dem/biax2d_lammps.in \
-   "$here"/dem/biax2d_init.csv "$work"/
-if [ -f "$here/dem/biax2d.data" ]; then cp "$here/dem/biax2d.data" "$work"/; else cp "$shared/biax2d/biax2d.data" "$work"/; fi
+   "$here"/dem/biax2d_init.csv "$here"/dem/biax2d.data "$work"/
 mkdir -p "$work/out"
 cd "$work"
 results="$work/results.txt"
