@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "cpu_features.hpp"
+
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
 #define SEDROCK_BATCH_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
@@ -216,11 +218,6 @@ SEDROCK_AVX512_TARGET void geometry_packed(int n, int cap, double* __restrict ba
   }
 }
 
-bool have_avx512() {
-  static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-                          __builtin_cpu_supports("avx512dq");
-  return yes;
-}
 #endif
 
 SEDROCK_BATCH_CLONES void torque_kernel(int n, int cap, double* __restrict base) {
@@ -253,7 +250,7 @@ void batch_torques(ContactBatch& b) {
 
 bool batch_geometry_packs() {
 #ifdef SEDROCK_GEOMETRY_AVX512
-  return have_avx512();
+  return detail::cpu_has_avx512();
 #else
   return false;
 #endif
@@ -262,7 +259,7 @@ bool batch_geometry_packs() {
 void batch_pair_geometry(ContactBatch& b, const PairSources& src, bool need_mass) {
   if (b.count() == 0) return;
 #ifdef SEDROCK_GEOMETRY_AVX512
-  if (src.motion && have_avx512()) {
+  if (src.motion && detail::cpu_has_avx512()) {
     if (need_mass) geometry_packed<true>(b.vector_count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), src.motion);
     else geometry_packed<false>(b.vector_count(), b.capacity(), b[ContactBatch::Dx], b.a(), b.b(), src.motion);
     return;

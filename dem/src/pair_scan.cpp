@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "cpu_features.hpp"
 #include "sedrock/dem/neighbor_list.hpp"
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
@@ -172,19 +173,13 @@ SEDROCK_AVX512_TARGET void scan_avx512(const PairScanInput& in, int i0, int i1, 
   out.n_touching = nc;
 }
 
-bool have_avx512() {
-  static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-                          __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq") &&
-                          __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
-  return yes;
-}
 #endif
 
 }  // namespace
 
 bool pair_scan_packs(bool periodic) {
 #ifdef SEDROCK_SCAN_AVX512
-  return !periodic && have_avx512();
+  return !periodic && detail::cpu_has_avx512();
 #else
   (void)periodic;
   return false;

@@ -134,7 +134,7 @@ void System::wall_pass(int tid, int lo, int hi, bool want) {
     WallPartial wp;
     auto first = std::lower_bound(cand.begin(), cand.end(), lo);
     auto last = std::lower_bound(first, cand.end(), hi);
-    batch.reserve(int(last - first) + 8);
+    batch.reserve(int(last - first));
     const Vec3 nrm = -wl.normal;  // from the grain (A) to the wall (B)
     int n = 0;
     for (auto it = first; it != last; ++it) {

@@ -262,26 +262,27 @@ void System::step_with() {
       const detail::DriftFound found = detail::drift_rows(arr, lo, hi, dt, half, damp_pre, damp_pre_w, worst);
       worst = found.worst_d2;
       bad = found.nonfinite;
-    } else
-    for (int i = lo; i < hi; ++i) {
-      if (cl > 0) {
-        V[i] = V[i] * damp_pre + (half * IM[i]) * locally_damped(F[i], V[i], cl);
-        W[i] = W[i] * damp_pre_w + (half * II[i]) * locally_damped(T[i], W[i], cl);
-      } else {
-        V[i] = V[i] * damp_pre + (half * IM[i]) * F[i];
-        W[i] = W[i] * damp_pre_w + (half * II[i]) * T[i];
-      }
-      if (two_d) {
-        V[i].z() = 0;
-        W[i].x() = W[i].y() = 0;
-      }
-      X[i] += dt * V[i];
-      if (XR) pack_grain(XR, i, X[i], RAD[i]);
-      if (MO) pack_motion(MO, i, V[i], RAD[i], W[i], IM[i]);
-      if (REF) {
-        const double d2 = (X[i] - REF[i]).squaredNorm();
-        if (!(d2 < 1e300)) ++bad;
-        worst = std::max(worst, d2);
+    } else {
+      for (int i = lo; i < hi; ++i) {
+        if (cl > 0) {
+          V[i] = V[i] * damp_pre + (half * IM[i]) * locally_damped(F[i], V[i], cl);
+          W[i] = W[i] * damp_pre_w + (half * II[i]) * locally_damped(T[i], W[i], cl);
+        } else {
+          V[i] = V[i] * damp_pre + (half * IM[i]) * F[i];
+          W[i] = W[i] * damp_pre_w + (half * II[i]) * T[i];
+        }
+        if (two_d) {
+          V[i].z() = 0;
+          W[i].x() = W[i].y() = 0;
+        }
+        X[i] += dt * V[i];
+        if (XR) pack_grain(XR, i, X[i], RAD[i]);
+        if (MO) pack_motion(MO, i, V[i], RAD[i], W[i], IM[i]);
+        if (REF) {
+          const double d2 = (X[i] - REF[i]).squaredNorm();
+          if (!(d2 < 1e300)) ++bad;
+          worst = std::max(worst, d2);
+        }
       }
     }
     worst_t[std::size_t(tid)] = worst;
@@ -306,12 +307,13 @@ void System::step_with() {
     if (nonfinite == 0 && !rebuild) force_pass<Model, Periodic>(tid, nt, /*second_kick=*/true, want);
   }
   scratch_.packed_fresh = false;
-  if (nonfinite > 0) scratch_.forces_zeroed = false;
-  if (nonfinite > 0)
+  if (nonfinite > 0) {
+    scratch_.forces_zeroed = false;
     throw SimulationError("the state is no longer finite at step " + std::to_string(step_) + ": " +
                           std::to_string(nonfinite) + " grains moved to NaN or infinity (a time step far above the "
                           "stability limit " + critical_dt_rule() + " = " + format_g(critical_dt_s()) + " s? dt = " +
                           format_g(config_.dt_s) + " s)");
+  }
   if (rebuild) {
     rebuild_list();
     prepare_force_pass(nt);
